@@ -1,0 +1,60 @@
+"""Top-level entry points: find, generate and load models."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from .cases import Case
+from .errors import StaleModelError
+from .runtime import Model
+from .spec import ModelSpec
+from .store import model_status, models_root
+
+__all__ = ["load", "load_spec", "load_for_case"]
+
+log = logging.getLogger("needlegen")
+
+
+def load_spec(spec: ModelSpec, *, root: Path | None = None, regenerate: bool = False, generate: bool = True) -> Model:
+    """Load the compiled model of ``spec``; generate it first when absent (needs SymPy and a C compiler).
+
+    A stale model (made by another generator version) raises :class:`StaleModelError` unless
+    ``regenerate=True``, which rebuilds it.
+    """
+    root = Path(root) if root else models_root()
+    path = root / spec.model_id
+    if path.exists():
+        st = model_status(path)
+        if st.ok and not st.stale:
+            return Model(path)
+        if not regenerate:
+            if st.stale:
+                return Model(path)  # raises StaleModelError with the fix
+            return Model(path)  # raises CorruptModelError with the fix
+    elif not generate:
+        from .errors import ModelNotFoundError
+
+        raise ModelNotFoundError(
+            f"no model {spec.model_id} under {root}; run `needlegen generate --modes {spec.modes}`"
+        )
+    from .pipeline import generate as _generate
+
+    log.info("generating model %s under %s", spec.model_id, root)
+    _generate(spec, root=root, force=path.exists())
+    return Model(path)
+
+
+def load(basis: str = "ritz", modes: int = 4, *, root: Path | None = None, regenerate: bool = False) -> Model:
+    """The compiled model with ``modes`` modes per bending plane and the standard loads."""
+    return load_spec(ModelSpec(basis=basis, modes=modes), root=root, regenerate=regenerate)
+
+
+def load_for_case(
+    case: Case, basis: str = "ritz", modes: int = 4, *, root: Path | None = None, regenerate: bool = False
+) -> Model:
+    """The model a case needs (the standard one, or one with the case's compiled-in loads)."""
+    return load_spec(case.model_spec(basis, modes), root=root, regenerate=regenerate)
+
+
+_ = StaleModelError

@@ -1,0 +1,178 @@
+"""Benchmark: generation, compile, C size and step times, with a plain-Python baseline in the same run.
+
+For each mode count n (per plane): derivation, CasADi, C generation and compile times of a fresh
+generation (in a temporary folder); microseconds per step for a single step called from Python
+(:class:`needlegen.Stepper`) and per step inside a compiled batch; and the wall time of the
+paper-fixed case (3 s, dt = 1e-4 s) by the compiled model against the baseline, the same equations
+lambdified by SymPy to NumPy and integrated by scipy.integrate.solve_ivp (DOP853, rtol 1e-6).
+Each timing is warmed up first and is the best of several repeats.
+"""
+
+from __future__ import annotations
+
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["run_benchmark", "time_single_step", "time_batch_step", "baseline_paper_fixed"]
+
+
+def _best(fn, repeats: int = 5) -> float:
+    fn()  # warm-up
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def time_single_step(model, steps: int = 20000) -> float:
+    """Microseconds per Stepper.step() call from Python (dt = 1 ms, fixed base)."""
+    st = model.stepper(dt=1e-3)
+
+    def run():
+        f = st.step
+        for _ in range(steps):
+            f()
+
+    return _best(run) / steps * 1e6
+
+
+def time_batch_step(model, batches: int = 20) -> float:
+    """Microseconds per step inside the compiled batch function (model.layout batch_steps per call)."""
+    from .runtime import _CFunction, identity_base
+
+    nf = model.nf
+    p = model.parameters()
+    nb = int(model.layout["batch_steps"])
+    f = _CFunction(model._cdll, "batch", [4 * nf, nb, 2, 24 * nb, p.size, 3 * nb], [4 * nf * nb, 10 * nb])
+    f.inputs[1][:] = np.arange(1, nb + 1) * 1e-4
+    f.inputs[2][:] = (1e-4, 0.9)
+    f.inputs[3][:] = np.tile(identity_base(), nb)
+    f.inputs[4][:] = p
+
+    def run():
+        for _ in range(batches):
+            f()
+
+    return _best(run) / (batches * nb) * 1e6
+
+
+def baseline_paper_fixed(modes: int, t_end: float = 3.0):
+    """(wall s, F_z at the output times) of the SymPy-lambdify + solve_ivp baseline on paper-fixed."""
+    import sympy as sp
+    from scipy.integrate import solve_ivp
+
+    from .params import ParameterTable
+    from .runtime import identity_base
+    from .spec import ModelSpec
+    from .symbolic import derive
+
+    spec = ModelSpec(modes=modes)
+    d = derive(spec)
+    s = d.s
+    r = d.elastic_residual()
+    Mee = r.jacobian(s.qdd)
+    r0 = r.xreplace({v: 0 for v in s.qdd})
+    Fz = d.reaction()[0][2]
+    args = [s.t, *s.q, *s.qd, *s.qdd, *s.b, *s.pvec, *s.u]
+    f_r0 = sp.lambdify(args, list(r0), modules="numpy")
+    f_M = sp.lambdify(args, Mee, modules="numpy")
+    f_Fz = sp.lambdify(args, Fz, modules="numpy")
+    p = ParameterTable(spec.parameter_table().params).vector()
+    b = identity_base()
+    nf = spec.n_elastic
+    zero = np.zeros(nf)
+    M = np.array(f_M(0.0, *zero, *zero, *zero, *b, *p, 0, 0, 0), dtype=float)
+    Minv = np.linalg.inv(M)
+    t_out = np.arange(int(round(t_end / 1e-3)) + 1) * 1e-3
+
+    def rhs(t, y):
+        acc = -Minv @ np.array(f_r0(t, *y[:nf], *y[nf:], *zero, *b, *p, 0, 0, 0), dtype=float)
+        return np.concatenate([y[nf:], acc])
+
+    t0 = time.perf_counter()
+    y = np.zeros(2 * nf)
+    out = []
+    for a, bnd in ((0.0, 1.0), (1.0, t_end)):
+        te = t_out[(t_out >= a) & (t_out <= bnd)] if a == 0.0 else t_out[(t_out > a) & (t_out <= bnd)]
+        sol = solve_ivp(rhs, (a, bnd), y, method="DOP853", t_eval=te, rtol=1e-6, atol=1e-12)
+        y = sol.y[:, -1]
+        out.append(sol)
+    wall = time.perf_counter() - t0
+    ts = np.concatenate([o.t for o in out])
+    Y = np.concatenate([o.y.T for o in out])
+    fz = []
+    for t, yy in zip(ts, Y):
+        acc = rhs(t, yy)[nf:]
+        fz.append(float(f_Fz(t, *yy[:nf], *yy[nf:], *acc, *b, *p, 0, 0, 0)))
+    return wall, ts, np.array(fz)
+
+
+def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = True, root: Path | None = None):
+    """Run the benchmark; return (rows, table text)."""
+    from .cases import paper_fixed
+    from .pipeline import generate
+    from .runtime import Model
+    from .spec import ModelSpec
+
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="needlegen-bench-") as tmp:
+        gen_root = Path(tmp)
+        for n in modes:
+            rep = generate(ModelSpec(modes=n), root=gen_root)
+            model = Model(rep.path)
+            single = time_single_step(model, steps)
+            batch = time_batch_step(model)
+            case = paper_fixed()
+            sim_wall = _best(lambda m=model, c=case: m.simulate(c), repeats=3)
+            ref = model.simulate_reference(case)
+            res = model.simulate(case)
+            err = float(np.sqrt(np.mean((res.F[:, 2] - ref.F[:, 2]) ** 2)) / np.abs(ref.F[:, 2]).max())
+            row = {
+                "modes": n,
+                **{f"{k}_s": v for k, v in rep.timings.items()},
+                "c_kB": rep.c_bytes / 1024,
+                "single_step_us": single,
+                "batch_step_us": batch,
+                "paper_fixed_wall_s": sim_wall,
+                "paper_fixed_rms_err": err,
+            }
+            if baseline:
+                bwall, bt, bfz = baseline_paper_fixed(n)
+                row["baseline_wall_s"] = bwall
+                row["speedup"] = bwall / sim_wall
+                row["baseline_rms_err"] = float(
+                    np.sqrt(np.mean((np.interp(ref.t, bt, bfz) - ref.F[:, 2]) ** 2)) / np.abs(ref.F[:, 2]).max()
+                )
+            rows.append(row)
+    head = (
+        f"{'n':>3} {'derive':>7} {'casadi':>7} {'C gen':>6} {'compile':>8} {'C kB':>7} {'1 step':>8} "
+        f"{'batch':>7} {'sim 3s':>8} {'err':>8} {'baseline':>9} {'b. err':>8} {'speedup':>8}"
+    )
+    units = (
+        f"{'':>3} {'s':>7} {'s':>7} {'s':>6} {'s':>8} {'':>7} {'us':>8} {'us':>7} {'ms':>8} {'rms/pk':>8} "
+        f"{'ms':>9} {'rms/pk':>8} {'x':>8}"
+    )
+    lines = [
+        f"needlegen benchmark on {platform.machine()} {platform.processor() or ''} "
+        f"(Python {platform.python_version()}), paper-fixed 3 s, dt 1e-4 s",
+        head,
+        units,
+    ]
+    for r in rows:
+        lines.append(
+            f"{r['modes']:>3} {r['derivation_s']:7.2f} {r['casadi_s']:7.2f} {r['c_generation_s']:6.2f} "
+            f"{r['compile_s']:8.2f} {r['c_kB']:7.0f} {r['single_step_us']:8.2f} {r['batch_step_us']:7.2f} "
+            f"{r['paper_fixed_wall_s'] * 1e3:8.1f} {r['paper_fixed_rms_err']:8.1e} "
+            + (
+                f"{r['baseline_wall_s'] * 1e3:9.0f} {r['baseline_rms_err']:8.1e} {r['speedup']:8.0f}"
+                if "baseline_wall_s" in r
+                else ""
+            )
+        )
+    return rows, "\n".join(lines)

@@ -1,0 +1,280 @@
+"""The ``needlegen`` command line: a thin layer over the library (argparse, tqdm)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+from .errors import NeedlegenError, ParameterError
+
+__all__ = ["main"]
+
+
+def _sets(items: list[str] | None) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for it in items or []:
+        if "=" not in it:
+            raise ParameterError(f"--set takes NAME=VALUE, got {it!r}")
+        k, v = it.split("=", 1)
+        try:
+            out[k.strip()] = float(v)
+        except ValueError:
+            raise ParameterError(f"--set {k}: {v!r} is not a number") from None
+    return out
+
+
+def _emit(args, data, text: str) -> None:
+    if getattr(args, "json", False):
+        print(json.dumps(data, indent=1, sort_keys=True))
+    else:
+        print(text)
+
+
+def cmd_generate(args) -> int:
+    from tqdm import tqdm
+
+    from .pipeline import generate
+    from .spec import ModelSpec
+
+    root = Path(args.out) if args.out else None
+    specs = [ModelSpec(basis=args.basis, modes=n) for n in args.modes]
+    reports = []
+    bar = tqdm(specs, desc="generate", unit="model", disable=args.json or not sys.stderr.isatty())
+    for spec in bar:
+        bar.set_postfix_str(spec.model_id)
+        rep = generate(
+            spec,
+            root=root,
+            force=args.force,
+            compile=not args.no_compile,
+            progress=lambda s, i=spec.model_id: bar.set_postfix_str(f"{i}: {s}"),
+        )
+        reports.append(rep)
+    rows = [r.to_json() for r in reports]
+    lines = [f"{'model':<12} {'derive s':>9} {'casadi s':>9} {'C s':>6} {'compile s':>10} {'C size kB':>10}  path"]
+    for r in reports:
+        t = r.timings
+        lines.append(
+            f"{r.model_id:<12} {t['derivation']:9.2f} {t['casadi']:9.2f} {t['c_generation']:6.2f} "
+            f"{t.get('compile', float('nan')):10.2f} {r.c_bytes / 1024:10.1f}  {r.path}"
+        )
+    _emit(args, rows, "\n".join(lines))
+    return 0
+
+
+def cmd_list(args) -> int:
+    from .store import list_models, models_root
+
+    root = Path(args.root) if args.root else models_root()
+    sts = list_models(root)
+    lines = [f"models under {root}:"]
+    if not sts:
+        lines.append("  (none; run `needlegen generate --modes 4`)")
+    for s in sts:
+        state = "ok" if s.ok else "CORRUPT"
+        lines.append(
+            f"  {s.model_id:<24} {state:<8} {'stale' if s.stale else 'current':<8} "
+            f"{'built' if s.built else 'not built':<10} {s.problem}"
+        )
+    _emit(args, [s.to_json() for s in sts], "\n".join(lines))
+    return 0
+
+
+def cmd_equations(args) -> int:
+    from .equations import equations_text
+    from .spec import ModelSpec
+
+    print(equations_text(ModelSpec(basis=args.basis, modes=args.modes), latex=args.latex), end="")
+    return 0
+
+
+def cmd_modes(args) -> int:
+    import numpy as np
+
+    from .api import load
+    from .bases.ritz import cantilever_roots
+    from .needles import section
+
+    model = load(basis=args.basis, modes=args.modes, root=Path(args.root) if args.root else None)
+    p = model.parameters(_sets(args.set))
+    pd = model.params.as_dict(p)
+    f = model.natural_frequencies(p)
+    sec = section(pd["Do"], pd["Di"])
+    b = cantilever_roots(model.modes)
+    f_eb = b**2 * np.sqrt(pd["E"] * sec.I / (pd["rho"] * sec.A * pd["L"] ** 4)) / (2 * np.pi)
+    rows = []
+    lines = [
+        f"natural frequencies of {model.model_id} (clamped base), Hz",
+        f"{'k':>3} {'plane':>6} {'model':>14} {'Euler-Bernoulli':>16} {'rel. diff':>10}",
+    ]
+    fy, fz = f[0::2], f[1::2]  # the two planes have equal frequencies (round section)
+    for k in range(model.modes):
+        for plane, fk in (("y", fy[k]), ("z", fz[k])):
+            rel = fk / f_eb[k] - 1
+            rows.append(
+                {
+                    "k": k + 1,
+                    "plane": plane,
+                    "f_model_hz": float(fk),
+                    "f_euler_bernoulli_hz": float(f_eb[k]),
+                    "rel_diff": float(rel),
+                }
+            )
+            lines.append(f"{k + 1:>3} {plane:>6} {fk:14.6f} {f_eb[k]:16.6f} {rel:10.2e}")
+    _emit(args, rows, "\n".join(lines))
+    return 0
+
+
+def cmd_simulate(args) -> int:
+    import time
+
+    from .api import load_for_case
+    from .cases import load_case
+
+    case = load_case(args.case)
+    model = load_for_case(case, basis=args.basis, modes=args.modes, root=Path(args.root) if args.root else None)
+    kw = {"params": _sets(args.set)}
+    for k in ("dt", "output_dt", "t_end"):
+        if getattr(args, k) is not None:
+            kw[k] = getattr(args, k)
+    t0 = time.perf_counter()
+    if args.reference:
+        res = model.simulate_reference(case, params=kw["params"], output_dt=kw.get("output_dt"), t_end=kw.get("t_end"))
+    else:
+        if args.rho_inf is not None:
+            kw["rho_inf"] = args.rho_inf
+        res = model.simulate(case, **kw)
+    wall = time.perf_counter() - t0
+    out = Path(args.out)
+    csv = res.to_csv(out / f"{case.name}.csv")
+    png = None if args.no_plot else res.plot(out / f"{case.name}.png")
+    import numpy as np
+
+    i = int(np.argmax(np.abs(res.F[:, 2])))
+    data = {
+        "case": case.name,
+        "model": model.model_id,
+        "csv": str(csv),
+        "png": str(png) if png else None,
+        "wall_s": wall,
+        "steps": res.info.get("steps"),
+        "peak_abs_Fz_N": float(abs(res.F[i, 2])),
+        "t_peak_s": float(res.t[i]),
+        "final_F_N": res.F[-1].tolist(),
+        "final_M_Nm": res.M[-1].tolist(),
+        "final_tip_m": res.tip[-1].tolist(),
+        "info": res.info,
+    }
+    text = (
+        f"{case.name} with {model.model_id}: {res.t.size} output samples in {wall:.3f} s\n"
+        f"  peak |Fz| = {data['peak_abs_Fz_N']:.6g} N at t = {data['t_peak_s']:.4g} s\n"
+        f"  final F = {np.array2string(res.F[-1], precision=6)} N, M = {np.array2string(res.M[-1], precision=6)} N m\n"
+        f"  final tip displacement = {np.array2string(res.tip[-1], precision=6)} m\n"
+        f"  wrote {csv}" + (f" and {png}" if png else "")
+    )
+    _emit(args, data, text)
+    return 0
+
+
+def cmd_case_show(args) -> int:
+    from .cases import builtin, case_to_toml
+
+    print(case_to_toml(builtin(args.name)), end="")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    from .bench import run_benchmark
+
+    rows, text = run_benchmark(
+        modes=args.modes, steps=args.steps, baseline=not args.no_baseline, root=Path(args.root) if args.root else None
+    )
+    _emit(args, rows, text)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="needlegen", description="Real-time dynamic models of surgical needles (FFR, Rayleigh-Ritz)."
+    )
+    ap.add_argument("-v", "--verbose", action="store_true", help="log progress")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    def common(p, json_flag=True, root=True):
+        if json_flag:
+            p.add_argument("--json", action="store_true", help="print the result as JSON")
+        if root:
+            p.add_argument("--root", help="models folder (default: $NEEDLEGEN_MODELS or the repository's generated/)")
+
+    g = sub.add_parser("generate", help="derive, code-generate and compile models")
+    g.add_argument("--basis", default="ritz")
+    g.add_argument("--modes", type=int, nargs="+", default=[4], help="modes per bending plane (one model each)")
+    g.add_argument("--out", help="models folder (default: $NEEDLEGEN_MODELS or generated/)")
+    g.add_argument("--force", action="store_true", help="replace existing model folders")
+    g.add_argument("--no-compile", action="store_true", help="write C and metadata only")
+    common(g, root=False)
+    g.set_defaults(func=cmd_generate)
+
+    sp_ = sub.add_parser("list", help="models present: id, state, built, stale")
+    common(sp_)
+    sp_.set_defaults(func=cmd_list)
+
+    e = sub.add_parser("equations", help="print the derived equations of motion (SymPy)")
+    e.add_argument("--basis", default="ritz")
+    e.add_argument("--modes", type=int, default=1)
+    e.add_argument("--latex", action="store_true")
+    e.set_defaults(func=cmd_equations)
+
+    m = sub.add_parser("modes", help="natural frequencies of the clamped needle vs Euler-Bernoulli")
+    m.add_argument("--basis", default="ritz")
+    m.add_argument("--modes", type=int, default=4)
+    m.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+    common(m)
+    m.set_defaults(func=cmd_modes)
+
+    s = sub.add_parser("simulate", help="simulate a built-in case or a TOML case file; write CSV and plot")
+    s.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
+    s.add_argument("--basis", default="ritz")
+    s.add_argument("--modes", type=int, default=4)
+    s.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+    s.add_argument("--dt", type=float, help="internal time step [s] (default: the case's, 1e-4)")
+    s.add_argument("--output-dt", type=float, help="output interval [s] (default 1e-3)")
+    s.add_argument("--t-end", type=float, help="end time [s]")
+    s.add_argument("--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1]")
+    s.add_argument("--reference", action="store_true", help="use the tight-tolerance reference integrator")
+    s.add_argument("--out", default="results", help="output folder")
+    s.add_argument("--no-plot", action="store_true")
+    common(s)
+    s.set_defaults(func=cmd_simulate)
+
+    c = sub.add_parser("case", help="built-in cases")
+    csub = c.add_subparsers(dest="case_command", required=True)
+    cs = csub.add_parser("show", help="print a built-in case as TOML")
+    cs.add_argument("name")
+    cs.set_defaults(func=cmd_case_show)
+
+    b = sub.add_parser("bench", help="benchmark generation and step times against a SymPy/SciPy baseline")
+    b.add_argument("--modes", type=int, nargs="+", default=[1, 2, 4, 8, 12])
+    b.add_argument("--steps", type=int, default=20000, help="timed steps per measurement")
+    b.add_argument("--no-baseline", action="store_true", help="skip the plain-Python baseline")
+    common(b)
+    b.set_defaults(func=cmd_bench)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s")
+    try:
+        return int(args.func(args) or 0)
+    except NeedlegenError as exc:
+        print(f"needlegen: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

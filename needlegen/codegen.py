@@ -1,0 +1,143 @@
+"""C text and metadata of a model, and the atomic write of a model folder.
+
+A model folder (``generated/<model-id>/``) holds ``model.c`` and ``metadata.json``. The text is
+produced first (:func:`render`), then written (:func:`write_model`) into a temporary folder that
+is renamed into place, so an interrupted or concurrent generation never leaves half a model.
+Same spec, same generator, same tool versions: the same bytes (no timestamps, sorted keys).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+
+from .errors import SpecError
+from .spec import ModelSpec
+
+__all__ = ["GENERATOR_FILES", "generator_hash", "RenderedModel", "render", "write_model", "FORMAT_VERSION"]
+
+FORMAT_VERSION = 1
+_PKG = Path(__file__).resolve().parent
+#: Source files whose content decides the generated code (their hash marks stale models).
+GENERATOR_FILES = (
+    "spec.py",
+    "params.py",
+    "expressions.py",
+    "casadi_ops.py",
+    "to_casadi.py",
+    "functions.py",
+    "integrators.py",
+    "codegen.py",
+    "bases/ritz.py",
+    "symbolic/ritz.py",
+    "symbolic/virtual_work.py",
+)
+
+
+def generator_hash() -> str:
+    """sha256 over the generator's own source files (name and content, in a fixed order)."""
+    h = hashlib.sha256()
+    for rel in GENERATOR_FILES:
+        h.update(rel.encode())
+        h.update(b"\0")
+        h.update((_PKG / rel).read_bytes())
+        h.update(b"\0")
+    return h.hexdigest()
+
+
+def tool_versions() -> dict[str, str]:
+    import sympy
+
+    return {"casadi": ca.__version__, "sympy": sympy.__version__, "format": str(FORMAT_VERSION)}
+
+
+@dataclass
+class RenderedModel:
+    """The text of a model folder: C source and metadata JSON."""
+
+    model_id: str
+    c_source: str
+    metadata: dict
+
+    @property
+    def metadata_text(self) -> str:
+        return json.dumps(self.metadata, indent=1, sort_keys=True) + "\n"
+
+
+def _shape(sp: ca.Sparsity) -> list[int]:
+    return [int(sp.size1()), int(sp.size2())]
+
+
+def signatures(functions: list[ca.Function]) -> dict:
+    out = {}
+    for f in functions:
+        out[f.name()] = {
+            "inputs": [{"name": f.name_in(i), "shape": _shape(f.sparsity_in(i))} for i in range(f.n_in())],
+            "outputs": [
+                {"name": f.name_out(i), "shape": _shape(f.sparsity_out(i)), "nnz": int(f.nnz_out(i))}
+                for i in range(f.n_out())
+            ],
+        }
+    return out
+
+
+def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> RenderedModel:
+    """C source (one file, all functions) and metadata for ``spec``."""
+    names = [f.name() for f in functions]
+    for n in names:
+        if n in ("jac", "hess") or n.startswith("jac_"):
+            raise SpecError(f"function name {n!r} is reserved by CasADi")
+    cg = ca.CodeGenerator("model.c", {"with_header": False, "verbose": False})
+    for f in functions:
+        cg.add(f)
+    c_source = cg.dump()
+    c_sha = hashlib.sha256(c_source.encode()).hexdigest()
+    meta = {
+        "model_id": spec.model_id,
+        "spec": spec.to_json(),
+        "spec_hash": spec.spec_hash(),
+        "generator_hash": generator_hash(),
+        "c_sha256": c_sha,
+        "c_bytes": len(c_source.encode()),
+        "tools": tool_versions(),
+        "parameters": spec.parameter_table().to_json(),
+        "functions": signatures(functions),
+        **extra,
+    }
+    return RenderedModel(model_id=spec.model_id, c_source=c_source, metadata=meta)
+
+
+def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Path:
+    """Write ``rendered`` to ``root/<model-id>/`` atomically; return the folder.
+
+    An existing folder is replaced only with ``force``; otherwise :class:`FileExistsError`.
+    """
+    root = Path(root)
+    root.mkdir(parents=True, exist_ok=True)
+    final = root / rendered.model_id
+    if final.exists() and not force:
+        raise FileExistsError(f"{final} exists; pass force=True (CLI: --force) to regenerate it")
+    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{rendered.model_id}-", dir=root))
+    try:
+        (tmp / "model.c").write_text(rendered.c_source)
+        (tmp / "metadata.json").write_text(rendered.metadata_text)
+        (tmp / ".gitignore").write_text("build/\n")
+        os.chmod(tmp, 0o755)
+        if final.exists():
+            trash = Path(tempfile.mkdtemp(prefix=f".old-{rendered.model_id}-", dir=root))
+            os.replace(final, trash / "old")
+            os.replace(tmp, final)
+            shutil.rmtree(trash, ignore_errors=True)
+        else:
+            os.replace(tmp, final)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return final

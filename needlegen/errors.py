@@ -1,0 +1,43 @@
+"""Exceptions raised by needlegen. Every message names the problem and the fix."""
+
+from __future__ import annotations
+
+
+class NeedlegenError(Exception):
+    """Base class of every error needlegen raises on purpose."""
+
+
+class ParameterError(NeedlegenError, ValueError):
+    """A physical parameter is missing, unknown or non-physical."""
+
+
+class SpecError(NeedlegenError, ValueError):
+    """A model specification (basis, mode count, loads) is invalid."""
+
+
+class CaseError(NeedlegenError, ValueError):
+    """A simulation case (built-in or TOML file) is invalid."""
+
+
+class ExpressionError(NeedlegenError, ValueError):
+    """A load or trajectory expression uses something outside the whitelist."""
+
+
+class ModelNotFoundError(NeedlegenError, FileNotFoundError):
+    """No generated model exists for the requested specification."""
+
+
+class StaleModelError(NeedlegenError):
+    """A generated model was made from another spec or generator version."""
+
+
+class CorruptModelError(NeedlegenError):
+    """A generated model folder is incomplete or its files do not match their hashes."""
+
+
+class CompilerError(NeedlegenError, RuntimeError):
+    """The C compiler is missing or failed; carries the compiler's message."""
+
+
+class DivergenceError(NeedlegenError, FloatingPointError):
+    """A time step produced NaN, infinity, an unconverged Newton solve or a runaway state."""

@@ -1,0 +1,255 @@
+"""The named CasADi functions of a model, built from the derived SymPy equations.
+
+Inputs (names as in the generated C and the metadata):
+
+    t (1) [s], q (nf) [m], qd (nf) [m/s], qdd (nf) [m/s^2]  elastic coordinates and rates,
+    b (24)   base kinematics (layout :data:`needlegen.symbolic.virtual_work.BASE_LAYOUT`),
+    p (n_p)  runtime parameters (:mod:`needlegen.params` order), u (3) [N] tip force input in F,
+    qfull (7 + nf) = [R (m), e (unit quaternion, scalar first), q_f],
+    vfull (6 + nf) = [Rd in F (m/s), omega in f (rad/s), qd_f],
+    x (4 nf) = [q, qd, qdd, a] integrator state, integ (2) = [h (s), rho_inf (-)].
+
+Output y (10) of the step: [F (3), M (3), tip (3), res (1)]: reaction force [N] and moment about
+A [N m] that the base applies to the shaft, in F; elastic tip displacement in F [m]; the relative
+residual of the step's equations after the Newton iterations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from .casadi_ops import quat_to_rotation
+from .integrators import genalpha_coefficients
+from .symbolic.virtual_work import DerivedModel
+from .to_casadi import to_casadi
+
+__all__ = ["ModelFunctions", "build_functions", "Y_NAMES", "SPARSE_OUTPUTS"]
+
+SPARSE_OUTPUTS = ("mass_jac_q", "mass_jac_p")
+Y_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z", "res")
+
+
+@dataclass
+class ModelFunctions:
+    """All functions of one model, in generation order, and whether its equations are linear."""
+
+    functions: list[ca.Function]
+    linear: bool
+    newton_iterations: int
+
+    def by_name(self) -> dict[str, ca.Function]:
+        return {f.name(): f for f in self.functions}
+
+
+def build_functions(d: DerivedModel) -> ModelFunctions:
+    spec = d.spec
+    s = d.s
+    nf = spec.n_elastic
+    npar = len(s.p)
+    SX = ca.SX
+    t = SX.sym("t")
+    q = SX.sym("q", nf)
+    qd = SX.sym("qd", nf)
+    qdd = SX.sym("qdd", nf)
+    b = SX.sym("b", 24)
+    p = SX.sym("p", npar)
+    u = SX.sym("u", 3)
+    mapping = {s.t: t}
+    mapping.update({sym: q[i] for i, sym in enumerate(s.q)})
+    mapping.update({sym: qd[i] for i, sym in enumerate(s.qd)})
+    mapping.update({sym: qdd[i] for i, sym in enumerate(s.qdd)})
+    mapping.update({sym: b[i] for i, sym in enumerate(s.b)})
+    mapping.update({sym: p[i] for i, sym in enumerate(s.pvec)})
+    mapping.update({sym: u[i] for i, sym in enumerate(s.u)})
+
+    Fr, Mr = d.reaction()
+    sym_out = {
+        "r": list(d.elastic_residual()),
+        "F": list(Fr),
+        "M": list(Mr),
+        "tip": list(d.tip_F()),
+        "T": [d.T],
+        "V": [d.V],
+        "Mf": list(d.M.reshape(d.M.rows * d.M.cols, 1)),
+        "h": list(d.h),
+        "Q": list(d.Q),
+        "K": list(d.K.reshape(nf * nf, 1)),
+        "C": list(d.C.reshape(nf * nf, 1)),
+    }
+    flat = [e for v in sym_out.values() for e in v]
+    conv = to_casadi(flat, mapping)
+    out: dict[str, SX] = {}
+    k = 0
+    for key, v in sym_out.items():
+        out[key] = ca.vertcat(*conv[k : k + len(v)])
+        k += len(v)
+    nz = 6 + nf
+    Mf = ca.reshape(out["Mf"], nz, nz)
+    Kff = ca.reshape(out["K"], nf, nf)
+    Cff = ca.reshape(out["C"], nf, nf)
+    r, F, M, tip = out["r"], out["F"], out["M"], out["tip"]
+
+    fns: list[ca.Function] = []
+    elastic_in = [t, q, qd, qdd, b, p, u]
+    elastic_names = ["t", "q", "qd", "qdd", "b", "p", "u"]
+
+    # ---------------------------------------------------------------- elastic (prescribed base)
+    fns.append(ca.Function("residual", elastic_in, [r], elastic_names, ["r"]))
+    fns.append(ca.Function("residual_jac_q", elastic_in, [ca.jacobian(r, q)], elastic_names, ["dr_dq"]))
+    fns.append(ca.Function("residual_jac_qd", elastic_in, [ca.jacobian(r, qd)], elastic_names, ["dr_dqd"]))
+    fns.append(ca.Function("residual_jac_qdd", elastic_in, [ca.jacobian(r, qdd)], elastic_names, ["dr_dqdd"]))
+    fns.append(ca.Function("residual_jac_p", elastic_in, [ca.jacobian(r, p)], elastic_names, ["dr_dp"]))
+    fns.append(ca.Function("reaction", elastic_in, [F, M], elastic_names, ["F", "M"]))
+    fns.append(ca.Function("tip", [q, b], [tip], ["q", "b"], ["tip"]))
+    fns.append(ca.Function("energy", [q, qd, b, p], [out["T"], out["V"]], ["q", "qd", "b", "p"], ["T", "V"]))
+    fns.append(ca.Function("elastic_matrices", [q, p], [Mf[6:, 6:], Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))
+    fns.append(ca.Function("mass_f", [q, p], [Mf], ["q", "p"], ["M"]))
+
+    # linearity: the elastic equations are linear in (q, qd, qdd) when their Jacobian is constant
+    z = ca.vertcat(q, qd, qdd)
+    Jz = ca.jacobian(r, z)
+    linear = not any(ca.depends_on(Jz, zz) for zz in (q, qd, qdd))
+    iters = spec.newton_iterations or (1 if linear else 4)
+
+    # explicit ODE (reference path): qdd = -Mff^-1 r(qdd = 0) since r is affine in qdd
+    Mee = ca.jacobian(r, qdd)
+    r0 = ca.substitute(r, qdd, ca.DM.zeros(nf))
+    acc = -ca.solve(Mee, r0)
+    fns.append(ca.Function("ode", [t, q, qd, b, p, u], [acc], ["t", "q", "qd", "b", "p", "u"], ["qdd"]))
+    fns.append(
+        ca.Function(
+            "ode_jac",
+            [t, q, qd, b, p, u],
+            [ca.jacobian(acc, q), ca.jacobian(acc, qd)],
+            ["t", "q", "qd", "b", "p", "u"],
+            ["dqdd_dq", "dqdd_dqd"],
+        )
+    )
+
+    # ---------------------------------------------------------------- full system
+    qfull = SX.sym("qfull", 7 + nf)
+    vfull = SX.sym("vfull", 6 + nf)
+    Aq = quat_to_rotation(qfull[3:7])
+    qe = qfull[7:]
+    qde = vfull[6:]
+    bfull = ca.vertcat(qfull[0:3], ca.reshape(Aq.T, 9, 1), vfull[0:3], vfull[3:6], ca.DM.zeros(6))
+    Mf_q = ca.substitute(Mf, q, qe)
+    Tm = ca.diagcat(Aq, ca.DM.eye(3), ca.DM.eye(nf))
+    Mfull = Tm @ Mf_q @ Tm.T
+    hq = ca.substitute([out["h"]], [q, qd, b], [qe, qde, bfull])[0]
+    Qq = ca.substitute([out["Q"]], [q, qd, b], [qe, qde, bfull])[0]
+    Kq = ca.substitute(Kff, q, qe)
+    Cq = ca.substitute(Cff, q, qe)
+    ffull = Tm @ (Qq - hq) - ca.vertcat(ca.DM.zeros(6), Cq @ qde + Kq @ qe)
+    fin = [t, qfull, vfull, p, u]
+    fnames = ["t", "q", "v", "p", "u"]
+    fns.append(ca.Function("mass", [qfull, p], [Mfull], ["q", "p"], ["M"]))
+    fns.append(ca.Function("mass_jac_q", [qfull, p], [ca.jacobian(Mfull, qfull)], ["q", "p"], ["dM_dq"]))
+    fns.append(ca.Function("mass_jac_p", [qfull, p], [ca.jacobian(Mfull, p)], ["q", "p"], ["dM_dp"]))
+    fns.append(ca.Function("force", fin, [ffull], fnames, ["f"]))
+    fns.append(ca.Function("force_jac_q", fin, [ca.jacobian(ffull, qfull)], fnames, ["df_dq"]))
+    fns.append(ca.Function("force_jac_v", fin, [ca.jacobian(ffull, vfull)], fnames, ["df_dv"]))
+    fns.append(ca.Function("force_jac_p", fin, [ca.jacobian(ffull, p)], fnames, ["df_dp"]))
+
+    # ---------------------------------------------------------------- integrator
+    x = SX.sym("x", 4 * nf)
+    integ = SX.sym("integ", 2)
+    t1 = SX.sym("t1")
+    b1 = SX.sym("b1", 24)
+    u1 = SX.sym("u1", 3)
+    h, rho_inf = integ[0], integ[1]
+    am, af, gam, bet = genalpha_coefficients(rho_inf)
+    qn, vn, qddn, an = x[:nf], x[nf : 2 * nf], x[2 * nf : 3 * nf], x[3 * nf :]
+    rall = ca.Function("r_all", elastic_in, [r])
+    jall = ca.Function("j_all", elastic_in, [ca.jacobian(r, q), ca.jacobian(r, qd), ca.jacobian(r, qdd)])
+
+    def rfun(q_, v_, a_):
+        return rall(t1, q_, v_, a_, b1, p, u1)
+
+    def Jfun(q_, v_, a_):
+        return jall(t1, q_, v_, a_, b1, p, u1)
+
+    cq = h**2 * bet * (1 - af) / (1 - am)
+    cv = h * gam * (1 - af) / (1 - am)
+
+    def kin(qdd1):
+        a1 = (af * qddn - am * an + (1 - af) * qdd1) / (1 - am)
+        q1 = qn + h * vn + h**2 * (0.5 - bet) * an + h**2 * bet * a1
+        v1 = vn + h * (1 - gam) * an + h * gam * a1
+        return q1, v1, a1
+
+    qdd1 = qddn
+    for _ in range(iters):
+        q1, v1, _a1 = kin(qdd1)
+        res = rfun(q1, v1, qdd1)
+        jq, jv, ja = Jfun(q1, v1, qdd1)
+        S = ja + cq * jq + cv * jv
+        qdd1 = qdd1 - ca.solve(S, res)
+    q1, v1, a1 = kin(qdd1)
+    res1 = rfun(q1, v1, qdd1)
+    jq1, jv1, ja1 = Jfun(q1, v1, qdd1)
+    # relative residual: |r| against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
+    scale = (
+        ca.norm_inf(jq1 @ q1)
+        + ca.norm_inf(jv1 @ v1)
+        + ca.norm_inf(ja1 @ qdd1)
+        + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
+        + 1e-300
+    )
+    rel = ca.norm_inf(res1) / scale
+    F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qdd1, b1, u1])
+    tip1 = ca.substitute(tip, ca.vertcat(q, b), ca.vertcat(q1, b1))
+    x1 = ca.vertcat(q1, v1, qdd1, a1)
+    y1 = ca.vertcat(F1, M1, tip1, rel)
+    x1, y1 = ca.cse([x1, y1])
+    step = ca.Function("step", [x, t1, integ, b1, p, u1], [x1, y1], ["x", "t1", "integ", "b1", "p", "u1"], ["x1", "y1"])
+    fns.append(step)
+
+    # consistent initial state: qdd0 from the equations, a0 = qdd0
+    x0 = ca.vertcat(q, qd, acc, acc)
+    fns.append(ca.Function("init", [t, q, qd, b, p, u], [x0], ["t", "q", "qd", "b", "p", "u"], ["x0"]))
+
+    # many steps in one call
+    N = spec.batch_steps
+    MX = ca.MX
+    X0 = MX.sym("x", 4 * nf)
+    Tt = MX.sym("t1", 1, N)
+    In = MX.sym("integ", 2)
+    Bm = MX.sym("b1", 24, N)
+    Pm = MX.sym("p", npar)
+    Um = MX.sym("u1", 3, N)
+    acc_f = step.mapaccum("step_acc", N)
+    Xs, Ys = acc_f(X0, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), Um)
+    fns.append(
+        ca.Function("batch", [X0, Tt, In, Bm, Pm, Um], [Xs, Ys], ["x", "t1", "integ", "b1", "p", "u1"], ["X", "Y"])
+    )
+    # dense outputs for the ctypes path; the (large, rarely called) mass-matrix Jacobians stay sparse
+    fns = [_cse(f if f.name() in SPARSE_OUTPUTS else _dense(f)) for f in fns]
+    return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters)
+
+
+def _cse(f: ca.Function) -> ca.Function:
+    """Common-subexpression elimination over all outputs of an SX function together."""
+    if not f.is_a("SXFunction"):
+        return f
+    ins = f.sx_in()
+    outs = ca.cse(f.call(ins))
+    return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())
+
+
+def s_index(s, name: str) -> int:
+    return list(s.p).index(name)
+
+
+def _dense(f: ca.Function) -> ca.Function:
+    """The same function with dense outputs (the runtime passes plain column-major buffers)."""
+    if all(f.sparsity_out(i).is_dense() for i in range(f.n_out())):
+        return f
+    if f.is_a("SXFunction"):
+        ins = f.sx_in()
+    else:
+        ins = f.mx_in()
+    outs = [ca.densify(o) for o in f.call(ins)]
+    return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())

@@ -1,0 +1,231 @@
+"""Simulation of a case with a loaded model: compiled batches of fixed steps, or the reference."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .errors import CaseError, DivergenceError
+from .results import SimulationResult
+
+if TYPE_CHECKING:
+    from .cases import Case
+    from .runtime import Model
+
+__all__ = ["simulate", "simulate_reference"]
+
+
+def _setup(model: Model, case: Case | None, params, dt, output_dt, t_end):
+    from .cases import Case
+
+    case = case or Case(name="custom")
+    need = case.model_spec(model.spec.basis, model.modes)
+    if need.canonical() != model.spec.canonical():
+        raise CaseError(
+            f"case {case.name!r} needs a model with its own loads ({need.model_id}); "
+            f"this model is {model.model_id}: load it with needlegen.load_for_case(case)"
+        )
+    values = {**case.params, **(params or {})}
+    p = model.parameters(values)
+    dt = float(dt or case.dt)
+    output_dt = float(output_dt or case.output_dt)
+    t_end = float(t_end or case.t_end)
+    if not dt > 0:
+        raise CaseError(f"dt must be > 0 s, got {dt}")
+    n = int(round(t_end / dt))
+    every = int(round(output_dt / dt))
+    if every < 1 or abs(every * dt - output_dt) > 1e-9 * output_dt:
+        raise CaseError(f"output_dt = {output_dt} s must be a whole multiple of dt = {dt} s")
+    if abs(n * dt - t_end) > 1e-6 * t_end:
+        raise CaseError(f"t_end = {t_end} s must be a whole multiple of dt = {dt} s")
+    times = np.arange(n + 1) * dt
+    return case, p, dt, every, n, times
+
+
+def simulate(
+    model: Model,
+    case: Case | None = None,
+    *,
+    params: dict | None = None,
+    dt: float | None = None,
+    output_dt: float | None = None,
+    t_end: float | None = None,
+    rho_inf: float | None = None,
+    q0=None,
+    qd0=None,
+    inputs: np.ndarray | None = None,
+) -> SimulationResult:
+    """Fixed-step generalised-alpha simulation of ``case`` (compiled batches of steps).
+
+    ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
+    Raises :class:`DivergenceError` naming the time and state if a step fails.
+    """
+    from .runtime import _CFunction
+
+    case, p, dt, every, n, times = _setup(model, case, params, dt, output_dt, t_end)
+    rho = case.rho_inf if rho_inf is None else float(rho_inf)
+    if not 0.0 <= rho <= 1.0:
+        raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
+    nf = model.nf
+    B = case.trajectory().kinematics(times)
+    U = np.zeros((n + 1, 3)) if inputs is None else np.ascontiguousarray(inputs, dtype=float)
+    if U.shape != (n + 1, 3):
+        raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
+    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
+    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+    x = model.initial_state(times[0], q0, qd0, B[0], p, U[0])
+    X = np.empty((n + 1, 4 * nf))
+    Y = np.empty((n + 1, 10))
+    X[0] = x
+    F0, M0 = model.reaction(times[0], q0, qd0, x[2 * nf : 3 * nf], B[0], p, U[0])
+    Y[0, :3], Y[0, 3:6], Y[0, 6:9], Y[0, 9] = F0, M0, model.tip(q0, B[0]), 0.0
+    Nb = int(model.layout["batch_steps"])
+    integ = np.array([dt, rho])
+    batch = _CFunction(model._cdll, "batch", [4 * nf, Nb, 2, 24 * Nb, p.size, 3 * Nb], [4 * nf * Nb, 10 * Nb])
+    batch.inputs[2][:] = integ
+    batch.inputs[4][:] = p
+    step = _CFunction(model._cdll, "step", [4 * nf, 1, 2, 24, p.size, 3], [4 * nf, 10])
+    step.inputs[2][:] = integ
+    step.inputs[4][:] = p
+    L = float(p[model.params.index["L"]])
+    k = 0
+    while k < n:
+        if n - k >= Nb:
+            batch.inputs[0][:] = X[k]
+            batch.inputs[1][:] = times[k + 1 : k + 1 + Nb]
+            batch.inputs[3][:] = B[k + 1 : k + 1 + Nb].ravel()
+            batch.inputs[5][:] = U[k + 1 : k + 1 + Nb].ravel()
+            batch()
+            X[k + 1 : k + 1 + Nb] = batch.outputs[0].reshape(Nb, 4 * nf)
+            Y[k + 1 : k + 1 + Nb] = batch.outputs[1].reshape(Nb, 10)
+            m = Nb
+        else:
+            step.inputs[0][:] = X[k]
+            step.inputs[1][0] = times[k + 1]
+            step.inputs[3][:] = B[k + 1]
+            step.inputs[5][:] = U[k + 1]
+            step()
+            X[k + 1] = step.outputs[0]
+            Y[k + 1] = step.outputs[1]
+            m = 1
+        seg = slice(k + 1, k + 1 + m)
+        bad = ~(np.isfinite(Y[seg]).all(axis=1) & np.isfinite(X[seg]).all(axis=1))
+        bad |= Y[seg, 9] > 1e-6
+        bad |= np.linalg.norm(Y[seg, 6:9], axis=1) > 10 * L
+        if bad.any():
+            j = k + 1 + int(np.argmax(bad))
+            raise DivergenceError(
+                f"simulation of {case.name!r} diverged at t = {times[j]:.6g} s (step {j}, dt = {dt} s): "
+                f"y = {np.array2string(Y[j], precision=4)}, state before = {np.array2string(X[j - 1], precision=4)}; "
+                "reduce dt, lower rho_inf or check the loads"
+            )
+        k += m
+    sel = slice(0, n + 1, every)
+    return SimulationResult(
+        case=case.name,
+        model_id=model.model_id,
+        t=times[sel],
+        F=Y[sel, :3],
+        M=Y[sel, 3:6],
+        tip=Y[sel, 6:9],
+        q=X[sel, :nf],
+        qd=X[sel, nf : 2 * nf],
+        info={
+            "dt": dt,
+            "rho_inf": rho,
+            "steps": n,
+            "max_residual": float(Y[:, 9].max()),
+            "method": "generalised-alpha",
+        },
+    )
+
+
+def simulate_reference(
+    model: Model,
+    case: Case | None = None,
+    *,
+    params: dict | None = None,
+    output_dt: float | None = None,
+    t_end: float | None = None,
+    rtol: float = 1e-10,
+    method: str = "DOP853",
+    q0=None,
+    qd0=None,
+) -> SimulationResult:
+    """The case integrated by SciPy (DOP853 or Radau) at tolerance ``rtol`` with the compiled ODE.
+
+    Restarts at the case's breakpoints (default: the standard step time t_B).
+    """
+    from .reference import integrate_reference
+
+    case, p, _, _, _, _ = _setup(model, case, params, case.output_dt if case else None, output_dt, t_end)
+    output_dt = float(output_dt or case.output_dt)
+    t_end = float(t_end or case.t_end)
+    n_out = int(round(t_end / output_dt))
+    t_out = np.arange(n_out + 1) * output_dt
+    nf = model.nf
+    traj = case.trajectory()
+    ode = model.cfunction("ode")
+    ode_jac = model.cfunction("ode_jac")
+    for f in (ode, ode_jac):
+        f.inputs[4][:] = p
+        f.inputs[5][:] = 0.0
+    u = np.zeros(3)
+    J = np.zeros((2 * nf, 2 * nf))
+    J[:nf, nf:] = np.eye(nf)
+    counter = {"rhs": 0, "jac": 0}
+
+    def rhs(t, y):
+        counter["rhs"] += 1
+        ode.inputs[0][0] = t
+        ode.inputs[1][:] = y[:nf]
+        ode.inputs[2][:] = y[nf:]
+        ode.inputs[3][:] = traj.at(t)
+        ode()
+        return np.concatenate([y[nf:], ode.outputs[0]])
+
+    def jac(t, y):
+        counter["jac"] += 1
+        f = ode_jac
+        f.inputs[0][0] = t
+        f.inputs[1][:] = y[:nf]
+        f.inputs[2][:] = y[nf:]
+        f.inputs[3][:] = traj.at(t)
+        f()
+        J[nf:, :nf] = f.outputs[0].reshape(nf, nf, order="F")
+        J[nf:, nf:] = f.outputs[1].reshape(nf, nf, order="F")
+        return J.copy()
+
+    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
+    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+    bp = case.breakpoints if case.breakpoints is not None else (float(p[model.params.index["t_B"]]),)
+    L = float(p[model.params.index["L"]])
+    Y = integrate_reference(
+        rhs, jac, np.concatenate([q0, qd0]), t_out, bp, rtol=rtol, atol=rtol * 1e-3 * L, method=method
+    )
+    F = np.empty((t_out.size, 3))
+    M = np.empty((t_out.size, 3))
+    tip = np.empty((t_out.size, 3))
+    for i, t in enumerate(t_out):
+        b = traj.at(t)
+        qq, vv = Y[i, :nf], Y[i, nf:]
+        acc = model.acceleration(t, qq, vv, b, p, u)
+        F[i], M[i] = model.reaction(t, qq, vv, acc, b, p, u)
+        tip[i] = model.tip(qq, b)
+    return SimulationResult(
+        case=case.name,
+        model_id=model.model_id,
+        t=t_out,
+        F=F,
+        M=M,
+        tip=tip,
+        q=Y[:, :nf],
+        qd=Y[:, nf:],
+        info={
+            "method": method,
+            "rtol": rtol,
+            "rhs_evaluations": counter["rhs"],
+            "jacobian_evaluations": counter["jac"],
+        },
+    )

@@ -1,0 +1,166 @@
+"""The Rayleigh-Ritz basis on the SymPy side: shape symbols and their shaft integrals.
+
+The elastic displacement field in the floating frame f is u_e(x) = Phi(x) q_f with
+
+    Phi(x) = [[0 ... 0 | 0 ... 0],
+              [psi_1 .. psi_n | 0 ... 0],      (bending along y_f: q_f[0:n])
+              [0 ... 0 | psi_1 .. psi_n]]      (bending along z_f: q_f[n:2n])
+
+psi_k(x) = phi_k(x / L) the orthonormal cantilever modes of :mod:`needlegen.bases.ritz`
+(dimensionless; q_f in metres). Integrals over the uniform shaft of rho A times a monomial in x
+and the psi_k are the inertia shape invariants (Shabana, *Dynamics of Multibody Systems*, 3rd ed.,
+sec. 5.5), evaluated once by quadrature:
+
+    int rho A dx = rho A L,   int rho A x dx = rho A L^2 / 2,   int rho A x^2 dx = rho A L^3 / 3,
+    int rho A psi_k dx = rho A L a_k,    int rho A x psi_k dx = rho A L^2 b_k,
+    int rho A psi_k psi_l dx = rho A L c_kl  (c = identity: the modes are orthonormal),
+    int E I psi_k'' psi_l'' dx = (E I / L^3) k_kl  (k = diag(b_k^4)).
+
+Off-diagonal c_kl and k_kl vanish analytically; their quadrature values (below 1e-12 relative)
+are set to exact zeros so that the generated code keeps the structural sparsity.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+import sympy as sp
+
+from ..bases.ritz import CantileverModes
+from ..errors import SpecError
+
+__all__ = ["RitzBasis"]
+
+ZERO_TOL = 1e-12
+
+
+class RitzBasis:
+    """Shape symbols, Phi(x) and the invariant table of ``n`` cantilever modes per plane."""
+
+    def __init__(self, n: int, symbolic_invariants: bool = False):
+        self.n = n
+        self.nf = 2 * n
+        self.x = sp.Symbol("x", real=True)
+        self.psi = [sp.Symbol(f"psi{k + 1}", real=True) for k in range(n)]
+        self.modes = CantileverModes(n)
+        inv = self.modes.invariants()
+        c, kk = inv["c"].copy(), inv["k"].copy()
+        off = ~np.eye(n, dtype=bool)
+        c[off & (np.abs(c) < ZERO_TOL)] = 0.0
+        scale = np.sqrt(np.outer(np.diag(kk), np.diag(kk)))
+        kk[off & (np.abs(kk) < ZERO_TOL * scale)] = 0.0
+        self.numeric = {"a": inv["a"], "b": inv["b"], "c": c, "k": kk, "tip": inv["tip"]}
+        self.symbolic_invariants = symbolic_invariants
+        if symbolic_invariants:
+            # readable form: a_k, b_k, beta_k named; c = I and k = diag(beta^4) by orthonormality
+            a = [sp.Symbol(f"a{k + 1}") for k in range(n)]
+            b = [sp.Symbol(f"b{k + 1}") for k in range(n)]
+            beta = [sp.Symbol(f"beta{k + 1}") for k in range(n)]
+            self.inv = {
+                "a": a,
+                "b": b,
+                "c": sp.eye(n),
+                "k": sp.diag(*[bb**4 for bb in beta]),
+                "tip": [sp.Integer(int(round(v))) for v in inv["tip"]],  # phi_k(1) = +-2 exactly
+            }
+            self.symbol_values = {
+                **{a[k]: float(inv["a"][k]) for k in range(n)},
+                **{b[k]: float(inv["b"][k]) for k in range(n)},
+                **{beta[k]: float(self.modes.b[k]) for k in range(n)},
+            }
+        else:
+            to = sp.Float
+            self.inv = {
+                "a": [to(v) for v in self.numeric["a"]],
+                "b": [to(v) for v in self.numeric["b"]],
+                "c": sp.Matrix(n, n, lambda i, j: to(c[i, j]) if c[i, j] != 0 else sp.S.Zero),
+                "k": sp.Matrix(n, n, lambda i, j: to(kk[i, j]) if kk[i, j] != 0 else sp.S.Zero),
+                "tip": [to(v) for v in self.numeric["tip"]],
+            }
+            self.symbol_values = {}
+        self._psi_index = {s: k for k, s in enumerate(self.psi)}
+
+    # ------------------------------------------------------------------ fields
+    def Phi(self) -> sp.Matrix:
+        """Phi(x) (3 x nf) in the shape symbols."""
+        n = self.n
+        P = sp.zeros(3, self.nf)
+        for k in range(n):
+            P[1, k] = self.psi[k]
+            P[2, n + k] = self.psi[k]
+        return P
+
+    def Phi_tip(self) -> sp.Matrix:
+        """Phi(L) (3 x nf): psi_k(L) = phi_k(1)."""
+        n = self.n
+        P = sp.zeros(3, self.nf)
+        for k in range(n):
+            P[1, k] = self.inv["tip"][k]
+            P[2, n + k] = self.inv["tip"][k]
+        return P
+
+    def Phi_at(self, xi: Sequence[float]) -> list[sp.Matrix]:
+        """Phi at nondimensional points xi (numeric 3 x nf matrices)."""
+        vals = self.modes.eval(np.asarray(xi, dtype=float))
+        out = []
+        n = self.n
+        for j in range(vals.shape[1]):
+            P = sp.zeros(3, self.nf)
+            for k in range(n):
+                P[1, k] = sp.Float(vals[k, j])
+                P[2, n + k] = sp.Float(vals[k, j])
+            out.append(P)
+        return out
+
+    def stiffness(self, EI: sp.Expr, L: sp.Expr) -> sp.Matrix:
+        """K_ff = int E I Phi''^T Phi'' dx (nf x nf), block diagonal over the two planes."""
+        Kb = (EI / L**3) * self.inv["k"]
+        return sp.diag(Kb, Kb)
+
+    def mass_elastic_pattern(self) -> sp.Matrix:
+        return sp.diag(self.inv["c"], self.inv["c"])
+
+    # ------------------------------------------------------------------ integration
+    def integrate(self, expr: sp.Expr, rhoA: sp.Expr, L: sp.Expr) -> sp.Expr:
+        """int_0^L rho A * expr dx, where expr is a polynomial in x and the psi_k.
+
+        The polynomial is expanded; each monomial x^i psi_k psi_l is replaced by its invariant.
+        Raises :class:`SpecError` for a monomial outside the table (degree > 2).
+        """
+        expr = sp.expand(expr)
+        if expr == 0:
+            return sp.S.Zero
+        groups: dict[tuple, list] = {}
+        for term in sp.Add.make_args(expr):
+            xp = 0
+            ps: list[int] = []
+            coeff = []
+            for fac in sp.Mul.make_args(term):
+                base, e = fac.as_base_exp()
+                if base == self.x:
+                    xp += int(e)
+                elif base in self._psi_index:
+                    ps += [self._psi_index[base]] * int(e)
+                else:
+                    coeff.append(fac)
+            groups.setdefault((xp, tuple(sorted(ps))), []).append(sp.Mul(*coeff))
+        out = []
+        for key in sorted(groups, key=lambda k: (k[0], len(k[1]), k[1])):
+            val = self._invariant(key, rhoA, L)
+            if val != 0:
+                out.append(val * sp.Add(*groups[key]))
+        return sp.Add(*out)
+
+    def _invariant(self, key: tuple, rhoA: sp.Expr, L: sp.Expr) -> sp.Expr:
+        xp, ps = key
+        inv = self.inv
+        if not ps:
+            return rhoA * L ** (xp + 1) / (xp + 1)
+        if len(ps) == 1 and xp == 0:
+            return rhoA * L * inv["a"][ps[0]]
+        if len(ps) == 1 and xp == 1:
+            return rhoA * L**2 * inv["b"][ps[0]]
+        if len(ps) == 2 and xp == 0:
+            return rhoA * L * inv["c"][ps[0], ps[1]]
+        raise SpecError(f"no invariant for the monomial x^{xp} psi{[p + 1 for p in ps]}")  # pragma: no cover
