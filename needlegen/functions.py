@@ -11,7 +11,8 @@ Inputs (names as in the generated C and the metadata):
 
 Output y (10) of the step: [F (3), M (3), tip (3), res (1)]: reaction force [N] and moment about
 A [N m] that the base applies to the shaft, in F; elastic tip displacement in F [m]; the relative
-residual of the step's equations after the Newton iterations.
+residual |r|_1 / (|dr/dq q|_1 + |dr/dqd qd|_1 + |dr/dqdd qdd|_1) of the step's equations after
+the Newton iterations (NaN or inf when any state or output is not finite).
 """
 
 from __future__ import annotations
@@ -190,19 +191,19 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     q1, v1, a1 = kin(qdd1)
     res1 = rfun(q1, v1, qdd1)
     jq1, jv1, ja1 = Jfun(q1, v1, qdd1)
-    # relative residual: |r| against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
+    # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
     scale = (
-        ca.norm_inf(jq1 @ q1)
-        + ca.norm_inf(jv1 @ v1)
-        + ca.norm_inf(ja1 @ qdd1)
-        + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
-        + 1e-300
+        ca.norm_1(jq1 @ q1) + ca.norm_1(jv1 @ v1) + ca.norm_1(ja1 @ qdd1)
+        + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")] + 1e-300
     )
-    rel = ca.norm_inf(res1) / scale
+    rel = ca.norm_1(res1) / scale
     F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qdd1, b1, u1])
     tip1 = ca.substitute(tip, ca.vertcat(q, b), ca.vertcat(q1, b1))
     x1 = ca.vertcat(q1, v1, qdd1, a1)
-    y1 = ca.vertcat(F1, M1, tip1, rel)
+    # a NaN or inf anywhere in the new state or outputs makes the health value NaN or inf
+    # (the 1-norm propagates them; fmax-based norms would not)
+    health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1)))
+    y1 = ca.vertcat(F1, M1, tip1, health)
     x1, y1 = ca.cse([x1, y1])
     step = ca.Function("step", [x, t1, integ, b1, p, u1], [x1, y1], ["x", "t1", "integ", "b1", "p", "u1"], ["x1", "y1"])
     fns.append(step)

@@ -61,7 +61,7 @@ def integrate_reference(
             t_eval=te,
             rtol=rtol,
             atol=atol,
-            jac=fj if jac is not None else None,
+            **({"jac": fj} if jac is not None and method in ("Radau", "BDF", "LSODA") else {}),
         )
         if not sol.success:
             raise DivergenceError(f"reference integration failed on [{a}, {b}] s: {sol.message}")
