@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass, field
 
 from .errors import SpecError
+from .expressions import FUNCTIONS
 from .params import BASE_PARAMETERS, Parameter, ParameterTable
 
 __all__ = [
@@ -47,6 +48,8 @@ LOAD_SYMBOLS: dict[str, str] = {
 }
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+#: Names of the derivation's own symbols (states, base kinematics, shape invariants): not for parameters.
+_RESERVED = re.compile(r"^(t|x|pi|A_s|I_s|(q|qd|qdd|R|Rd|Rdd|w|al|u|psi|a|b|beta)\d+|A\d\d)$")
 
 
 @dataclass(frozen=True)
@@ -111,8 +114,8 @@ class ModelSpec:
         for p in self.extra_params:
             if not _NAME.match(p.name):
                 raise SpecError(f"parameter name {p.name!r} is not a valid identifier")
-            if p.name in base or p.name in LOAD_SYMBOLS:
-                raise SpecError(f"parameter name {p.name!r} is already taken by needlegen")
+            if p.name in base or p.name in LOAD_SYMBOLS or _RESERVED.match(p.name) or p.name in FUNCTIONS:
+                raise SpecError(f"parameter name {p.name!r} is already taken by needlegen; choose another name")
         ParameterTable(list(BASE_PARAMETERS) + list(self.extra_params))
         for load in (*self.tip_loads, *self.distributed_loads):
             if load.frame not in FRAMES:

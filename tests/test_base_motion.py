@@ -37,7 +37,9 @@ def test_undamped_fixed_base_energy_is_conserved_by_the_trapezoidal_member(model
     p = m.parameters(mu=0.0, kappa=0.0, F_B=0.0)
     q0 = m.static_deflection(p=m.parameters(F_B=0.05, t_B=0.0), t=1.0)
     q0[0] = 0.3 * q0[m.modes]  # deflect both planes
-    case = ng.Case(name="free", t_end=1.0, dt=1e-4, output_dt=1e-3, rho_inf=1.0, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0})
+    case = ng.Case(
+        name="free", t_end=1.0, dt=1e-4, output_dt=1e-3, rho_inf=1.0, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
+    )
     res = m.simulate(case, q0=q0)
     E, _ = _energy(m, res, case, p)
     assert np.max(np.abs(E / E[0] - 1)) < 1e-10
@@ -50,7 +52,9 @@ def test_numerical_dissipation_vanishes_at_the_scheme_order(model4):
     q0 = m.static_deflection(p=m.parameters(F_B=0.05, t_B=0.0), t=1.0)
     errs = []
     for dt in (1e-4, 5e-5, 2.5e-5):
-        case = ng.Case(name="free", t_end=0.5, dt=dt, output_dt=1e-3, rho_inf=0.8, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0})
+        case = ng.Case(
+            name="free", t_end=0.5, dt=dt, output_dt=1e-3, rho_inf=0.8, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
+        )
         res = m.simulate(case, q0=q0)
         E, _ = _energy(m, res, case, p)
         errs.append(abs(E[-1] / E[0] - 1))
@@ -67,7 +71,12 @@ def test_power_balance_with_a_moving_rotating_base(models):
     mismatch = []
     for dt in (1e-4, 5e-5):
         case = ng.Case(
-            name="moving", t_end=0.5, dt=dt, output_dt=dt, rho_inf=1.0, params=params,
+            name="moving",
+            t_end=0.5,
+            dt=dt,
+            output_dt=dt,
+            rho_inf=1.0,
+            params=params,
             position=("0.01*sin(3*t)", "0.02*(1 - cos(5*t))", "0.05*sin(2*pi*2*t)"),
             euler_zyx=("0.3*sin(2*pi*t)", "0.2*sin(3*t)", "0.1*t"),
         )

@@ -17,7 +17,9 @@ def _random_point(m, rng, t=None):
     A = quat_to_A(e)
     pd = m.params.defaults()
     vals = {k: v * (1 + 0.2 * rng.uniform(-1, 1)) for k, v in pd.items()}
-    vals.update({"g_x": rng.normal() * 3, "g_y": rng.normal() * 3, "g_z": -9.81, "m_h": 2e-3, "Jh_x": 1e-7, "Jh_t": 3e-7})
+    vals.update(
+        {"g_x": rng.normal() * 3, "g_y": rng.normal() * 3, "g_z": -9.81, "m_h": 2e-3, "Jh_x": 1e-7, "Jh_t": 3e-7}
+    )
     p = m.parameters(vals)
     return {
         "t": float(rng.uniform(0, 2) if t is None else t),
@@ -58,7 +60,7 @@ def _ev(expr, sub) -> np.ndarray:
 def _close(a, b, rtol=1e-10):
     a, b = np.asarray(a, float).ravel(), np.asarray(b, float).ravel()
     scale = max(np.max(np.abs(b)), 1e-300)
-    assert np.max(np.abs(a - b)) <= rtol * scale, (np.max(np.abs(a - b)) / scale)
+    assert np.max(np.abs(a - b)) <= rtol * scale, np.max(np.abs(a - b)) / scale
 
 
 @pytest.mark.parametrize("n", [1, 4])
@@ -139,10 +141,18 @@ def test_generated_jacobians_equal_central_finite_differences(models, n):
     call = m._call
     hq, hv, ha = np.full(m.nf, 1e-6), np.full(m.nf, 1e-5), np.full(m.nf, 1e-3)
     hp = _param_steps(m, p)
-    _check_jac(call("residual_jac_q", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, z, qd, qdd, b, p, u), q, hq))
-    _check_jac(call("residual_jac_qd", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, z, qdd, b, p, u), qd, hv))
-    _check_jac(call("residual_jac_qdd", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, qd, z, b, p, u), qdd, ha))
-    _check_jac(call("residual_jac_p", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, qd, qdd, b, z, u), p, hp))
+    _check_jac(
+        call("residual_jac_q", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, z, qd, qdd, b, p, u), q, hq)
+    )
+    _check_jac(
+        call("residual_jac_qd", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, z, qdd, b, p, u), qd, hv)
+    )
+    _check_jac(
+        call("residual_jac_qdd", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, qd, z, b, p, u), qdd, ha)
+    )
+    _check_jac(
+        call("residual_jac_p", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, q, qd, qdd, b, z, u), p, hp)
+    )
     jq, jv = call("ode_jac", t, q, qd, b, p, u)
     _check_jac(jq, _fd(lambda z: m.acceleration(t, z, qd, b, p, u), q, hq))
     _check_jac(jv, _fd(lambda z: m.acceleration(t, q, z, b, p, u), qd, hv))

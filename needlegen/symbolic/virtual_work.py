@@ -43,6 +43,7 @@ import numpy as np
 import sympy as sp
 
 from ..bases.ritz import gauss_legendre
+from ..errors import SpecError
 from ..expressions import build_sympy, parse
 from ..spec import ModelSpec
 from .ritz import RitzBasis
@@ -167,6 +168,10 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     equations``); code generation uses numeric invariants and the section formulas.
     """
     s = _symbols(spec)
+    own = {str(v) for v in (s.t, *s.q, *s.qd, *s.qdd, *s.b, *s.u)}
+    clash = own & set(s.p)
+    if clash:  # pragma: no cover - ModelSpec validation refuses these names first
+        raise SpecError(f"parameter names {sorted(clash)} clash with the derivation's own symbols")
     basis = RitzBasis(spec.modes, symbolic_invariants=symbolic_invariants)
     p = s.p
     L = p["L"]

@@ -1,0 +1,121 @@
+"""Bad input: each gets a clear error naming the problem, and nothing is written."""
+
+import pytest
+
+import needlegen as ng
+from needlegen.cli import main
+
+
+@pytest.mark.parametrize(
+    "values, match",
+    [
+        ({"L": 0.0}, "length L must be > 0"),
+        ({"L": -0.2}, "length L must be > 0"),
+        ({"E": 0.0}, "Young's modulus E must be > 0"),
+        ({"rho": -1.0}, "density rho must be > 0"),
+        ({"Di": 1.3e-3}, "must be smaller than outer diameter"),
+        ({"Di": 1.27e-3}, "must be smaller than outer diameter"),
+        ({"Do": 0.0}, "outer diameter Do must be > 0"),
+        ({"nu": 0.7}, "Poisson's ratio"),
+        ({"mu": -1.0}, "mu must be >= 0"),
+        ({"L": float("nan")}, "not finite"),
+        ({"EE": 1.0}, "unknown parameter 'EE'"),
+    ],
+)
+def test_non_physical_parameters(model4, values, match):
+    with pytest.raises(ng.ParameterError, match=match):
+        model4.parameters(values)
+
+
+@pytest.mark.parametrize(
+    "modes, match", [(0, "out of range"), (-3, "out of range"), (1000, "out of range"), (2.5, "whole number")]
+)
+def test_impossible_mode_counts(modes, match):
+    with pytest.raises(ng.SpecError, match=match):
+        ng.ModelSpec(modes=modes)
+
+
+def test_unknown_basis():
+    with pytest.raises(ng.SpecError, match="unknown basis 'splines'"):
+        ng.ModelSpec(basis="splines", modes=4)
+
+
+def test_cli_reports_bad_input_and_writes_nothing(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["simulate", "paper-fixed", "--set", "L=-1", "--out", str(out)]) == 2
+    assert "length L must be > 0" in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["generate", "--modes", "0", "--out", str(out)]) == 2
+    assert "out of range" in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["simulate", "paper-fixed", "--set", "F_B", "--out", str(out)]) == 2
+    assert "NAME=VALUE" in capsys.readouterr().err
+
+
+def _write(tmp_path, text):
+    p = tmp_path / "case.toml"
+    p.write_text(text)
+    return p
+
+
+@pytest.mark.parametrize(
+    "text, match",
+    [
+        ('name = "x"\ncolour = "red"\n', "unknown key.*colour"),
+        ('name = "x"\n[time]\nt_stop = 3.0\n', r"\[time\]: unknown key.*t_stop"),
+        ('name = "x"\n[params]\nYoung = 1.0\n', r"\[params\]: unknown key.*Young"),
+        ('description = "no name"\n', "missing value: 'name'"),
+        ('name = "x"\n[[loads.tip]]\nframe = "f"\n', "missing value: 'force'"),
+        ('name = "x"\n[loads.params.k]\nunit = "N/m"\n', "missing value: 'value'"),
+        ('name = "x"\n[params]\nE = "stiff"\n', "must be a number"),
+        ('name = "x"\n[base]\nposition = ["0", "0"]\n', "three formulas"),
+        ('name = "x"\n[time]\ndt = 3e-4\n', "whole multiple"),
+        ('name = "x"\n[[loads.tip]]\nframe = "G"\nforce = ["0", "0", "1"]\n', "frame must be"),
+        ('name = "x"\n[[loads.tip]]\nforce = ["0", "0", "k*uz"]\n', "unknown name 'k'"),
+        ("name = \n", "not valid TOML"),
+    ],
+)
+def test_bad_case_files(tmp_path, text, match):
+    with pytest.raises(ng.CaseError, match=match):
+        ng.load_case(_write(tmp_path, text))
+
+
+@pytest.mark.parametrize(
+    "formula",
+    [
+        "__import__('os').system('touch PWNED')",
+        "t.__class__.__bases__",
+        "(lambda: 1)()",
+        "open('PWNED', 'w')",
+        "[x for x in ()]",
+        "t if t else 1",
+        "exec('1')",
+        "sin(t, 2)",
+        "'text'",
+    ],
+)
+def test_case_file_cannot_run_code(tmp_path, monkeypatch, formula):
+    import tomli_w
+
+    monkeypatch.chdir(tmp_path)
+    for doc in (
+        {"name": "evil", "base": {"position": ["0", "0", formula]}},
+        {"name": "evil", "loads": {"tip": [{"frame": "f", "force": ["0", "0", formula]}]}},
+    ):
+        path = tmp_path / "evil.toml"
+        path.write_text(tomli_w.dumps(doc))
+        with pytest.raises(ng.CaseError, match="not allowed|unknown name|cannot parse|only numbers|takes 1"):
+            ng.load_case(path)
+    assert not (tmp_path / "PWNED").exists()
+
+
+def test_unknown_case_name():
+    with pytest.raises(ng.CaseError, match="neither a built-in case"):
+        ng.load_case("paper-sideways")
+
+
+@pytest.mark.parametrize("name", ["w0", "q3", "A01", "t", "psi2", "E", "uz", "sin"])
+def test_load_parameter_names_may_not_shadow_needlegen_symbols(tmp_path, name):
+    text = f'name = "x"\n[[loads.tip]]\nforce = ["0", "0", "{name}"]\n[loads.params.{name}]\nvalue = 1.0\n'
+    with pytest.raises(ng.CaseError, match="already taken"):
+        ng.load_case(_write(tmp_path, text))

@@ -1,0 +1,129 @@
+"""Generated models: determinism, the committed models, staleness, corruption, atomic writes, compiler errors."""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import needlegen as ng
+from needlegen.build import compile_model, find_compiler
+from needlegen.codegen import write_model
+from needlegen.pipeline import casadi_stage, derive_stage, render_stage
+
+REPO = Path(__file__).resolve().parents[1]
+COMMITTED = sorted(d.name for d in (REPO / "generated").iterdir() if d.is_dir() and not d.name.startswith("."))
+
+
+def _generate_in_subprocess(root: Path, modes: int, seed: str) -> None:
+    code = f"import needlegen as ng, sys; ng.generate(ng.ModelSpec(modes={modes}), root=sys.argv[1], compile=False)"
+    env = {**os.environ, "PYTHONHASHSEED": seed}
+    subprocess.run([sys.executable, "-c", code, str(root)], check=True, env=env)
+
+
+def test_same_spec_gives_the_same_bytes(tmp_path):
+    _generate_in_subprocess(tmp_path / "a", 2, "1")
+    _generate_in_subprocess(tmp_path / "b", 2, "12345")
+    for f in ("model.c", "metadata.json"):
+        assert (tmp_path / "a" / "ritz-n02" / f).read_bytes() == (tmp_path / "b" / "ritz-n02" / f).read_bytes()
+
+
+def test_committed_models_are_what_the_generator_makes_now(tmp_path):
+    assert {"ritz-n04"} <= set(COMMITTED)
+    for name in COMMITTED:
+        modes = int(name.split("-n")[1][:2])
+        ng.generate(ng.ModelSpec(modes=modes), root=tmp_path, compile=False)
+        for f in ("model.c", "metadata.json"):
+            assert (tmp_path / name / f).read_bytes() == (REPO / "generated" / name / f).read_bytes(), (
+                f"generated/{name}/{f} is out of date: run `needlegen generate --modes {modes} --force`"
+            )
+
+
+def test_stages_run_separately_and_text_comes_before_side_effects(tmp_path):
+    spec = ng.ModelSpec(modes=1)
+    rendered = render_stage(spec, casadi_stage(derive_stage(spec)))
+    assert "int step(" in rendered.c_source and rendered.metadata["model_id"] == "ritz-n01"
+    assert not any(tmp_path.iterdir())
+    path = write_model(rendered, tmp_path)
+    assert sorted(p.name for p in path.iterdir()) == [".gitignore", "metadata.json", "model.c"]
+    with pytest.raises(FileExistsError):
+        write_model(rendered, tmp_path)
+
+
+@pytest.fixture()
+def model_copy(tmp_path):
+    dst = tmp_path / "ritz-n01"
+    shutil.copytree(REPO / "generated" / "ritz-n01", dst, ignore=shutil.ignore_patterns("build"))
+    return dst
+
+
+def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
+    meta = json.loads((model_copy / "metadata.json").read_text())
+    meta["generator_hash"] = "0" * 64
+    (model_copy / "metadata.json").write_text(json.dumps(meta))
+    with pytest.raises(ng.StaleModelError, match="--force"):
+        ng.Model(model_copy)
+    st = ng.list_models(model_copy.parent)
+    assert [s.stale for s in st] == [True]
+    with pytest.raises(ng.StaleModelError):
+        ng.load(modes=1, root=model_copy.parent)
+    m = ng.load(modes=1, root=model_copy.parent, regenerate=True)
+    assert not ng.list_models(model_copy.parent)[0].stale
+    assert m.natural_frequencies()[0] > 0
+
+
+def test_corrupt_model_is_refused(model_copy):
+    src = model_copy / "model.c"
+    src.write_text(src.read_text() + "\n/* edited */\n")
+    with pytest.raises(ng.CorruptModelError, match="does not match"):
+        ng.Model(model_copy)
+    assert not ng.list_models(model_copy.parent)[0].ok
+    (model_copy / "metadata.json").write_text("{ not json")
+    with pytest.raises(ng.CorruptModelError, match="not valid JSON"):
+        ng.Model(model_copy)
+    (model_copy / "metadata.json").unlink()
+    with pytest.raises(ng.CorruptModelError, match="no metadata.json"):
+        ng.Model(model_copy)
+
+
+def test_interrupted_write_leaves_nothing_behind(tmp_path, monkeypatch):
+    spec = ng.ModelSpec(modes=1)
+    rendered = render_stage(spec, casadi_stage(derive_stage(spec)))
+    real = Path.write_text
+
+    def failing(self, data, *a, **k):
+        if self.name == "metadata.json":
+            raise OSError("disk full (simulated)")
+        return real(self, data, *a, **k)
+
+    monkeypatch.setattr(Path, "write_text", failing)
+    with pytest.raises(OSError, match="simulated"):
+        write_model(rendered, tmp_path)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_missing_compiler_gives_a_clear_error_and_no_library(model_copy, monkeypatch):
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setenv("PATH", str(model_copy))  # a folder with no compiler in it
+    with pytest.raises(ng.CompilerError, match="no C compiler found on PATH"):
+        find_compiler()
+    with pytest.raises(ng.CompilerError, match="apt-get install gcc"):
+        ng.Model(model_copy)
+    assert not (model_copy / "build").exists() or not any((model_copy / "build").iterdir())
+
+
+def test_failing_compiler_carries_its_message(model_copy, monkeypatch):
+    (model_copy / "model.c").write_text("this is not C;\n")
+    monkeypatch.setenv("CC", shutil.which("cc") or shutil.which("gcc"))
+    with pytest.raises(ng.CompilerError, match="error"):
+        compile_model(model_copy)
+    assert [p for p in (model_copy / "build").iterdir()] == []
+
+
+def test_library_is_named_by_the_source_hash(models):
+    m = models(1)
+    meta = json.loads((m.path / "metadata.json").read_text())
+    assert m.library.name == f"libmodel-{meta['c_sha256'][:16]}.so"
