@@ -18,7 +18,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from .errors import SpecError
+from .errors import ModelExistsError, SpecError
 from .spec import ModelSpec
 
 __all__ = ["GENERATOR_FILES", "generator_hash", "RenderedModel", "render", "write_model", "FORMAT_VERSION"]
@@ -117,13 +117,13 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
 def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Path:
     """Write ``rendered`` to ``root/<model-id>/`` atomically; return the folder.
 
-    An existing folder is replaced only with ``force``; otherwise :class:`FileExistsError`.
+    An existing folder is replaced only with ``force``; otherwise :class:`ModelExistsError`.
     """
     root = Path(root)
     root.mkdir(parents=True, exist_ok=True)
     final = root / rendered.model_id
     if final.exists() and not force:
-        raise FileExistsError(f"{final} exists; pass force=True (CLI: --force) to regenerate it")
+        raise ModelExistsError(f"{final} exists; pass force=True (CLI: --force) to regenerate it")
     tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{rendered.model_id}-", dir=root))
     try:
         (tmp / "model.c").write_text(rendered.c_source)

@@ -27,6 +27,10 @@ class ModelNotFoundError(NeedlegenError, FileNotFoundError):
     """No generated model exists for the requested specification."""
 
 
+class ModelExistsError(NeedlegenError, FileExistsError):
+    """A model folder exists already and replacing it was not asked for."""
+
+
 class StaleModelError(NeedlegenError):
     """A generated model was made from another spec or generator version."""
 

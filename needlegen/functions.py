@@ -193,8 +193,11 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     jq1, jv1, ja1 = Jfun(q1, v1, qdd1)
     # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
     scale = (
-        ca.norm_1(jq1 @ q1) + ca.norm_1(jv1 @ v1) + ca.norm_1(ja1 @ qdd1)
-        + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")] + 1e-300
+        ca.norm_1(jq1 @ q1)
+        + ca.norm_1(jv1 @ v1)
+        + ca.norm_1(ja1 @ qdd1)
+        + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
+        + 1e-300
     )
     rel = ca.norm_1(res1) / scale
     F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qdd1, b1, u1])

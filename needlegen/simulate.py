@@ -12,6 +12,7 @@ from .results import SimulationResult
 if TYPE_CHECKING:
     from .cases import Case
     from .runtime import Model
+    from .trajectory import Trajectory
 
 __all__ = ["simulate", "simulate_reference"]
 
@@ -55,10 +56,12 @@ def simulate(
     q0=None,
     qd0=None,
     inputs: np.ndarray | None = None,
+    trajectory: Trajectory | None = None,
 ) -> SimulationResult:
     """Fixed-step generalised-alpha simulation of ``case`` (compiled batches of steps).
 
     ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
+    ``trajectory``: a :class:`~needlegen.trajectory.Trajectory` replacing the case's base motion.
     Raises :class:`DivergenceError` naming the time and state if a step fails.
     """
     from .runtime import _CFunction
@@ -68,7 +71,7 @@ def simulate(
     if not 0.0 <= rho <= 1.0:
         raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
     nf = model.nf
-    B = case.trajectory().kinematics(times)
+    B = (trajectory or case.trajectory()).kinematics(times)
     U = np.zeros((n + 1, 3)) if inputs is None else np.ascontiguousarray(inputs, dtype=float)
     if U.shape != (n + 1, 3):
         raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
@@ -152,6 +155,7 @@ def simulate_reference(
     method: str = "DOP853",
     q0=None,
     qd0=None,
+    trajectory: Trajectory | None = None,
 ) -> SimulationResult:
     """The case integrated by SciPy (DOP853 or Radau) at tolerance ``rtol`` with the compiled ODE.
 
@@ -165,7 +169,7 @@ def simulate_reference(
     n_out = int(round(t_end / output_dt))
     t_out = np.arange(n_out + 1) * output_dt
     nf = model.nf
-    traj = case.trajectory()
+    traj = trajectory or case.trajectory()
     ode = model.cfunction("ode")
     ode_jac = model.cfunction("ode_jac")
     for f in (ode, ode_jac):

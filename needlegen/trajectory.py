@@ -78,6 +78,27 @@ class Trajectory:
         return cls(t, R, A, description)
 
     @classmethod
+    def from_sympy(cls, t, position=None, rotation=None, euler_zyx=None, description: str = "") -> Trajectory:
+        """From SymPy expressions of the SymPy symbol ``t`` (converted node by node to CasADi)."""
+        from .to_casadi import to_casadi
+
+        tc = ca.SX.sym("t")
+
+        def conv(exprs):
+            return to_casadi(list(exprs), {t: tc})
+
+        R = ca.vertcat(*conv(position)) if position is not None else ca.SX.zeros(3)
+        if rotation is not None and euler_zyx is not None:
+            raise CaseError("give either a rotation or Euler angles, not both")
+        if rotation is not None:
+            A = ca.reshape(ca.vertcat(*conv(list(rotation.T))), 3, 3)  # column-major: rows of rotation.T
+        elif euler_zyx is not None:
+            A = euler_zyx_to_rotation(*conv(euler_zyx))
+        else:
+            A = ca.SX.eye(3)
+        return cls(tc, R, A, description)
+
+    @classmethod
     def from_text(
         cls, position: Sequence[str] = ("0", "0", "0"), euler_zyx: Sequence[str] = ("0", "0", "0")
     ) -> Trajectory:

@@ -1,0 +1,78 @@
+"""The command line, end to end (in-process, through needlegen.cli.main)."""
+
+import json
+
+import numpy as np
+
+import needlegen as ng
+from needlegen.cases import parse_case
+from needlegen.cli import main
+
+
+def test_simulate_paper_fixed_writes_csv_and_png(tmp_path, capsys):
+    assert main(["simulate", "paper-fixed", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "wrote" in out and "peak |Fz|" in out
+    csv = tmp_path / "paper-fixed.csv"
+    header = csv.read_text().splitlines()[0]
+    assert header.startswith("t,Fx,Fy,Fz,Mx,My,Mz,tip_x,tip_y,tip_z")
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert data.shape[0] == 3001 and np.allclose(np.diff(data[:, 0]), 1e-3)
+    assert abs(data[-1, 3] + 0.5) < 2e-3  # settles at -F_B
+    assert (tmp_path / "paper-fixed.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_simulate_json_set_and_no_plot(tmp_path, capsys):
+    args = [
+        "simulate",
+        "paper-moving",
+        "--set",
+        "F_B=0.05",
+        "--t-end",
+        "1.5",
+        "--no-plot",
+        "--json",
+        "--out",
+        str(tmp_path),
+    ]
+    assert main(args) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["case"] == "paper-moving" and data["png"] is None
+    assert not (tmp_path / "paper-moving.png").exists()
+    assert data["steps"] == 15000
+
+
+def test_case_show_round_trips_and_a_toml_case_runs(tmp_path, capsys):
+    import tomllib
+
+    assert main(["case", "show", "paper-moving"]) == 0
+    text = capsys.readouterr().out
+    case = parse_case(tomllib.loads(text))
+    assert case == ng.cases.paper_moving()
+    path = tmp_path / "mine.toml"
+    path.write_text(text.replace('name = "paper-moving"', 'name = "mine"').replace("t_end = 3.0", "t_end = 0.5"))
+    assert main(["simulate", str(path), "--no-plot", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "mine.csv").exists()
+
+
+def test_modes_list_equations(capsys):
+    assert main(["modes", "--modes", "5", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(rows) == 10 and max(abs(r["rel_diff"]) for r in rows[:6]) < 1e-6
+    assert main(["list", "--json"]) == 0
+    listed = {r["model_id"]: r for r in json.loads(capsys.readouterr().out)}
+    assert listed["ritz-n04"]["ok"] and not listed["ritz-n04"]["stale"]
+    assert main(["equations", "--modes", "1"]) == 0
+    text = capsys.readouterr().out
+    assert "M[0,0] = A_s*L*rho + m_h" in text and "lambda_F_z" in text
+    assert main(["equations", "--modes", "1", "--latex"]) == 0
+    assert "\\rho" in capsys.readouterr().out
+
+
+def test_generate_reports_stage_timings(tmp_path, capsys):
+    assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert rows[0]["model_id"] == "ritz-n01" and set(rows[0]["timings_s"]) == {"derivation", "casadi", "c_generation"}
+    assert rows[0]["c_bytes"] == (tmp_path / "ritz-n01" / "model.c").stat().st_size
+    assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile"]) == 2
+    assert "--force" in capsys.readouterr().err
