@@ -33,6 +33,17 @@ def euler_zyx_to_rotation(psi, theta, phi):
     return Rz @ Ry @ Rx
 
 
+def _orientation(rotation, euler):
+    """A from a thunk giving the rotation matrix, or one giving three ZYX Euler angles, or identity."""
+    if rotation is not None and euler is not None:
+        raise CaseError("give either a rotation or Euler angles, not both")
+    if rotation is not None:
+        return rotation()
+    if euler is not None:
+        return euler_zyx_to_rotation(*euler())
+    return ca.SX.eye(3)
+
+
 class Trajectory:
     """Base motion as CasADi functions of time; :meth:`kinematics` gives the model's input b."""
 
@@ -67,14 +78,7 @@ class Trajectory:
         """From Python callables of the CasADi time symbol (returning expressions)."""
         t = ca.SX.sym("t")
         R = ca.vertcat(*position(t)) if position else ca.SX.zeros(3)
-        if rotation is not None and euler_zyx is not None:
-            raise CaseError("give either a rotation or Euler angles, not both")
-        if rotation is not None:
-            A = ca.SX(rotation(t))
-        elif euler_zyx is not None:
-            A = euler_zyx_to_rotation(*euler_zyx(t))
-        else:
-            A = ca.SX.eye(3)
+        A = _orientation(rotation and (lambda: ca.SX(rotation(t))), euler_zyx and (lambda: euler_zyx(t)))
         return cls(t, R, A, description)
 
     @classmethod
@@ -88,14 +92,10 @@ class Trajectory:
             return to_casadi(list(exprs), {t: tc})
 
         R = ca.vertcat(*conv(position)) if position is not None else ca.SX.zeros(3)
-        if rotation is not None and euler_zyx is not None:
-            raise CaseError("give either a rotation or Euler angles, not both")
-        if rotation is not None:
-            A = ca.reshape(ca.vertcat(*conv(list(rotation.T))), 3, 3)  # column-major: rows of rotation.T
-        elif euler_zyx is not None:
-            A = euler_zyx_to_rotation(*conv(euler_zyx))
-        else:
-            A = ca.SX.eye(3)
+        A = _orientation(
+            None if rotation is None else (lambda: ca.reshape(ca.vertcat(*conv(list(rotation.T))), 3, 3)),
+            None if euler_zyx is None else (lambda: conv(euler_zyx)),
+        )
         return cls(tc, R, A, description)
 
     @classmethod

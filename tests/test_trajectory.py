@@ -59,3 +59,23 @@ def test_runtime_path_never_imports_sympy():
         "assert 'sympy' not in sys.modules, 'sympy was imported'\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_rotation_matrix_inputs_equal_euler_angles():
+    t = sp.Symbol("t")
+    c, s = sp.cos(0.5 * t), sp.sin(0.5 * t)
+    a = ng.Trajectory.from_sympy(t, rotation=sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]]))
+
+    def rz(x):
+        return ca.vertcat(
+            ca.horzcat(ca.cos(0.5 * x), -ca.sin(0.5 * x), 0),
+            ca.horzcat(ca.sin(0.5 * x), ca.cos(0.5 * x), 0),
+            ca.horzcat(0, 0, 1),
+        )
+
+    b = ng.Trajectory.from_callables(rotation=rz)
+    e = ng.Trajectory.from_text(euler_zyx=("0.5*t", "0", "0"))
+    ts = np.linspace(0, 3, 4)
+    np.testing.assert_allclose(a.kinematics(ts), e.kinematics(ts), atol=1e-14)
+    np.testing.assert_allclose(b.kinematics(ts), e.kinematics(ts), atol=1e-14)
+    np.testing.assert_allclose(e.kinematics(ts)[:, 17], 0.5, atol=1e-15)
