@@ -2,10 +2,13 @@
 
 For each mode count n (per plane): derivation, CasADi, C generation and compile times of a fresh
 generation (in a temporary folder); microseconds per step for a single step called from Python
-(:class:`needlegen.Stepper`) and per step inside a compiled batch; and the wall time of the
-paper-fixed case (3 s, dt = 1e-4 s) by the compiled model against the baseline, the same equations
-lambdified by SymPy to NumPy and integrated by scipy.integrate.solve_ivp (DOP853, rtol 1e-6).
-Each timing is warmed up first and is the best of several repeats.
+(:class:`needlegen.Stepper`) and per step inside a compiled batch; and the wall time and accuracy
+(RMS error of Fz against the rtol 1e-10 reference, over its peak) of the paper-fixed case (3 s)
+with the compiled model at dt = 1e-4 s (the default) and 1e-5 s, against the baseline: the same
+equations lambdified by SymPy to NumPy and integrated by scipy.integrate.solve_ivp (LSODA, which
+switches to BDF on stiffness, rtol 1e-6). The ratio is baseline wall time over compiled wall time
+at dt = 1e-5 s, where the two errors are of the same order. Each timing is warmed up first and is
+the best of several repeats.
 """
 
 from __future__ import annotations
@@ -63,7 +66,7 @@ def time_batch_step(model, batches: int = 20) -> float:
 
 
 def baseline_paper_fixed(modes: int, t_end: float = 3.0):
-    """(wall s, F_z at the output times) of the SymPy-lambdify + solve_ivp baseline on paper-fixed."""
+    """(wall s, times, F_z, right-hand-side evaluations) of the SymPy-lambdify + solve_ivp baseline."""
     import sympy as sp
     from scipy.integrate import solve_ivp
 
@@ -98,10 +101,12 @@ def baseline_paper_fixed(modes: int, t_end: float = 3.0):
     t0 = time.perf_counter()
     y = np.zeros(2 * nf)
     out = []
+    nfev = 0
     for a, bnd in ((0.0, 1.0), (1.0, t_end)):
         te = t_out[(t_out >= a) & (t_out <= bnd)] if a == 0.0 else t_out[(t_out > a) & (t_out <= bnd)]
-        sol = solve_ivp(rhs, (a, bnd), y, method="DOP853", t_eval=te, rtol=1e-6, atol=1e-12)
+        sol = solve_ivp(rhs, (a, bnd), y, method="LSODA", t_eval=te, rtol=1e-6, atol=1e-12)
         y = sol.y[:, -1]
+        nfev += sol.nfev
         out.append(sol)
     wall = time.perf_counter() - t0
     ts = np.concatenate([o.t for o in out])
@@ -110,7 +115,7 @@ def baseline_paper_fixed(modes: int, t_end: float = 3.0):
     for t, yy in zip(ts, Y):
         acc = rhs(t, yy)[nf:]
         fz.append(float(f_Fz(t, *yy[:nf], *yy[nf:], *acc, *b, *p, 0, 0, 0)))
-    return wall, ts, np.array(fz)
+    return wall, ts, np.array(fz), nfev
 
 
 def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = True, root: Path | None = None):
@@ -130,9 +135,13 @@ def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = T
             batch = time_batch_step(model)
             case = paper_fixed()
             sim_wall = _best(lambda m=model, c=case: m.simulate(c), repeats=3)
+            fine_wall = _best(lambda m=model, c=case: m.simulate(c, dt=1e-5), repeats=1)
             ref = model.simulate_reference(case)
-            res = model.simulate(case)
-            err = float(np.sqrt(np.mean((res.F[:, 2] - ref.F[:, 2]) ** 2)) / np.abs(ref.F[:, 2]).max())
+            peak = np.abs(ref.F[:, 2]).max()
+
+            def err(fz, ref=ref, peak=peak):
+                return float(np.sqrt(np.mean((fz - ref.F[:, 2]) ** 2)) / peak)
+
             row = {
                 "modes": n,
                 **{f"{k}_s": v for k, v in rep.timings.items()},
@@ -140,39 +149,43 @@ def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = T
                 "single_step_us": single,
                 "batch_step_us": batch,
                 "paper_fixed_wall_s": sim_wall,
-                "paper_fixed_rms_err": err,
+                "paper_fixed_rms_err": err(model.simulate(case).F[:, 2]),
+                "paper_fixed_dt1e-5_wall_s": fine_wall,
+                "paper_fixed_dt1e-5_rms_err": err(model.simulate(case, dt=1e-5).F[:, 2]),
             }
             if baseline:
-                bwall, bt, bfz = baseline_paper_fixed(n)
+                bwall, bt, bfz, nfev = baseline_paper_fixed(n)
                 row["baseline_wall_s"] = bwall
-                row["speedup"] = bwall / sim_wall
-                row["baseline_rms_err"] = float(
-                    np.sqrt(np.mean((np.interp(ref.t, bt, bfz) - ref.F[:, 2]) ** 2)) / np.abs(ref.F[:, 2]).max()
-                )
+                row["baseline_rhs_evaluations"] = nfev
+                row["baseline_us_per_rhs"] = bwall / nfev * 1e6
+                row["baseline_rms_err"] = err(np.interp(ref.t, bt, bfz))
+                row["speedup_same_accuracy"] = bwall / fine_wall
             rows.append(row)
     head = (
-        f"{'n':>3} {'derive':>7} {'casadi':>7} {'C gen':>6} {'compile':>8} {'C kB':>7} {'1 step':>8} "
-        f"{'batch':>7} {'sim 3s':>8} {'err':>8} {'baseline':>9} {'b. err':>8} {'speedup':>8}"
+        f"{'n':>3} {'derive':>7} {'casadi':>7} {'C gen':>6} {'compile':>8} {'C kB':>6} {'1 step':>7} {'batch':>6} "
+        f"{'dt=1e-4':>8} {'err':>8} {'dt=1e-5':>8} {'err':>8} {'baseline':>9} {'err':>8} {'per rhs':>8} {'ratio':>6}"
     )
     units = (
-        f"{'':>3} {'s':>7} {'s':>7} {'s':>6} {'s':>8} {'':>7} {'us':>8} {'us':>7} {'ms':>8} {'rms/pk':>8} "
-        f"{'ms':>9} {'rms/pk':>8} {'x':>8}"
+        f"{'':>3} {'s':>7} {'s':>7} {'s':>6} {'s':>8} {'':>6} {'us':>7} {'us':>6} "
+        f"{'ms':>8} {'rms/pk':>8} {'ms':>8} {'rms/pk':>8} {'ms':>9} {'rms/pk':>8} {'us':>8} {'x':>6}"
     )
     lines = [
         f"needlegen benchmark on {platform.machine()} {platform.processor() or ''} "
-        f"(Python {platform.python_version()}), paper-fixed 3 s, dt 1e-4 s",
+        f"(Python {platform.python_version()}), paper-fixed 3 s",
         head,
         units,
     ]
     for r in rows:
-        lines.append(
+        line = (
             f"{r['modes']:>3} {r['derivation_s']:7.2f} {r['casadi_s']:7.2f} {r['c_generation_s']:6.2f} "
-            f"{r['compile_s']:8.2f} {r['c_kB']:7.0f} {r['single_step_us']:8.2f} {r['batch_step_us']:7.2f} "
+            f"{r['compile_s']:8.2f} {r['c_kB']:6.0f} {r['single_step_us']:7.2f} {r['batch_step_us']:6.2f} "
             f"{r['paper_fixed_wall_s'] * 1e3:8.1f} {r['paper_fixed_rms_err']:8.1e} "
-            + (
-                f"{r['baseline_wall_s'] * 1e3:9.0f} {r['baseline_rms_err']:8.1e} {r['speedup']:8.0f}"
-                if "baseline_wall_s" in r
-                else ""
-            )
+            f"{r['paper_fixed_dt1e-5_wall_s'] * 1e3:8.1f} {r['paper_fixed_dt1e-5_rms_err']:8.1e} "
         )
+        if "baseline_wall_s" in r:
+            line += (
+                f"{r['baseline_wall_s'] * 1e3:9.0f} {r['baseline_rms_err']:8.1e} {r['baseline_us_per_rhs']:8.1f} "
+                f"{r['speedup_same_accuracy']:6.1f}"
+            )
+        lines.append(line)
     return rows, "\n".join(lines)

@@ -56,14 +56,36 @@ def cantilever_roots(n: int) -> np.ndarray:
 
 @cache
 def gauss_legendre(npts: int, panels: int) -> tuple[np.ndarray, np.ndarray]:
-    """Composite Gauss-Legendre nodes and weights on [0, 1]: ``panels`` panels of ``npts`` points."""
-    z, w = np.polynomial.legendre.leggauss(npts)
-    edges = np.linspace(0.0, 1.0, panels + 1)
+    """Composite Gauss-Legendre nodes and weights on [0, 1]: ``panels`` panels of ``npts`` points.
+
+    Nodes by Newton's method on the Legendre polynomial in plain IEEE arithmetic (no LAPACK), so
+    that the generated code is bit-for-bit reproducible across NumPy and BLAS builds.
+    """
+    z, w = [], []
+    for i in range(1, npts + 1):
+        x = math.cos(math.pi * (i - 0.25) / (npts + 0.5))
+        for _ in range(100):
+            p0, p1 = 1.0, x
+            for k in range(2, npts + 1):
+                p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+            dp = npts * (x * p1 - p0) / (x * x - 1.0)
+            dx = p1 / dp
+            x -= dx
+            if abs(dx) < 1e-16:
+                break
+        p0, p1 = 1.0, x
+        for k in range(2, npts + 1):
+            p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+        dp = npts * (x * p1 - p0) / (x * x - 1.0)
+        z.append(-x)
+        w.append(2.0 / ((1.0 - x * x) * dp * dp))
     xs, ws = [], []
-    for a, b in zip(edges[:-1], edges[1:]):
-        xs.append(0.5 * (b - a) * z + 0.5 * (a + b))
-        ws.append(0.5 * (b - a) * w)
-    return np.concatenate(xs), np.concatenate(ws)
+    for j in range(panels):
+        a, b = j / panels, (j + 1) / panels
+        for zi, wi in zip(z, w):
+            xs.append(0.5 * (b - a) * zi + 0.5 * (a + b))
+            ws.append(0.5 * (b - a) * wi)
+    return np.array(xs), np.array(ws)
 
 
 class CantileverModes:
@@ -74,13 +96,15 @@ class CantileverModes:
             raise ValueError("at least one mode is needed")
         self.n = int(n)
         self.b = cantilever_roots(self.n)
-        b = self.b
-        em = np.exp(-b)
-        den = 1.0 - em**2 + 2.0 * em * np.sin(b)
-        #: s_k = (cosh b + cos b) / (sinh b + sin b), stable
-        self.sigma = (1.0 + em**2 + 2.0 * em * np.cos(b)) / den
-        # (1 - s) e^{b xi} = c_plus * e^{b (xi - 1)}
-        self._c_plus = 2.0 * (np.sin(b) - np.cos(b) - em) / den
+        # scalar math (not NumPy's SIMD kernels) keeps these bit-for-bit reproducible
+        sig, cpl = [], []
+        for b in self.b.tolist():
+            em = math.exp(-b)
+            den = 1.0 - em * em + 2.0 * em * math.sin(b)
+            sig.append((1.0 + em * em + 2.0 * em * math.cos(b)) / den)  # (cosh b + cos b) / (sinh b + sin b)
+            cpl.append(2.0 * (math.sin(b) - math.cos(b) - em) / den)  # (1 - s) e^{b xi} = c_plus e^{b (xi - 1)}
+        self.sigma = np.array(sig)
+        self._c_plus = np.array(cpl)
 
     def eval(self, xi, deriv: int = 0) -> np.ndarray:
         """d^deriv phi_k / dxi^deriv at ``xi`` (array); shape (n, len(xi)). deriv in 0..3."""
@@ -114,21 +138,46 @@ class CantileverModes:
         panels = max(4, int(math.ceil(self.b[-1] / 4.0)))
         return gauss_legendre(24, panels)
 
+    def eval_exact(self, xi: float, deriv: int = 0) -> list[float]:
+        """The stable form at one point with Python's math module (reproducible bit for bit)."""
+        out = []
+        for b, s, cp in zip(self.b.tolist(), self.sigma.tolist(), self._c_plus.tolist()):
+            ep = cp * math.exp(b * (xi - 1.0))
+            en = (1.0 + s) * math.exp(-b * xi)
+            c, sn = math.cos(b * xi), math.sin(b * xi)
+            val = (
+                0.5 * (ep + en) - c + s * sn,
+                0.5 * (ep - en) + sn + s * c,
+                0.5 * (ep + en) + c - s * sn,
+                0.5 * (ep - en) - sn - s * c,
+            )[deriv]
+            out.append(val * b**deriv)
+        return out
+
     def invariants(self) -> dict[str, np.ndarray]:
         """Nondimensional shape integrals on [0, 1], by composite Gauss-Legendre quadrature.
 
         Returns a dict of arrays: ``a`` int phi_k, ``b`` int xi phi_k, ``c`` int phi_k phi_l,
         ``k`` int phi_k'' phi_l'', ``tip`` phi_k(1), ``tip_slope`` phi_k'(1).
         Dimensional forms: int_0^L rho A psi_k dx = rho A L a_k with psi_k(x) = phi_k(x / L), etc.
+        Sums are correctly rounded (math.fsum) and the modes evaluated with ``math``: the values do
+        not depend on summation order, BLAS or SIMD, so generated code is reproducible.
         """
         xi, w = self.quadrature()
-        ph = self.eval(xi)
-        d2 = self.eval(xi, 2)
+        xs, ws = xi.tolist(), w.tolist()
+        ph = [self.eval_exact(x) for x in xs]  # [point][mode]
+        d2 = [self.eval_exact(x, 2) for x in xs]
+        n = self.n
+        fs = math.fsum
+        a = [fs(wj * ph[j][k] for j, wj in enumerate(ws)) for k in range(n)]
+        bb = [fs(wj * xs[j] * ph[j][k] for j, wj in enumerate(ws)) for k in range(n)]
+        c = [[fs(wj * ph[j][k] * ph[j][m] for j, wj in enumerate(ws)) for m in range(n)] for k in range(n)]
+        kk = [[fs(wj * d2[j][k] * d2[j][m] for j, wj in enumerate(ws)) for m in range(n)] for k in range(n)]
         return {
-            "a": ph @ w,
-            "b": ph @ (w * xi),
-            "c": (ph * w) @ ph.T,
-            "k": (d2 * w) @ d2.T,
-            "tip": self.eval(1.0)[:, 0],
-            "tip_slope": self.eval(1.0, 1)[:, 0],
+            "a": np.array(a),
+            "b": np.array(bb),
+            "c": np.array(c),
+            "k": np.array(kk),
+            "tip": np.array(self.eval_exact(1.0)),
+            "tip_slope": np.array(self.eval_exact(1.0, 1)),
         }

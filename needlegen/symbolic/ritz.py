@@ -102,14 +102,14 @@ class RitzBasis:
 
     def Phi_at(self, xi: Sequence[float]) -> list[sp.Matrix]:
         """Phi at nondimensional points xi (numeric 3 x nf matrices)."""
-        vals = self.modes.eval(np.asarray(xi, dtype=float))
         out = []
         n = self.n
-        for j in range(vals.shape[1]):
+        for x in np.asarray(xi, dtype=float).tolist():
+            vals = self.modes.eval_exact(x)
             P = sp.zeros(3, self.nf)
             for k in range(n):
-                P[1, k] = sp.Float(vals[k, j])
-                P[2, n + k] = sp.Float(vals[k, j])
+                P[1, k] = sp.Float(vals[k])
+                P[2, n + k] = sp.Float(vals[k])
             out.append(P)
         return out
 
