@@ -37,6 +37,7 @@ GENERATOR_FILES = (
     "codegen.py",
     "bases/ritz.py",
     "symbolic/ritz.py",
+    "symbolic/bases.py",
     "symbolic/virtual_work.py",
 )
 

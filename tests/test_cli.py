@@ -76,3 +76,10 @@ def test_generate_reports_stage_timings(tmp_path, capsys):
     assert rows[0]["c_bytes"] == (tmp_path / "ritz-n01" / "model.c").stat().st_size
     assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile"]) == 2
     assert "--force" in capsys.readouterr().err
+
+
+def test_bench_smoke(capsys):
+    """The benchmark runs and prints its table (timings are reported, never asserted)."""
+    assert main(["bench", "--modes", "1", "--steps", "200", "--no-baseline"]) == 0
+    out = capsys.readouterr().out
+    assert "needlegen benchmark" in out and out.strip().splitlines()[-1].split()[0] == "1"

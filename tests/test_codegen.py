@@ -127,3 +127,13 @@ def test_library_is_named_by_the_source_hash(models):
     m = models(1)
     meta = json.loads((m.path / "metadata.json").read_text())
     assert m.library.name == f"libmodel-{meta['c_sha256'][:16]}.so"
+
+
+def test_generator_hash_covers_every_derivation_module():
+    from needlegen.codegen import GENERATOR_FILES
+
+    pkg = REPO / "needlegen"
+    for sub in ("symbolic", "bases"):
+        for f in (pkg / sub).glob("*.py"):
+            if f.name != "__init__.py":
+                assert f"{sub}/{f.name}" in GENERATOR_FILES, f"{sub}/{f.name} changes generated code but is not hashed"

@@ -118,8 +118,11 @@ class RitzBasis:
         Kb = (EI / L**3) * self.inv["k"]
         return sp.diag(Kb, Kb)
 
-    def mass_elastic_pattern(self) -> sp.Matrix:
-        return sp.diag(self.inv["c"], self.inv["c"])
+    def load_quadrature(self, npts: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """Gauss-Legendre nodes and weights on [0, 1] for distributed loads (0: resolve the last mode)."""
+        from ..bases.ritz import gauss_legendre
+
+        return gauss_legendre(npts or int(np.ceil(self.modes.b[-1] / 2.0)) + 20, 1)
 
     # ------------------------------------------------------------------ integration
     def integrate(self, expr: sp.Expr, rhoA: sp.Expr, L: sp.Expr) -> sp.Expr:

@@ -25,7 +25,7 @@ rigid discs turning with the base; the bending slope's rotary inertia is neglect
 Euler-Bernoulli theory), the hub (m_h, J_h = diag(Jh_x, Jh_t, Jh_t)) at A, K_ff = int E I
 Phi''^T Phi'' dx and Rayleigh damping C = mu M_ff + kappa K_ff on the elastic coordinates
 (internal forces: no rigid-row component). The integrals are the shape invariants of the basis
-(:mod:`needlegen.symbolic.ritz`).
+(:mod:`needlegen.symbolic.bases`).
 
 External loads enter through their virtual work: a force F_f at the shaft point x gives
 Q = Lx(x)^T F_f = [F_f; u(x) x F_f; Phi(x)^T F_f].
@@ -39,14 +39,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
 import sympy as sp
 
-from ..bases.ritz import gauss_legendre
 from ..errors import SpecError
 from ..expressions import build_sympy, parse
 from ..spec import ModelSpec
-from .ritz import RitzBasis
+from .bases import ShaftBasis, make_basis
 
 __all__ = ["Symbols", "DerivedModel", "derive", "skew", "BASE_LAYOUT"]
 
@@ -124,7 +122,7 @@ class DerivedModel:
 
     spec: ModelSpec
     s: Symbols
-    basis: RitzBasis
+    basis: ShaftBasis
     M: sp.Matrix
     h: sp.Matrix
     Q: sp.Matrix
@@ -172,7 +170,7 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     clash = own & set(s.p)
     if clash:  # pragma: no cover - ModelSpec validation refuses these names first
         raise SpecError(f"parameter names {sorted(clash)} clash with the derivation's own symbols")
-    basis = RitzBasis(spec.modes, symbolic_invariants=symbolic_invariants)
+    basis = make_basis(spec, symbolic_invariants=symbolic_invariants)
     p = s.p
     L = p["L"]
     if symbolic_invariants:  # readable: section area and second moment as symbols
@@ -245,8 +243,7 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         Fv = _load_vector(load, allowed, s, L, uB, Phi_B * s.qd, f"tip load {k + 1}")
         Q += LB.T * Fv
     if spec.distributed_loads:
-        npts = spec.quadrature_points or int(np.ceil(basis.modes.b[-1] / 2.0)) + 20
-        xi, wq = gauss_legendre(npts, 1)
+        xi, wq = basis.load_quadrature(spec.quadrature_points)
         Phis = basis.Phi_at(xi)
         for k, load in enumerate(spec.distributed_loads):
             for xg, wg, Pg in zip(xi, wq, Phis):
