@@ -150,7 +150,24 @@ class Trajectory:
         return self._bout.copy()
 
     def kinematics(self, times) -> np.ndarray:
-        """b at each time: array (len(times), 24) in the layout of BASE_LAYOUT."""
-        ts = np.atleast_1d(np.asarray(times, dtype=float))
-        fm = self.function.map(ts.size)
-        return np.array(fm(ts.reshape(1, -1))).T.copy()
+        """b at each time: array (len(times), 24) in the layout of BASE_LAYOUT.
+
+        Evaluated in chunks of 1024 times by one mapped CasADi function through an
+        allocation-free buffer (about 1 us per time).
+        """
+        ts = np.ascontiguousarray(np.atleast_1d(np.asarray(times, dtype=float)))
+        chunk = 1024
+        if not hasattr(self, "_mbuf"):
+            self._min = np.zeros(chunk)
+            self._mout = np.zeros((chunk, 24))
+            self._mbuf, self._mtrig = self.function.map(chunk).buffer()
+            self._mbuf.set_arg(0, memoryview(self._min))
+            self._mbuf.set_res(0, memoryview(self._mout.reshape(-1)))
+        out = np.empty((ts.size, 24))
+        for k in range(0, ts.size, chunk):
+            m = min(chunk, ts.size - k)
+            self._min[:m] = ts[k : k + m]
+            self._min[m:] = ts[k + m - 1]
+            self._mtrig()
+            out[k : k + m] = self._mout[:m]
+        return out
