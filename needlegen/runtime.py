@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import logging
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -28,6 +29,7 @@ if TYPE_CHECKING:
 __all__ = ["Model", "Stepper", "identity_base"]
 
 _real_p = ctypes.POINTER(ctypes.c_double)
+log = logging.getLogger("needlegen")
 
 
 def identity_base() -> np.ndarray:
@@ -117,6 +119,7 @@ class Model:
         if not lib.exists():
             if not build:
                 raise CorruptModelError(f"{lib} is not built; call with build=True or run `needlegen generate`")
+            log.info("compiling %s (first use; %d kB of C)", self.meta["model_id"], src.stat().st_size // 1024)
             lib = compile_model(self.path, sha)
         self.library = lib
         self._cdll = ctypes.CDLL(str(lib))
