@@ -42,7 +42,10 @@ def identity_base() -> np.ndarray:
 class _CFunction:
     """Direct ctypes call of a CasADi-generated C function with preallocated dense buffers."""
 
-    def __init__(self, lib: ctypes.CDLL, name: str, in_sizes: list[int], out_sizes: list[int]):
+    def __init__(
+        self, lib: ctypes.CDLL, name: str, in_sizes: list[int], out_sizes: list[int], out_shapes: list | None = None
+    ):
+        self.shapes_out = [(n,) for n in out_sizes] if out_shapes is None else [tuple(s) for s in out_shapes]
         self.fn = getattr(lib, name)
         self.fn.restype = ctypes.c_int
         work = getattr(lib, name + "_work")
@@ -68,13 +71,6 @@ class _CFunction:
             self.w.ctypes.data_as(_real_p),
             self.mem,
         )
-
-    def bind_input(self, i: int, arr: np.ndarray) -> None:
-        """Make input i read from ``arr`` (contiguous float64, kept alive by the caller)."""
-        self.arg[i] = arr.ctypes.data
-
-    def bind_output(self, i: int, arr: np.ndarray) -> None:
-        self.res[i] = arr.ctypes.data
 
     def __call__(self) -> None:
         if self.fn(*self._args):
@@ -173,8 +169,8 @@ class Model:
                 name,
                 [int(np.prod(a["shape"])) for a in sig["inputs"]],
                 [int(np.prod(a["shape"])) for a in sig["outputs"]],
+                [a["shape"] for a in sig["outputs"]],
             )
-            f.shapes_out = [tuple(a["shape"]) for a in sig["outputs"]]
             self._cfun[name] = f
         return f
 

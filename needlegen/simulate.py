@@ -163,7 +163,7 @@ def simulate_reference(
     """
     from .reference import integrate_reference
 
-    case, p, _, _, _, _ = _setup(model, case, params, case.output_dt if case else None, output_dt, t_end)
+    case, p, _, _, _, _ = _setup(model, case, params, None, output_dt, t_end)  # checks case, params, times
     output_dt = float(output_dt or case.output_dt)
     t_end = float(t_end or case.t_end)
     n_out = int(round(t_end / output_dt))
