@@ -7,6 +7,8 @@ import tempfile
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 if TYPE_CHECKING:
     from .results import SimulationResult
 
@@ -20,12 +22,18 @@ def plot_result(res: SimulationResult, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    ax1.plot(res.t, res.F[:, 2], lw=1.0)
-    ax1.set_ylabel("$F_z$ [N]\n(base on shaft, in F)")
+    for k, (name, style) in enumerate((("x", ":"), ("y", "--"), ("z", "-"))):
+        if k == 2 or np.any(res.F[:, k] != 0):
+            ax1.plot(res.t, res.F[:, k], style, lw=1.0, label=f"$F_{name}$")
+    ax1.set_ylabel("reaction force [N]\n(base on shaft, in F)")
+    ax1.legend(loc="best", fontsize=8)
     ax1.set_title(f"{res.case}: reaction force at the handle ({res.model_id})")
     ax1.grid(True, alpha=0.3)
-    ax2.plot(res.t, res.tip[:, 2] * 1e3, lw=1.0, color="C1")
-    ax2.set_ylabel("tip $z$ deflection [mm]")
+    for k, (name, style) in enumerate((("x", ":"), ("y", "--"), ("z", "-"))):
+        if k == 2 or np.any(res.tip[:, k] != 0):
+            ax2.plot(res.t, res.tip[:, k] * 1e3, style, lw=1.0, label=f"tip$_{name}$")
+    ax2.set_ylabel("tip deflection [mm]\n(elastic, in F)")
+    ax2.legend(loc="best", fontsize=8)
     ax2.set_xlabel("t [s]")
     ax2.grid(True, alpha=0.3)
     fig.tight_layout()
