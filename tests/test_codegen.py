@@ -34,11 +34,13 @@ def test_same_spec_gives_the_same_bytes(tmp_path):
 def test_committed_models_are_what_the_generator_makes_now(tmp_path):
     assert {"ritz-n04"} <= set(COMMITTED)
     for name in COMMITTED:
-        modes = int(name.split("-n")[1][:2])
-        ng.generate(ng.ModelSpec(modes=modes), root=tmp_path, compile=False)
+        meta = json.loads((REPO / "generated" / name / "metadata.json").read_text())
+        spec = ng.ModelSpec.from_json(meta["spec"])
+        assert spec.model_id == name
+        ng.generate(spec, root=tmp_path, compile=False)
         for f in ("model.c", "metadata.json"):
             assert (tmp_path / name / f).read_bytes() == (REPO / "generated" / name / f).read_bytes(), (
-                f"generated/{name}/{f} is out of date: run `needlegen generate --modes {modes} --force`"
+                f"generated/{name}/{f} is out of date: run `needlegen generate --modes {spec.modes} --force`"
             )
 
 
