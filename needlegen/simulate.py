@@ -71,76 +71,78 @@ def simulate(
     if not 0.0 <= rho <= 1.0:
         raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
     nf = model.nf
-    B = (trajectory or case.trajectory()).kinematics(times)
-    U = np.zeros((n + 1, 3)) if inputs is None else np.ascontiguousarray(inputs, dtype=float)
-    if U.shape != (n + 1, 3):
-        raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
+    traj = trajectory or case.trajectory()
+    if inputs is not None:
+        U = np.ascontiguousarray(inputs, dtype=float)
+        if U.shape != (n + 1, 3):
+            raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
     q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
     qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
-    x = model.initial_state(times[0], q0, qd0, B[0], p, U[0])
-    X = np.empty((n + 1, 4 * nf))
-    Y = np.empty((n + 1, 10))
-    X[0] = x
-    F0, M0 = model.reaction(times[0], q0, qd0, x[2 * nf : 3 * nf], B[0], p, U[0])
-    Y[0, :3], Y[0, 3:6], Y[0, 6:9], Y[0, 9] = F0, M0, model.tip(q0, B[0]), 0.0
+    b0 = traj.kinematics(times[:1])[0]
+    u0 = U[0] if inputs is not None else np.zeros(3)
+    x = model.initial_state(times[0], q0, qd0, b0, p, u0)
+    # only the output samples are kept (every `every`-th step); memory does not grow with n / every
+    n_out = n // every
+    Xs = np.empty((n_out + 1, 4 * nf))
+    Ys = np.empty((n_out + 1, 10))
+    Xs[0] = x
+    F0, M0 = model.reaction(times[0], q0, qd0, x[2 * nf : 3 * nf], b0, p, u0)
+    Ys[0, :3], Ys[0, 3:6], Ys[0, 6:9], Ys[0, 9] = F0, M0, model.tip(q0, b0), 0.0
     Nb = int(model.layout["batch_steps"])
     integ = np.array([dt, rho])
     batch = _CFunction(model._cdll, "batch", [4 * nf, Nb, 2, 24 * Nb, p.size, 3 * Nb], [4 * nf * Nb, 10 * Nb])
-    batch.inputs[2][:] = integ
-    batch.inputs[4][:] = p
     step = _CFunction(model._cdll, "step", [4 * nf, 1, 2, 24, p.size, 3], [4 * nf, 10])
-    step.inputs[2][:] = integ
-    step.inputs[4][:] = p
+    for f in (batch, step):
+        f.inputs[2][:] = integ
+        f.inputs[4][:] = p
+        f.inputs[5][:] = 0.0
     L = float(p[model.params.index["L"]])
+    max_res = 0.0
+    block = 64 * Nb  # base kinematics are evaluated a block of steps at a time (bounded memory)
+    Bblk, blk0 = np.empty((0, 24)), 1
     k = 0
     while k < n:
-        if n - k >= Nb:
-            batch.inputs[0][:] = X[k]
-            batch.inputs[1][:] = times[k + 1 : k + 1 + Nb]
-            batch.inputs[3][:] = B[k + 1 : k + 1 + Nb].ravel()
-            batch.inputs[5][:] = U[k + 1 : k + 1 + Nb].ravel()
-            batch()
-            X[k + 1 : k + 1 + Nb] = batch.outputs[0].reshape(Nb, 4 * nf)
-            Y[k + 1 : k + 1 + Nb] = batch.outputs[1].reshape(Nb, 10)
-            m = Nb
-        else:
-            step.inputs[0][:] = X[k]
-            step.inputs[1][0] = times[k + 1]
-            step.inputs[3][:] = B[k + 1]
-            step.inputs[5][:] = U[k + 1]
-            step()
-            X[k + 1] = step.outputs[0]
-            Y[k + 1] = step.outputs[1]
-            m = 1
-        seg = slice(k + 1, k + 1 + m)
-        bad = ~(np.isfinite(Y[seg]).all(axis=1) & np.isfinite(X[seg]).all(axis=1))
-        bad |= Y[seg, 9] > 1e-6
-        bad |= np.linalg.norm(Y[seg, 6:9], axis=1) > 10 * L
+        m = Nb if n - k >= Nb else 1
+        f = batch if m == Nb else step
+        idx = np.arange(k + 1, k + 1 + m)
+        if idx[-1] >= blk0 + len(Bblk):
+            blk0 = k + 1
+            Bblk = traj.kinematics(np.arange(blk0, min(n, k + block) + 1) * dt)
+        f.inputs[0][:] = x
+        f.inputs[1][:] = idx * dt
+        f.inputs[3][:] = Bblk[k + 1 - blk0 : k + 1 - blk0 + m].ravel()
+        if inputs is not None:
+            f.inputs[5][:] = U[k + 1 : k + 1 + m].ravel()
+        f()
+        Xseg = f.outputs[0].reshape(m, 4 * nf)
+        Yseg = f.outputs[1].reshape(m, 10)
+        bad = ~(np.isfinite(Yseg).all(axis=1) & np.isfinite(Xseg).all(axis=1))
+        bad |= Yseg[:, 9] > 1e-6
+        bad |= np.linalg.norm(Yseg[:, 6:9], axis=1) > 10 * L
         if bad.any():
-            j = k + 1 + int(np.argmax(bad))
+            i = int(np.argmax(bad))
+            before = Xseg[i - 1] if i > 0 else x
             raise DivergenceError(
-                f"simulation of {case.name!r} diverged at t = {times[j]:.6g} s (step {j}, dt = {dt} s): "
-                f"y = {np.array2string(Y[j], precision=4)}, state before = {np.array2string(X[j - 1], precision=4)}; "
+                f"simulation of {case.name!r} diverged at t = {idx[i] * dt:.6g} s (step {idx[i]}, dt = {dt} s): "
+                f"y = {np.array2string(Yseg[i], precision=4)}, state before = {np.array2string(before, precision=4)}; "
                 "reduce dt, lower rho_inf or check the loads"
             )
+        max_res = max(max_res, float(Yseg[:, 9].max()))
+        keep = idx % every == 0
+        Xs[idx[keep] // every] = Xseg[keep]
+        Ys[idx[keep] // every] = Yseg[keep]
+        x = Xseg[-1].copy()
         k += m
-    sel = slice(0, n + 1, every)
     return SimulationResult(
         case=case.name,
         model_id=model.model_id,
-        t=times[sel],
-        F=Y[sel, :3],
-        M=Y[sel, 3:6],
-        tip=Y[sel, 6:9],
-        q=X[sel, :nf],
-        qd=X[sel, nf : 2 * nf],
-        info={
-            "dt": dt,
-            "rho_inf": rho,
-            "steps": n,
-            "max_residual": float(Y[:, 9].max()),
-            "method": "generalised-alpha",
-        },
+        t=times[::every],
+        F=Ys[:, :3],
+        M=Ys[:, 3:6],
+        tip=Ys[:, 6:9],
+        q=Xs[:, :nf],
+        qd=Xs[:, nf : 2 * nf],
+        info={"dt": dt, "rho_inf": rho, "steps": n, "max_residual": max_res, "method": "generalised-alpha"},
     )
 
 
