@@ -39,6 +39,7 @@ class ModelFunctions:
     functions: list[ca.Function]
     linear: bool
     newton_iterations: int
+    linear_solver: str = "symbolic"
 
     def by_name(self) -> dict[str, ca.Function]:
         return {f.name(): f for f in self.functions}
@@ -181,34 +182,56 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         v1 = vn + h * (1 - gam) * an + h * gam * a1
         return q1, v1, a1
 
-    qdd1 = qddn
-    for _ in range(iters):
-        q1, v1, _a1 = kin(qdd1)
-        res = rfun(q1, v1, qdd1)
-        jq, jv, ja = Jfun(q1, v1, qdd1)
-        S = ja + cq * jq + cv * jv
-        qdd1 = qdd1 - ca.solve(S, res)
-    q1, v1, a1 = kin(qdd1)
-    res1 = rfun(q1, v1, qdd1)
-    jq1, jv1, ja1 = Jfun(q1, v1, qdd1)
+    # one Newton update and the completion of the step, as functions of the acceleration iterate
+    qs = SX.sym("qdd1", nf)
+    q1, v1, _a1 = kin(qs)
+    res = rfun(q1, v1, qs)
+    jq, jv, ja = Jfun(q1, v1, qs)
+    newton = ca.Function("newton", [x, t1, integ, b1, p, u1, qs], [ja + cq * jq + cv * jv, res])
+    q1, v1, a1 = kin(qs)
+    res1 = rfun(q1, v1, qs)
+    jq1, jv1, ja1 = Jfun(q1, v1, qs)
     # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
     scale = (
         ca.norm_1(jq1 @ q1)
         + ca.norm_1(jv1 @ v1)
-        + ca.norm_1(ja1 @ qdd1)
+        + ca.norm_1(ja1 @ qs)
         + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
         + 1e-300
     )
     rel = ca.norm_1(res1) / scale
-    F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qdd1, b1, u1])
+    F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qs, b1, u1])
     tip1 = ca.substitute(tip, ca.vertcat(q, b), ca.vertcat(q1, b1))
-    x1 = ca.vertcat(q1, v1, qdd1, a1)
+    x1 = ca.vertcat(q1, v1, qs, a1)
     # a NaN or inf anywhere in the new state or outputs makes the health value NaN or inf
     # (the 1-norm propagates them; fmax-based norms would not)
     health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1)))
-    y1 = ca.vertcat(F1, M1, tip1, health)
-    x1, y1 = ca.cse([x1, y1])
-    step = ca.Function("step", [x, t1, integ, b1, p, u1], [x1, y1], ["x", "t1", "integ", "b1", "p", "u1"], ["x1", "y1"])
+    finish = ca.Function("finish", [x, t1, integ, b1, p, u1, qs], [x1, ca.vertcat(F1, M1, tip1, health)])
+
+    # linear solver of the Newton update: CasADi's sparse symbolic QR keeps structured matrices
+    # small (the built-in loads give 2x2 blocks); a dense matrix (state-dependent custom loads)
+    # would expand into O(nf^3) instructions, so it goes to the generated sparse QR routine instead
+    S_nnz = int(newton.sparsity_out(0).nnz())
+    solver = spec.linear_solver
+    if solver == "auto":
+        solver = "symbolic" if (S_nnz <= 4 * nf or nf <= 8) else "qr"
+    names_in = ["x", "t1", "integ", "b1", "p", "u1"]
+    if solver == "symbolic":
+        ins = [x, t1, integ, b1, p, u1]
+        qdd1 = qddn
+        for _ in range(iters):
+            S, rr = newton(*ins, qdd1)
+            qdd1 = qdd1 - ca.solve(S, rr)
+        x1, y1 = ca.cse(finish(*ins, qdd1))
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+    else:
+        ins = [ca.MX.sym(nm, *v.shape) for nm, v in zip(names_in, [x, t1, integ, b1, p, u1])]
+        qdd1 = ins[0][2 * nf : 3 * nf]
+        for _ in range(iters):
+            S, rr = newton(*ins, qdd1)
+            qdd1 = qdd1 - ca.solve(S, rr, "qr")
+        x1, y1 = finish(*ins, qdd1)
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
     fns.append(step)
 
     # consistent initial state: qdd0 from the equations, a0 = qdd0
@@ -231,7 +254,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     )
     # dense outputs for the ctypes path; the (large, rarely called) mass-matrix Jacobians stay sparse
     fns = [_cse(f if f.name() in SPARSE_OUTPUTS else _dense(f)) for f in fns]
-    return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters)
+    return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters, linear_solver=solver)
 
 
 def _cse(f: ca.Function) -> ca.Function:

@@ -69,6 +69,7 @@ def _layout(spec: ModelSpec, mf) -> dict:
         "y": list(Y_NAMES),
         "linear": bool(mf.linear),
         "newton_iterations": int(mf.newton_iterations),
+        "linear_solver": mf.linear_solver,
         "batch_steps": spec.batch_steps,
     }
 

@@ -22,7 +22,7 @@ def _setup(model: Model, case: Case | None, params, dt, output_dt, t_end):
 
     case = case or Case(name="custom")
     need = case.model_spec(model.spec.basis, model.modes)
-    if need.canonical() != model.spec.canonical():
+    if need.structure_key() != model.spec.structure_key():
         raise CaseError(
             f"case {case.name!r} needs a model with its own loads ({need.model_id}); "
             f"this model is {model.model_id}: load it with needlegen.load_for_case(case)"

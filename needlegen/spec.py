@@ -91,6 +91,7 @@ class ModelSpec:
     batch_steps: int = 1000
     newton_iterations: int = 0  #: 0: 1 when the elastic equations are linear, else 4
     quadrature_points: int = 0  #: 0: automatic (distributed loads)
+    linear_solver: str = "auto"  #: Newton update: "symbolic" (expanded sparse QR), "qr" (generated routine), "auto"
     _checked: bool = field(default=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -108,6 +109,8 @@ class ModelSpec:
             raise SpecError(f"batch_steps = {self.batch_steps} must lie in 1..100000")
         if not 0 <= self.newton_iterations <= 20:
             raise SpecError(f"newton_iterations = {self.newton_iterations} must lie in 0..20")
+        if self.linear_solver not in ("auto", "symbolic", "qr"):
+            raise SpecError(f"linear_solver must be 'auto', 'symbolic' or 'qr', got {self.linear_solver!r}")
         if not 0 <= self.quadrature_points <= 400:
             raise SpecError(f"quadrature_points = {self.quadrature_points} must lie in 0..400")
         base = {p.name for p in BASE_PARAMETERS}
@@ -155,6 +158,7 @@ class ModelSpec:
             "batch_steps": self.batch_steps,
             "newton_iterations": self.newton_iterations,
             "quadrature_points": self.quadrature_points,
+            "linear_solver": self.linear_solver,
         }
 
     @classmethod
@@ -173,9 +177,16 @@ class ModelSpec:
                 batch_steps=int(d.get("batch_steps", 1000)),
                 newton_iterations=int(d.get("newton_iterations", 0)),
                 quadrature_points=int(d.get("quadrature_points", 0)),
+                linear_solver=str(d.get("linear_solver", "auto")),
             )
         except (KeyError, TypeError) as exc:
             raise SpecError(f"malformed model spec: {exc}") from None
+
+    def structure_key(self) -> str:
+        """What a case must agree with: basis, modes and the compiled-in loads (not solver options)."""
+        d = self.to_json()
+        keep = ("basis", "modes", "tip_loads", "distributed_loads", "extra_params")
+        return json.dumps({k: d[k] for k in keep}, sort_keys=True, separators=(",", ":"))
 
     def canonical(self) -> str:
         return json.dumps(self.to_json(), sort_keys=True, separators=(",", ":"))

@@ -119,3 +119,8 @@ def test_load_parameter_names_may_not_shadow_needlegen_symbols(tmp_path, name):
     text = f'name = "x"\n[[loads.tip]]\nforce = ["0", "0", "{name}"]\n[loads.params.{name}]\nvalue = 1.0\n'
     with pytest.raises(ng.CaseError, match="already taken"):
         ng.load_case(_write(tmp_path, text))
+
+
+def test_unknown_linear_solver():
+    with pytest.raises(ng.SpecError, match="linear_solver"):
+        ng.ModelSpec(modes=4, linear_solver="lu")
