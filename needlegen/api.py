@@ -6,7 +6,6 @@ import logging
 from pathlib import Path
 
 from .cases import Case
-from .errors import StaleModelError
 from .runtime import Model
 from .spec import ModelSpec
 from .store import model_status, models_root
@@ -24,14 +23,12 @@ def load_spec(spec: ModelSpec, *, root: Path | None = None, regenerate: bool = F
     """
     root = Path(root) if root else models_root()
     path = root / spec.model_id
+    if path.exists() and not regenerate:
+        return Model(path)  # refuses a stale or corrupt model, naming the fix
     if path.exists():
         st = model_status(path)
         if st.ok and not st.stale:
             return Model(path)
-        if not regenerate:
-            if st.stale:
-                return Model(path)  # raises StaleModelError with the fix
-            return Model(path)  # raises CorruptModelError with the fix
     elif not generate:
         from .errors import ModelNotFoundError
 
@@ -56,5 +53,3 @@ def load_for_case(
     """The model a case needs (the standard one, or one with the case's compiled-in loads)."""
     return load_spec(case.model_spec(basis, modes), root=root, regenerate=regenerate)
 
-
-_ = StaleModelError
