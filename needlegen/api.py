@@ -52,4 +52,3 @@ def load_for_case(
 ) -> Model:
     """The model a case needs (the standard one, or one with the case's compiled-in loads)."""
     return load_spec(case.model_spec(basis, modes), root=root, regenerate=regenerate)
-
