@@ -35,6 +35,7 @@ GENERATOR_FILES = (
     "functions.py",
     "integrators.py",
     "codegen.py",
+    "pipeline.py",
     "bases/ritz.py",
     "symbolic/ritz.py",
     "symbolic/bases.py",

@@ -135,6 +135,7 @@ def test_generator_hash_covers_every_derivation_module():
     from needlegen.codegen import GENERATOR_FILES
 
     pkg = REPO / "needlegen"
+    assert "pipeline.py" in GENERATOR_FILES  # it writes the metadata layout
     for sub in ("symbolic", "bases"):
         for f in (pkg / sub).glob("*.py"):
             if f.name != "__init__.py":
