@@ -47,12 +47,11 @@ def time_single_step(model, steps: int = 20000) -> float:
 
 def time_batch_step(model, batches: int = 20) -> float:
     """Microseconds per step inside the compiled batch function (model.layout batch_steps per call)."""
-    from .runtime import _CFunction, identity_base
+    from .runtime import identity_base
 
-    nf = model.nf
     p = model.parameters()
     nb = int(model.layout["batch_steps"])
-    f = _CFunction(model._cdll, "batch", [4 * nf, nb, 2, 24 * nb, p.size, 3 * nb], [4 * nf * nb, 10 * nb])
+    f = model.new_cfunction("batch")
     f.inputs[1][:] = np.arange(1, nb + 1) * 1e-4
     f.inputs[2][:] = (1e-4, 0.9)
     f.inputs[3][:] = np.tile(identity_base(), nb)

@@ -32,6 +32,11 @@ _real_p = ctypes.POINTER(ctypes.c_double)
 log = logging.getLogger("needlegen")
 
 
+def _base(b) -> np.ndarray:
+    """b as a float array, the base at rest at the origin when None."""
+    return identity_base() if b is None else np.asarray(b, float)
+
+
 def identity_base() -> np.ndarray:
     """b (24,) of a base at rest at the origin with f = F."""
     b = np.zeros(24)
@@ -157,21 +162,24 @@ class Model:
             raise ParameterError(f"p has {p.size} entries; this model takes {len(self.params)}: {self.param_names}")
         return p
 
+    def new_cfunction(self, name: str) -> _CFunction:
+        """A fresh ctypes wrapper of compiled function ``name``, its buffers sized from the metadata."""
+        sig = self.meta["functions"].get(name)
+        if sig is None:
+            raise KeyError(f"model has no function {name!r}; it has {', '.join(self.meta['functions'])}")
+        return _CFunction(
+            self._cdll,
+            name,
+            [int(np.prod(a["shape"])) for a in sig["inputs"]],
+            [int(np.prod(a["shape"])) for a in sig["outputs"]],
+            [a["shape"] for a in sig["outputs"]],
+        )
+
     def cfunction(self, name: str) -> _CFunction:
-        """The ctypes wrapper of compiled function ``name`` (dense column-major buffers)."""
+        """The model's shared ctypes wrapper of ``name`` (dense column-major buffers, reused by calls)."""
         f = self._cfun.get(name)
         if f is None:
-            sig = self.meta["functions"].get(name)
-            if sig is None:
-                raise KeyError(f"model has no function {name!r}; it has {', '.join(self.meta['functions'])}")
-            f = _CFunction(
-                self._cdll,
-                name,
-                [int(np.prod(a["shape"])) for a in sig["inputs"]],
-                [int(np.prod(a["shape"])) for a in sig["outputs"]],
-                [a["shape"] for a in sig["outputs"]],
-            )
-            self._cfun[name] = f
+            f = self._cfun[name] = self.new_cfunction(name)
         return f
 
     def _call(self, name: str, *args) -> list[np.ndarray]:
@@ -220,31 +228,31 @@ class Model:
     # ------------------------------------------------------------------ prescribed base
     def residual(self, t, q, qd, qdd, b=None, p=None, u=(0.0, 0.0, 0.0)) -> np.ndarray:
         """Elastic equations r (nf,) [N]; zero on the motion."""
-        b = identity_base() if b is None else np.asarray(b, float)
+        b = _base(b)
         return self._call("residual", float(t), q, qd, qdd, b, self._p(p), np.asarray(u, float))[0].ravel()
 
     def reaction(self, t, q, qd, qdd, b=None, p=None, u=(0.0, 0.0, 0.0)) -> tuple[np.ndarray, np.ndarray]:
         """(F, M): force [N] and moment about A [N m] that the base applies to the shaft, in F.
 
         The haptic force felt at the hand is -F (and -M)."""
-        b = identity_base() if b is None else np.asarray(b, float)
+        b = _base(b)
         F, M = self._call("reaction", float(t), q, qd, qdd, b, self._p(p), np.asarray(u, float))
         return F.ravel(), M.ravel()
 
     def acceleration(self, t, q, qd, b=None, p=None, u=(0.0, 0.0, 0.0)) -> np.ndarray:
         """qdd (nf,) [m/s^2] from the elastic equations (explicit ODE form)."""
-        b = identity_base() if b is None else np.asarray(b, float)
+        b = _base(b)
         return self._call("ode", float(t), q, qd, b, self._p(p), np.asarray(u, float))[0].ravel()
 
     def energy(self, q, qd, b=None, p=None) -> tuple[float, float]:
         """(T, V) [J]: kinetic energy (absolute velocities, shaft and hub) and potential (strain + gravity)."""
-        b = identity_base() if b is None else np.asarray(b, float)
+        b = _base(b)
         T, V = self._call("energy", q, qd, b, self._p(p))
         return float(T.ravel()[0]), float(V.ravel()[0])
 
     def tip(self, q, b=None) -> np.ndarray:
         """Elastic tip displacement in F [m] (3,)."""
-        b = identity_base() if b is None else np.asarray(b, float)
+        b = _base(b)
         return self._call("tip", q, b)[0].ravel()
 
     def static_deflection(self, t=0.0, b=None, p=None, u=(0.0, 0.0, 0.0), iterations: int = 20) -> np.ndarray:
@@ -252,11 +260,10 @@ class Model:
         q = np.zeros(self.nf)
         z = np.zeros(self.nf)
         p = self._p(p)
+        b = _base(b)
         for _ in range(iterations):
             r = self.residual(t, q, z, z, b, p, u)
-            J = self._call(
-                "residual_jac_q", float(t), q, z, z, identity_base() if b is None else b, p, np.asarray(u, float)
-            )[0]
+            J = self._call("residual_jac_q", float(t), q, z, z, b, p, np.asarray(u, float))[0]
             dq = np.linalg.solve(J, r)
             q = q - dq
             if np.max(np.abs(dq)) <= 1e-14 * max(1.0, np.max(np.abs(q))):
@@ -306,11 +313,11 @@ class Stepper:
         self.t = float(t0)
         self._k = 0
         self._t0 = float(t0)
-        b0 = identity_base() if b0 is None else np.asarray(b0, float)
+        b0 = _base(b0)
         u0 = np.zeros(3) if u0 is None else np.asarray(u0, float)
         q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
         qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
-        f = _CFunction(model._cdll, "step", [4 * nf, 1, 2, 24, len(p), 3], [4 * nf, 10])
+        f = model.new_cfunction("step")
         self._f = f
         f.inputs[0][:] = model.initial_state(t0, q0, qd0, b0, p, u0)
         f.inputs[2][:] = (dt, rho_inf)

@@ -64,8 +64,6 @@ def simulate(
     ``trajectory``: a :class:`~needlegen.trajectory.Trajectory` replacing the case's base motion.
     Raises :class:`DivergenceError` naming the time and state if a step fails.
     """
-    from .runtime import _CFunction
-
     case, p, dt, every, n, times = _setup(model, case, params, dt, output_dt, t_end)
     rho = case.rho_inf if rho_inf is None else float(rho_inf)
     if not 0.0 <= rho <= 1.0:
@@ -90,8 +88,8 @@ def simulate(
     Ys[0, :3], Ys[0, 3:6], Ys[0, 6:9], Ys[0, 9] = F0, M0, model.tip(q0, b0), 0.0
     Nb = int(model.layout["batch_steps"])
     integ = np.array([dt, rho])
-    batch = _CFunction(model._cdll, "batch", [4 * nf, Nb, 2, 24 * Nb, p.size, 3 * Nb], [4 * nf * Nb, 10 * Nb])
-    step = _CFunction(model._cdll, "step", [4 * nf, 1, 2, 24, p.size, 3], [4 * nf, 10])
+    batch = model.new_cfunction("batch")
+    step = model.new_cfunction("step")
     for f in (batch, step):
         f.inputs[2][:] = integ
         f.inputs[4][:] = p
