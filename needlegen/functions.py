@@ -184,13 +184,10 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
 
     # one Newton update and the completion of the step, as functions of the acceleration iterate
     qs = SX.sym("qdd1", nf)
-    q1, v1, _a1 = kin(qs)
-    res = rfun(q1, v1, qs)
-    jq, jv, ja = Jfun(q1, v1, qs)
-    newton = ca.Function("newton", [x, t1, integ, b1, p, u1, qs], [ja + cq * jq + cv * jv, res])
     q1, v1, a1 = kin(qs)
     res1 = rfun(q1, v1, qs)
     jq1, jv1, ja1 = Jfun(q1, v1, qs)
+    newton = ca.Function("newton", [x, t1, integ, b1, p, u1, qs], [ja1 + cq * jq1 + cv * jv1, res1])
     # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
     scale = (
         ca.norm_1(jq1 @ q1)
