@@ -33,7 +33,7 @@ def load_spec(spec: ModelSpec, *, root: Path | None = None, regenerate: bool = F
         from .errors import ModelNotFoundError
 
         raise ModelNotFoundError(
-            f"no model {spec.model_id} under {root}; run `needlegen generate --modes {spec.modes}`"
+            f"no model {spec.model_id} under {root}; run `needlegen generate {spec.cli_args}`"
         )
     from .pipeline import generate as _generate
 
@@ -42,13 +42,43 @@ def load_spec(spec: ModelSpec, *, root: Path | None = None, regenerate: bool = F
     return Model(path)
 
 
-def load(basis: str = "ritz", modes: int = 4, *, root: Path | None = None, regenerate: bool = False) -> Model:
-    """The compiled model with ``modes`` modes per bending plane and the standard loads."""
-    return load_spec(ModelSpec(basis=basis, modes=modes), root=root, regenerate=regenerate)
+def load(
+    basis: str = "ritz",
+    modes: int = 4,
+    *,
+    elements: int = 0,
+    segments: tuple[int, ...] = (),
+    rotary_inertia: bool = False,
+    root: Path | None = None,
+    regenerate: bool = False,
+) -> Model:
+    """The compiled model with the standard loads: ``modes`` cantilever modes per bending plane
+    (``basis="ritz"``) or ``elements`` beam elements (``basis="fem"``, optionally ``segments``
+    and ``rotary_inertia``, see :class:`~needlegen.spec.ModelSpec`)."""
+    return load_spec(_spec(basis, modes, elements, segments, rotary_inertia), root=root, regenerate=regenerate)
+
+
+def _spec(basis, modes, elements, segments, rotary_inertia, case: Case | None = None) -> ModelSpec:
+    if basis == "fem":
+        shaft = {"elements": elements or 16, "segments": tuple(segments), "rotary_inertia": rotary_inertia}
+    else:
+        shaft = {"modes": modes}
+    if case is not None:
+        return case.model_spec(basis, **shaft)
+    return ModelSpec(basis=basis, **shaft)
 
 
 def load_for_case(
-    case: Case, basis: str = "ritz", modes: int = 4, *, root: Path | None = None, regenerate: bool = False
+    case: Case,
+    basis: str = "ritz",
+    modes: int = 4,
+    *,
+    elements: int = 0,
+    segments: tuple[int, ...] = (),
+    rotary_inertia: bool = False,
+    root: Path | None = None,
+    regenerate: bool = False,
 ) -> Model:
     """The model a case needs (the standard one, or one with the case's compiled-in loads)."""
-    return load_spec(case.model_spec(basis, modes), root=root, regenerate=regenerate)
+    spec = _spec(basis, modes, elements, segments, rotary_inertia, case=case)
+    return load_spec(spec, root=root, regenerate=regenerate)

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["run_benchmark", "time_single_step", "time_batch_step", "baseline_paper_fixed"]
+__all__ = ["run_benchmark", "run_shaft_benchmark", "time_single_step", "time_batch_step", "baseline_paper_fixed"]
 
 
 def _best(fn, repeats: int = 5) -> float:
@@ -187,4 +187,82 @@ def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = T
                 f"{r['speedup_same_accuracy']:6.1f}"
             )
         lines.append(line)
+    return rows, "\n".join(lines)
+
+
+def run_shaft_benchmark(
+    elements=(4, 8, 16, 32), modes=(4, 8, 12), steps: int = 5000, root: Path | None = None
+) -> tuple[list[dict], str]:
+    """Cost against accuracy for both bases, to choose the cheapest model for a given accuracy.
+
+    Per model (fresh generation in a temporary folder): derivation, CasADi, C generation and
+    compile times, C size, microseconds per single step and per batch step, the relative error of
+    the first bending frequency against Euler-Bernoulli, of the first torsion and axial
+    frequencies (fem), and the RMS error of Fz over its peak on paper-fixed at F_B = 0.05 N
+    (fixed step 1e-4 s) against the converged answer: the rtol 1e-10 reference solution of the
+    Rayleigh-Ritz model with the most modes in the run (its spatial error is below 1e-5 for
+    this load). The Rayleigh-Ritz rows are the side-by-side baseline.
+    """
+    from .cases import paper_fixed
+    from .modal import closed_form_hz
+    from .pipeline import generate
+    from .runtime import Model
+    from .spec import ModelSpec
+
+    case = paper_fixed(F_B=0.05)
+    specs = [ModelSpec(modes=n) for n in modes] + [ModelSpec(basis="fem", elements=n) for n in elements]
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="needlegen-bench-") as tmp:
+        built = []
+        for spec in specs:
+            rep = generate(spec, root=Path(tmp))
+            built.append((spec, rep, Model(rep.path)))
+        ref_model = max((b for b in built if b[0].basis == "ritz"), key=lambda b: b[0].modes, default=None)
+        ref = (ref_model[2] if ref_model else built[-1][2]).simulate_reference(case)
+        peak = np.abs(ref.F[:, 2]).max()
+        for spec, rep, model in built:
+            pd = model.params.defaults()
+            fam = {}
+            for md in model.natural_modes():
+                fam.setdefault(md.family, md.f_hz)
+            rel = {k: fam[k] / float(closed_form_hz(k, 1, pd)[0]) - 1 for k in fam}
+            sim = model.simulate(case)
+            rows.append(
+                {
+                    "model": spec.model_id,
+                    "basis": spec.basis,
+                    "size": spec.size,
+                    "n_elastic": spec.n_elastic,
+                    **{f"{k}_s": v for k, v in rep.timings.items()},
+                    "total_s": sum(rep.timings.values()),
+                    "c_kB": rep.c_bytes / 1024,
+                    "single_step_us": time_single_step(model, steps),
+                    "batch_step_us": time_batch_step(model, batches=5),
+                    "f1_bending_rel_err": rel["bending-y"],
+                    "f1_torsion_rel_err": rel.get("torsion", float("nan")),
+                    "f1_axial_rel_err": rel.get("axial", float("nan")),
+                    "paper_fixed_Fz_rms_err": float(np.sqrt(np.mean((sim.F[:, 2] - ref.F[:, 2]) ** 2)) / peak),
+                }
+            )
+    head = (
+        f"{'model':<10} {'nf':>4} {'derive':>7} {'casadi':>7} {'C gen':>6} {'compile':>8} {'total':>7} {'C kB':>7} "
+        f"{'1 step':>7} {'batch':>7} {'f1 bend':>9} {'f1 tors':>9} {'f1 axial':>9} {'Fz err':>8}"
+    )
+    units = (
+        f"{'':<10} {'':>4} {'s':>7} {'s':>7} {'s':>6} {'s':>8} {'s':>7} {'':>7} "
+        f"{'us':>7} {'us':>7} {'rel':>9} {'rel':>9} {'rel':>9} {'rms/pk':>8}"
+    )
+    lines = [
+        f"needlegen shaft benchmark on {platform.machine()} {platform.processor() or ''} "
+        f"(Python {platform.python_version()}); paper-fixed, F_B = 0.05 N, dt = 1e-4 s",
+        head,
+        units,
+    ]
+    for r in rows:
+        lines.append(
+            f"{r['model']:<10} {r['n_elastic']:>4} {r['derivation_s']:7.2f} {r['casadi_s']:7.2f} "
+            f"{r['c_generation_s']:6.2f} {r['compile_s']:8.2f} {r['total_s']:7.2f} {r['c_kB']:7.0f} "
+            f"{r['single_step_us']:7.2f} {r['batch_step_us']:7.2f} {r['f1_bending_rel_err']:9.1e} "
+            f"{r['f1_torsion_rel_err']:9.1e} {r['f1_axial_rel_err']:9.1e} {r['paper_fixed_Fz_rms_err']:8.1e}"
+        )
     return rows, "\n".join(lines)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-__all__ = ["heaviside", "skew", "quat_to_rotation"]
+__all__ = ["heaviside", "skew", "quat_to_rotation", "lu_solve"]
 
 
 def heaviside(z):
@@ -32,3 +32,59 @@ def quat_to_rotation(e):
         ca.horzcat(2 * (e1 * e2 + e0 * e3), 1 - 2 * (e1**2 + e3**2), 2 * (e2 * e3 - e0 * e1)),
         ca.horzcat(2 * (e1 * e3 - e0 * e2), 2 * (e2 * e3 + e0 * e1), 1 - 2 * (e1**2 + e2**2)),
     )
+
+
+def lu_solve(S: ca.SX, B: ca.SX) -> ca.SX:
+    """X with S X = B, by Gaussian elimination without pivoting on the sparsity of S (symbolic).
+
+    The elimination runs in the given row/column order and touches only structural nonzeros and
+    their fill, so a banded S (finite elements, node-major) costs O(n b^2) instructions for
+    half-bandwidth b; CasADi's own ``solve`` on SX does a dense QR of each irreducible block,
+    O(n^3). Without pivoting this is for matrices whose symmetric part is positive definite (the
+    integrator's Newton matrix: mass plus stiffness plus a skew gyroscopic part, and the mass
+    matrix itself), for which every pivot is positive (Golub & Van Loan, *Matrix Computations*,
+    4th ed., sec. 4.2: LU of a positive definite, not necessarily symmetric, matrix).
+    """
+    n = S.size1()
+    if S.size2() != n:
+        raise ValueError("lu_solve needs a square matrix")
+    rows: list[dict[int, ca.SX]] = [dict() for _ in range(n)]
+    r_idx, c_idx = S.sparsity().get_triplet()
+    nz = S.nonzeros()
+    for k, (i, j) in enumerate(zip(r_idx, c_idx)):
+        if not ca.SX(nz[k]).is_zero():
+            rows[i][j] = nz[k]
+    B = ca.SX(B)
+    m = B.size2()
+    rhs = [[B[i, c] for c in range(m)] for i in range(n)]
+    cols: list[set[int]] = [set() for _ in range(n)]  # rows below the diagonal holding column k
+    for i in range(n):
+        for j in rows[i]:
+            if j < i:
+                cols[j].add(i)
+    inv = [None] * n
+    for k in range(n):
+        if k not in rows[k]:
+            raise ValueError(f"lu_solve: structural zero pivot at {k}; reorder the unknowns")
+        inv[k] = 1 / rows[k][k]
+        upper = [(j, v) for j, v in rows[k].items() if j > k]
+        for i in sorted(cols[k]):
+            f = rows[i].pop(k) * inv[k]
+            for j, v in upper:
+                if j in rows[i]:
+                    rows[i][j] = rows[i][j] - f * v
+                else:
+                    rows[i][j] = -f * v
+                    if j < i:
+                        cols[j].add(i)
+            for c in range(m):
+                rhs[i][c] = rhs[i][c] - f * rhs[k][c]
+    x: list[list] = [None] * n  # type: ignore[list-item]
+    for k in reversed(range(n)):
+        acc = list(rhs[k])
+        for j, v in rows[k].items():
+            if j > k:
+                for c in range(m):
+                    acc[c] = acc[c] - v * x[j][c]
+        x[k] = [a * inv[k] for a in acc]
+    return ca.vertcat(*[ca.horzcat(*xx) for xx in x])

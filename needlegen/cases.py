@@ -65,11 +65,13 @@ class Case:
         if abs(steps - round(steps)) > 1e-6 * steps:
             raise CaseError(f"case {self.name!r}: t_end = {self.t_end} s must be a whole multiple of dt = {self.dt} s")
 
-    def model_spec(self, basis: str = "ritz", modes: int = 4) -> ModelSpec:
-        """The structure this case needs (its loads) for ``basis`` and ``modes``."""
+    def model_spec(self, basis: str = "ritz", modes: int = 4, **shaft) -> ModelSpec:
+        """The structure this case needs (its loads) for ``basis`` and ``modes`` (ritz) or ``shaft``
+        (fem: ``elements``, ``segments``, ``rotary_inertia``)."""
         return ModelSpec(
             basis=basis,
             modes=modes,
+            **shaft,
             tip_loads=self.tip_loads,
             distributed_loads=self.distributed_loads,
             extra_params=self.extra_params,

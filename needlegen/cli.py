@@ -40,7 +40,14 @@ def cmd_generate(args) -> int:
     from .spec import ModelSpec
 
     root = Path(args.out) if args.out else None
-    specs = [ModelSpec(basis=args.basis, modes=n) for n in args.modes]
+    if args.basis == "fem":
+        specs = [
+            ModelSpec(basis="fem", elements=n, rotary_inertia=args.rotary_inertia) for n in (args.elements or [16])
+        ]
+    else:
+        if args.elements or args.rotary_inertia:
+            raise ParameterError("--elements and --rotary-inertia need --basis fem")
+        specs = [ModelSpec(basis=args.basis, modes=n) for n in (args.modes or [4])]
     reports = []
     bar = tqdm(specs, desc="generate", unit="model", disable=args.json or not sys.stderr.isatty())
     for spec in bar:
@@ -87,45 +94,52 @@ def cmd_equations(args) -> int:
     from .equations import equations_text
     from .spec import ModelSpec
 
-    print(equations_text(ModelSpec(basis=args.basis, modes=args.modes), latex=args.latex), end="")
+    print(equations_text(ModelSpec(**_shaft(args, modes_default=1)), latex=args.latex), end="")
     return 0
 
 
 def cmd_modes(args) -> int:
-    import numpy as np
-
     from .api import load
-    from .bases.ritz import cantilever_roots
-    from .needles import section
+    from .modal import closed_form_hz
 
-    model = load(basis=args.basis, modes=args.modes, root=Path(args.root) if args.root else None)
+    model = load(**_shaft(args), root=Path(args.root) if args.root else None)
     p = model.parameters(_sets(args.set))
     pd = model.params.as_dict(p)
-    f = model.natural_frequencies(p)
-    sec = section(pd["Do"], pd["Di"])
-    b = cantilever_roots(model.modes)
-    f_eb = b**2 * np.sqrt(pd["E"] * sec.I / (pd["rho"] * sec.A * pd["L"] ** 4)) / (2 * np.pi)
+    uniform = "Do" in pd
     rows = []
     lines = [
         f"natural frequencies of {model.model_id} (clamped base), Hz",
-        f"{'k':>3} {'plane':>6} {'model':>14} {'Euler-Bernoulli':>16} {'rel. diff':>10}",
+        f"{'family':>10} {'k':>3} {'model':>14} {'closed form':>14} {'rel. diff':>10}",
     ]
-    fy, fz = f[0::2], f[1::2]  # the two planes have equal frequencies (round section)
-    for k in range(model.modes):
-        for plane, fk in (("y", fy[k]), ("z", fz[k])):
-            rel = fk / f_eb[k] - 1
-            rows.append(
-                {
-                    "k": k + 1,
-                    "plane": plane,
-                    "f_model_hz": float(fk),
-                    "f_euler_bernoulli_hz": float(f_eb[k]),
-                    "rel_diff": float(rel),
-                }
-            )
-            lines.append(f"{k + 1:>3} {plane:>6} {fk:14.6f} {f_eb[k]:16.6f} {rel:10.2e}")
+    for mode in model.natural_modes(p):
+        ref = float(closed_form_hz(mode.family, mode.index, pd)[0]) if uniform else float("nan")
+        rel = mode.f_hz / ref - 1
+        rows.append(
+            {
+                "family": mode.family,
+                "k": mode.index,
+                "f_model_hz": mode.f_hz,
+                "f_closed_form_hz": ref,
+                "rel_diff": rel,
+                "purity": mode.purity,
+            }
+        )
+        lines.append(f"{mode.family:>10} {mode.index:>3} {mode.f_hz:14.6f} {ref:14.6f} {rel:10.2e}")
+    if not uniform:
+        lines.append("(segmented needle: no closed form)")
     _emit(args, rows, "\n".join(lines))
     return 0
+
+
+def _shaft(args, modes_default: int = 4) -> dict:
+    """basis and size options of a command (one model)."""
+    if args.basis == "fem":
+        el = args.elements if isinstance(args.elements, int) else (args.elements or [16])[0]
+        return {"basis": "fem", "elements": el or 16, "rotary_inertia": bool(getattr(args, "rotary_inertia", False))}
+    if getattr(args, "elements", None) or getattr(args, "rotary_inertia", False):
+        raise ParameterError("--elements and --rotary-inertia need --basis fem")
+    modes = args.modes if isinstance(args.modes, int) else (args.modes or [modes_default])[0]
+    return {"basis": args.basis, "modes": modes}
 
 
 def cmd_simulate(args) -> int:
@@ -135,7 +149,7 @@ def cmd_simulate(args) -> int:
     from .cases import load_case
 
     case = load_case(args.case)
-    model = load_for_case(case, basis=args.basis, modes=args.modes, root=Path(args.root) if args.root else None)
+    model = load_for_case(case, **_shaft(args), root=Path(args.root) if args.root else None)
     kw = {"params": _sets(args.set)}
     for k in ("dt", "output_dt", "t_end"):
         if getattr(args, k) is not None:
@@ -187,10 +201,22 @@ def cmd_case_show(args) -> int:
 
 
 def cmd_bench(args) -> int:
-    from .bench import run_benchmark
+    from .bench import run_benchmark, run_shaft_benchmark
 
+    if args.basis == "fem" or args.elements:
+        rows, text = run_shaft_benchmark(
+            elements=args.elements or [4, 8, 16, 32],
+            modes=args.modes or [4, 8, 12],
+            steps=args.steps,
+            root=Path(args.root) if args.root else None,
+        )
+        _emit(args, rows, text)
+        return 0
     rows, text = run_benchmark(
-        modes=args.modes, steps=args.steps, baseline=not args.no_baseline, root=Path(args.root) if args.root else None
+        modes=args.modes or [1, 2, 4, 8, 12],
+        steps=args.steps,
+        baseline=not args.no_baseline,
+        root=Path(args.root) if args.root else None,
     )
     _emit(args, rows, text)
     return 0
@@ -198,10 +224,20 @@ def cmd_bench(args) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
-        prog="needlegen", description="Real-time dynamic models of surgical needles (FFR, Rayleigh-Ritz)."
+        prog="needlegen",
+        description="Real-time dynamic models of surgical needles (FFR; Rayleigh-Ritz modes or beam elements).",
     )
     ap.add_argument("-v", "--verbose", action="store_true", help="log progress")
     sub = ap.add_subparsers(dest="command", required=True)
+
+    def shaft(p, modes_default, many=False):
+        p.add_argument("--basis", default="ritz", choices=["ritz", "fem"], help="shaft discretisation")
+        nargs = "+" if many else None
+        p.add_argument(
+            "--modes", type=int, nargs=nargs, default=None, help=f"ritz: modes per bending plane ({modes_default})"
+        )
+        p.add_argument("--elements", type=int, nargs=nargs, default=None, help="fem: number of beam elements (16)")
+        p.add_argument("--rotary-inertia", action="store_true", help="fem: rotary inertia of the bending slopes")
 
     def common(p, json_flag=True, root=True):
         if json_flag:
@@ -210,8 +246,7 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--root", help="models folder (default: $NEEDLEGEN_MODELS or the repository's generated/)")
 
     g = sub.add_parser("generate", help="derive, code-generate and compile models")
-    g.add_argument("--basis", default="ritz")
-    g.add_argument("--modes", type=int, nargs="+", default=[4], help="modes per bending plane (one model each)")
+    shaft(g, "default 4; one model each", many=True)
     g.add_argument("--out", help="models folder (default: $NEEDLEGEN_MODELS or generated/)")
     g.add_argument("--force", action="store_true", help="replace existing model folders")
     g.add_argument("--no-compile", action="store_true", help="write C and metadata only")
@@ -223,22 +258,19 @@ def build_parser() -> argparse.ArgumentParser:
     sp_.set_defaults(func=cmd_list)
 
     e = sub.add_parser("equations", help="print the derived equations of motion (SymPy)")
-    e.add_argument("--basis", default="ritz")
-    e.add_argument("--modes", type=int, default=1)
+    shaft(e, "default 1")
     e.add_argument("--latex", action="store_true")
     e.set_defaults(func=cmd_equations)
 
     m = sub.add_parser("modes", help="natural frequencies of the clamped needle vs Euler-Bernoulli")
-    m.add_argument("--basis", default="ritz")
-    m.add_argument("--modes", type=int, default=4)
+    shaft(m, "default 4")
     m.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     common(m)
     m.set_defaults(func=cmd_modes)
 
     s = sub.add_parser("simulate", help="simulate a built-in case or a TOML case file; write CSV and plot")
     s.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
-    s.add_argument("--basis", default="ritz")
-    s.add_argument("--modes", type=int, default=4)
+    shaft(s, "default 4")
     s.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     s.add_argument("--dt", type=float, help="internal time step [s] (default: the case's, 1e-4)")
     s.add_argument("--output-dt", type=float, help="output interval [s] (default 1e-3)")
@@ -257,7 +289,13 @@ def build_parser() -> argparse.ArgumentParser:
     cs.set_defaults(func=cmd_case_show)
 
     b = sub.add_parser("bench", help="benchmark generation and step times against a SymPy/SciPy baseline")
-    b.add_argument("--modes", type=int, nargs="+", default=[1, 2, 4, 8, 12])
+    b.add_argument(
+        "--basis", default="ritz", choices=["ritz", "fem"], help="fem: the cost/accuracy table of both bases"
+    )
+    b.add_argument(
+        "--modes", type=int, nargs="+", default=None, help="ritz mode counts (default 1 2 4 8 12; with fem: 4 8 12)"
+    )
+    b.add_argument("--elements", type=int, nargs="+", default=None, help="fem element counts (default 4 8 16 32)")
     b.add_argument("--steps", type=int, default=20000, help="timed steps per measurement")
     b.add_argument("--no-baseline", action="store_true", help="skip the plain-Python baseline")
     common(b)

@@ -1,6 +1,9 @@
 """C text and metadata of a model, and the atomic write of a model folder.
 
-A model folder (``generated/<model-id>/``) holds ``model.c`` and ``metadata.json``. The text is
+A model folder (``generated/<model-id>/``) holds ``model.c`` (the functions of the stepping and
+simulation loops), ``model_aux.c`` (the analysis functions: Jacobians, full-system matrices) and
+``metadata.json``; the two C files are compiled with different optimisation
+(:data:`needlegen.build.C_FILES`). The text is
 produced first (:func:`render`), then written (:func:`write_model`) into a temporary folder that
 is renamed into place, so an interrupted or concurrent generation never leaves half a model.
 Same spec, same generator, same tool versions: the same bytes (no timestamps, sorted keys).
@@ -36,8 +39,10 @@ GENERATOR_FILES = (
     "integrators.py",
     "codegen.py",
     "pipeline.py",
+    "build.py",
     "bases/ritz.py",
     "symbolic/ritz.py",
+    "symbolic/fem.py",
     "symbolic/bases.py",
     "symbolic/virtual_work.py",
 )
@@ -60,13 +65,22 @@ def tool_versions() -> dict[str, str]:
     return {"casadi": ca.__version__, "sympy": sympy.__version__, "format": str(FORMAT_VERSION)}
 
 
+#: Functions generated into model.c (compiled with optimisation); the rest go to model_aux.c.
+HOT_FUNCTIONS = ("tip", "ode", "step", "init", "batch")
+
+
 @dataclass
 class RenderedModel:
-    """The text of a model folder: C source and metadata JSON."""
+    """The text of a model folder: C sources (file name -> text) and metadata JSON."""
 
     model_id: str
-    c_source: str
+    c_sources: dict[str, str]
     metadata: dict
+
+    @property
+    def c_source(self) -> str:
+        """The main C file (model.c)."""
+        return self.c_sources["model.c"]
 
     @property
     def metadata_text(self) -> str:
@@ -91,29 +105,32 @@ def signatures(functions: list[ca.Function]) -> dict:
 
 
 def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> RenderedModel:
-    """C source (one file, all functions) and metadata for ``spec``."""
+    """C sources (model.c: :data:`HOT_FUNCTIONS`; model_aux.c: the others) and metadata for ``spec``."""
+    from .build import C_FILES, digest_of_texts
+
     names = [f.name() for f in functions]
     for n in names:
         if n in ("jac", "hess") or n.startswith("jac_"):
             raise SpecError(f"function name {n!r} is reserved by CasADi")
-    cg = ca.CodeGenerator("model.c", {"with_header": False, "verbose": False})
+    main, aux = C_FILES
+    gens = {nm: ca.CodeGenerator(nm, {"with_header": False, "verbose": False}) for nm in C_FILES}
     for f in functions:
-        cg.add(f)
-    c_source = cg.dump()
-    c_sha = hashlib.sha256(c_source.encode()).hexdigest()
+        gens[main if f.name() in HOT_FUNCTIONS else aux].add(f)
+    sources = {nm: g.dump() for nm, g in gens.items()}
     meta = {
         "model_id": spec.model_id,
         "spec": spec.to_json(),
         "spec_hash": spec.spec_hash(),
         "generator_hash": generator_hash(),
-        "c_sha256": c_sha,
-        "c_bytes": len(c_source.encode()),
+        "c_sha256": digest_of_texts(sources),
+        "c_files": {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()},
+        "c_bytes": sum(len(t.encode()) for t in sources.values()),
         "tools": tool_versions(),
         "parameters": spec.parameter_table().to_json(),
         "functions": signatures(functions),
         **extra,
     }
-    return RenderedModel(model_id=spec.model_id, c_source=c_source, metadata=meta)
+    return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta)
 
 
 def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Path:
@@ -128,7 +145,8 @@ def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Pat
         raise ModelExistsError(f"{final} exists; pass force=True (CLI: --force) to regenerate it")
     tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{rendered.model_id}-", dir=root))
     try:
-        (tmp / "model.c").write_text(rendered.c_source)
+        for nm, text in rendered.c_sources.items():
+            (tmp / nm).write_text(text)
         (tmp / "metadata.json").write_text(rendered.metadata_text)
         (tmp / ".gitignore").write_text("build/\n")
         os.chmod(tmp, 0o755)

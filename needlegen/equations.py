@@ -16,16 +16,28 @@ def equations_text(spec: ModelSpec, latex: bool = False) -> str:
     s = d.s
     nf = spec.n_elastic
     fmt = sp.latex if latex else (lambda e: sp.sstr(sp.factor_terms(e)))
+    if spec.basis == "ritz":
+        what = f"{spec.modes} cantilever mode(s) per bending plane"
+        basis_lines = [
+            f"# q{0}..q{spec.modes - 1}: bending along y_f; q{spec.modes}..q{nf - 1}: bending along z_f [m]",
+            "# Section: A_s = pi/4 (Do^2 - Di^2), I_s = pi/64 (Do^4 - Di^4); rho A_s per length; E I_s bending",
+            "# Shape invariants (orthonormal cantilever modes phi_k, xi = x/L): a_k = int phi_k, b_k = int xi phi_k,",
+            "#   int phi_k phi_l = delta_kl, int phi_k'' phi_l'' = beta_k^4 delta_kl, phi_k(1) = +-2",
+            "# Values: " + ", ".join(f"{k} = {v:.12g}" for k, v in d.basis.symbol_values.items()),
+        ]
+    else:
+        what = f"{spec.elements} Euler-Bernoulli frame element(s)"
+        basis_lines = [
+            "# q[6(j-1) + 0..5] = [u_j, v_j, w_j, phi_j, v'_j, w'_j] of node j = 1..N (node 0 clamped)",
+            "# Section (one segment): A_s = pi/4 (Do^2 - Di^2), I_s = pi/64 (Do^4 - Di^4), J = 2 I_s, G = E/(2(1+nu))",
+            "# Element integrals of linear (axial, torsion) and cubic Hermite (bending) shape functions, exact",
+        ]
     lines = [
-        f"# Equations of motion of {spec.model_id}: {spec.modes} cantilever mode(s) per bending plane",
+        f"# Equations of motion of {spec.model_id}: {what}",
         "# M(q) zdd + h(q, qd, omega) = Q_ext + Q_c - [0; 0; C qd + K q]",
         "# z = (R_f, pi, q_f): base translation (components in f), base rotation (in f), elastic coordinates",
         "# zdd = [a_f; alpha; qdd] with a_f = A^T Rdd (A: f -> F); omega = (w0, w1, w2), alpha = (al0, al1, al2) in f",
-        f"# q{0}..q{spec.modes - 1}: bending along y_f; q{spec.modes}..q{nf - 1}: bending along z_f [m]",
-        "# Section: A_s = pi/4 (Do^2 - Di^2), I_s = pi/64 (Do^4 - Di^4); rho A_s per length; E I_s bending stiffness",
-        "# Shape invariants (orthonormal cantilever modes phi_k, xi = x/L): a_k = int phi_k, b_k = int xi phi_k,",
-        "#   int phi_k phi_l = delta_kl, int phi_k'' phi_l'' = beta_k^4 delta_kl, phi_k(1) = +-2",
-        "# Values: " + ", ".join(f"{k} = {v:.12g}" for k, v in d.basis.symbol_values.items()),
+        *basis_lines,
         "# The reaction wrench (force, moment about A, on the shaft, in f) is lambda = (M zdd + h - Q_ext)[0:6];",
         "#   in F: F = A lambda[0:3], M = A lambda[3:6]. Heaviside(x) is 1/2 at x = 0.",
         "",

@@ -12,7 +12,8 @@ Inputs (names as in the generated C and the metadata):
 Output y (10) of the step: [F (3), M (3), tip (3), res (1)]: reaction force [N] and moment about
 A [N m] that the base applies to the shaft, in F; elastic tip displacement in F [m]; the relative
 residual |r|_1 / (|dr/dq q|_1 + |dr/dqd qd|_1 + |dr/dqdd qdd|_1) of the step's equations after
-the Newton iterations (NaN or inf when any state or output is not finite).
+the Newton iterations, 0 for linear elastic equations (one Newton update solves them exactly, so
+the check is skipped); NaN or inf when any state or output is not finite.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .casadi_ops import quat_to_rotation
+from .casadi_ops import lu_solve, quat_to_rotation
 from .integrators import genalpha_coefficients
 from .symbolic.virtual_work import DerivedModel
 from .to_casadi import to_casadi
@@ -29,6 +30,18 @@ from .to_casadi import to_casadi
 __all__ = ["ModelFunctions", "build_functions", "Y_NAMES", "SPARSE_OUTPUTS"]
 
 SPARSE_OUTPUTS = ("mass_jac_q", "mass_jac_p")
+FEM_SPARSE_OUTPUTS = (
+    "residual_jac_q",
+    "residual_jac_qd",
+    "residual_jac_qdd",
+    "residual_jac_p",
+    "elastic_matrices",
+    "mass_f",
+    "mass",
+    "force_jac_q",
+    "force_jac_v",
+    "force_jac_p",
+)
 Y_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z", "res")
 
 
@@ -115,20 +128,45 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     linear = not any(ca.depends_on(Jz, zz) for zz in (q, qd, qdd))
     iters = spec.newton_iterations or (1 if linear else 4)
 
+    # linear solver of the Newton update (and of the ODE's mass matrix): CasADi's sparse symbolic
+    # QR ("symbolic") keeps block-structured matrices small (Rayleigh-Ritz with the built-in loads
+    # gives 2x2 blocks); a banded matrix (finite elements) goes to the symbolic banded LU ("lu",
+    # O(n b^2)); a dense one (state-dependent custom loads) would expand into O(nf^3)
+    # instructions, so it goes to CasADi's generated sparse QR routine ("qr") instead
+    solver = spec.linear_solver
+    if solver == "auto":
+        if spec.basis == "fem":
+            solver = "lu"
+        else:
+            S_pattern = ca.jacobian(r, qdd) + ca.jacobian(r, q) + ca.jacobian(r, qd)
+            solver = "symbolic" if (S_pattern.nnz() <= 4 * nf or nf <= 8) else "qr"
+
     # explicit ODE (reference path): qdd = -Mff^-1 r(qdd = 0) since r is affine in qdd
     Mee = ca.jacobian(r, qdd)
     r0 = ca.substitute(r, qdd, ca.DM.zeros(nf))
-    acc = -ca.solve(Mee, r0)
-    fns.append(ca.Function("ode", [t, q, qd, b, p, u], [acc], ["t", "q", "qd", "b", "p", "u"], ["qdd"]))
-    fns.append(
-        ca.Function(
-            "ode_jac",
-            [t, q, qd, b, p, u],
-            [ca.jacobian(acc, q), ca.jacobian(acc, qd)],
-            ["t", "q", "qd", "b", "p", "u"],
-            ["dqdd_dq", "dqdd_dqd"],
+    ode_in, ode_names = [t, q, qd, b, p, u], ["t", "q", "qd", "b", "p", "u"]
+    if solver == "lu":
+        acc = -lu_solve(Mee, r0)
+        fns.append(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        # d qdd / d(q, qd) = -Mff^-1 dr/d(q, qd): a dense result; one generated sparse QR with 2 nf
+        # right-hand sides instead of differentiating the unrolled elimination
+        parts = ca.Function("ode_parts", ode_in, [Mee, ca.jacobian(r0, q), ca.jacobian(r0, qd)])
+        mx_in = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
+        Mm, Jq, Jqd = parts(*mx_in)
+        sol = -ca.solve(Mm, ca.horzcat(Jq, Jqd), "qr")
+        fns.append(ca.Function("ode_jac", mx_in, [sol[:, :nf], sol[:, nf:]], ode_names, ["dqdd_dq", "dqdd_dqd"]))
+    else:
+        acc = -ca.solve(Mee, r0)
+        fns.append(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        fns.append(
+            ca.Function(
+                "ode_jac",
+                ode_in,
+                [ca.jacobian(acc, q), ca.jacobian(acc, qd)],
+                ode_names,
+                ["dqdd_dq", "dqdd_dqd"],
+            )
         )
-    )
 
     # ---------------------------------------------------------------- full system
     qfull = SX.sym("qfull", 7 + nf)
@@ -196,7 +234,9 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
         + 1e-300
     )
-    rel = ca.norm_1(res1) / scale
+    # linear elastic equations: the single Newton update solves them exactly (to round-off), so the
+    # residual check, which costs as much as the update, is skipped and res reports 0
+    rel = 0 if linear else ca.norm_1(res1) / scale
     F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qs, b1, u1])
     tip1 = ca.substitute(tip, ca.vertcat(q, b), ca.vertcat(q1, b1))
     x1 = ca.vertcat(q1, v1, qs, a1)
@@ -205,20 +245,13 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1)))
     finish = ca.Function("finish", [x, t1, integ, b1, p, u1, qs], [x1, ca.vertcat(F1, M1, tip1, health)])
 
-    # linear solver of the Newton update: CasADi's sparse symbolic QR keeps structured matrices
-    # small (the built-in loads give 2x2 blocks); a dense matrix (state-dependent custom loads)
-    # would expand into O(nf^3) instructions, so it goes to the generated sparse QR routine instead
-    S_nnz = int(newton.sparsity_out(0).nnz())
-    solver = spec.linear_solver
-    if solver == "auto":
-        solver = "symbolic" if (S_nnz <= 4 * nf or nf <= 8) else "qr"
     names_in = ["x", "t1", "integ", "b1", "p", "u1"]
-    if solver == "symbolic":
+    if solver in ("symbolic", "lu"):
         ins = [x, t1, integ, b1, p, u1]
         qdd1 = qddn
         for _ in range(iters):
             S, rr = newton(*ins, qdd1)
-            qdd1 = qdd1 - ca.solve(S, rr)
+            qdd1 = qdd1 - (lu_solve(S, rr) if solver == "lu" else ca.solve(S, rr))
         x1, y1 = ca.cse(finish(*ins, qdd1))
         step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
     else:
@@ -229,11 +262,14 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
             qdd1 = qdd1 - ca.solve(S, rr, "qr")
         x1, y1 = finish(*ins, qdd1)
         step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+    step = _cse(_dense(step))  # batch must call this very function (else the C holds two copies)
     fns.append(step)
 
-    # consistent initial state: qdd0 from the equations, a0 = qdd0
-    x0 = ca.vertcat(q, qd, acc, acc)
-    fns.append(ca.Function("init", [t, q, qd, b, p, u], [x0], ["t", "q", "qd", "b", "p", "u"], ["x0"]))
+    # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
+    ode_f = fns[[f.name() for f in fns].index("ode")] = _cse(fns[[f.name() for f in fns].index("ode")])
+    mi = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
+    a0 = ode_f(*mi)
+    fns.append(ca.Function("init", mi, [ca.vertcat(mi[1], mi[2], a0, a0)], ode_names, ["x0"]))
 
     # many steps in one call
     N = spec.batch_steps
@@ -249,8 +285,11 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     fns.append(
         ca.Function("batch", [X0, Tt, In, Bm, Pm, Um], [Xs, Ys], ["x", "t1", "integ", "b1", "p", "u1"], ["X", "Y"])
     )
-    # dense outputs for the ctypes path; the (large, rarely called) mass-matrix Jacobians stay sparse
-    fns = [_cse(f if f.name() in SPARSE_OUTPUTS else _dense(f)) for f in fns]
+    # dense outputs for the ctypes path; large, rarely called matrix functions stay sparse (the
+    # runtime densifies them): the mass-matrix Jacobians always, every matrix output for elements
+    sparse = set(SPARSE_OUTPUTS) | (set(FEM_SPARSE_OUTPUTS) if spec.basis == "fem" else set())
+    done = {"step", "batch", "init", "ode"}
+    fns = [f if f.name() in done else _cse(f if f.name() in sparse else _dense(f)) for f in fns]
     return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters, linear_solver=solver)
 
 

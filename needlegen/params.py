@@ -19,7 +19,14 @@ import numpy as np
 
 from .errors import ParameterError
 
-__all__ = ["Parameter", "BASE_PARAMETERS", "ParameterTable", "validate_physical"]
+__all__ = [
+    "Parameter",
+    "BASE_PARAMETERS",
+    "SECTION_NAMES",
+    "ParameterTable",
+    "segmented_parameters",
+    "validate_physical",
+]
 
 
 @dataclass(frozen=True)
@@ -50,6 +57,30 @@ BASE_PARAMETERS: tuple[Parameter, ...] = (
     Parameter("Jh_x", "kg m^2", 0.0, "hub moment of inertia about the shaft axis x_f, at A"),
     Parameter("Jh_t", "kg m^2", 0.0, "hub moment of inertia about a transverse axis through A"),
 )
+
+
+#: The parameters that describe the shaft's section and material (one set per segment when segmented).
+SECTION_NAMES = ("Do", "Di", "E", "nu", "rho")
+
+
+def segmented_parameters(n_segments: int) -> list[Parameter]:
+    """Parameter table of a needle made of ``n_segments`` segments (FEM basis), from the clamp A.
+
+    L stays the free length; segment k (1-based) has its own section and material (``Do_k``,
+    ``Di_k``, ``E_k``, ``nu_k``, ``rho_k``) and, except the last, its length ``len_k``; the last
+    segment runs to the tip: len_S = L - sum(len_k). Defaults: the reference needle, equal lengths.
+    """
+    by_name = {p.name: p for p in BASE_PARAMETERS}
+    out = [by_name["L"]]
+    L0 = by_name["L"].default
+    for k in range(1, n_segments):
+        out.append(Parameter(f"len_{k}", "m", L0 / n_segments, f"length of segment {k} (from the clamp A)"))
+    for k in range(1, n_segments + 1):
+        for nm in SECTION_NAMES:
+            b = by_name[nm]
+            out.append(Parameter(f"{nm}_{k}", b.unit, b.default, f"segment {k}: {b.doc}"))
+    out += [p for p in BASE_PARAMETERS if p.name != "L" and p.name not in SECTION_NAMES]
+    return out
 
 
 class ParameterTable:
@@ -112,6 +143,23 @@ def validate_physical(values: Mapping[str, float]) -> None:
             raise ParameterError(msg)
 
     g = values.get
+    seg = sorted({int(k[3:]) for k in values if k.startswith("Do_") and k[3:].isdigit()})
+    for k in seg:  # a segmented needle: check each segment like the uniform one
+        sub = {nm: values[f"{nm}_{k}"] for nm in SECTION_NAMES if f"{nm}_{k}" in values}
+        try:
+            validate_physical(sub)
+        except ParameterError as exc:
+            names = ", ".join(f"{nm}_{k}" for nm in sub)
+            raise ParameterError(f"segment {k}: {exc} (parameters {names})") from None
+    lens = [v for k, v in values.items() if k.startswith("len_")]
+    for k, v in values.items():
+        if k.startswith("len_"):
+            need(v > 0, f"segment length {k} must be > 0 m, got {v}")
+    if lens and "L" in values:
+        need(
+            sum(lens) < g("L"),
+            f"the segment lengths len_k add up to {sum(lens)} m, which leaves no last segment within L = {g('L')} m",
+        )
     if "L" in values:
         need(g("L") > 0, f"length L must be > 0 m, got {g('L')}")
     if "Do" in values:

@@ -56,11 +56,18 @@ def _layout(spec: ModelSpec, mf) -> dict:
     from .functions import Y_NAMES
     from .symbolic.virtual_work import BASE_LAYOUT
 
-    n = spec.modes
-    qnames = [f"y-bending mode {k + 1} [m]" for k in range(n)] + [f"z-bending mode {k + 1} [m]" for k in range(n)]
+    if spec.basis == "ritz":
+        n = spec.modes
+        qnames = [f"y-bending mode {k + 1} [m]" for k in range(n)] + [f"z-bending mode {k + 1} [m]" for k in range(n)]
+        size = {"modes": n}
+    else:
+        what = ("u (axial) [m]", "v (y) [m]", "w (z) [m]", "phi (torsion) [rad]", "v' (slope dv/dx) [-]")
+        what += ("w' (slope dw/dx) [-]",)
+        qnames = [f"node {j} {w}" for j in range(1, spec.elements + 1) for w in what]
+        size = {"elements": spec.elements, "segments": list(spec.segments) or [spec.elements]}
     return {
         "basis": spec.basis,
-        "modes": n,
+        **size,
         "n_elastic": spec.n_elastic,
         "q": qnames,
         "b": [{"name": nm, "size": sz, "unit": un, "doc": doc} for nm, sz, un, doc in BASE_LAYOUT],

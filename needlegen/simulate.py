@@ -21,7 +21,7 @@ def _setup(model: Model, case: Case | None, params, dt, output_dt, t_end):
     from .cases import Case
 
     case = case or Case(name="custom")
-    need = case.model_spec(model.spec.basis, model.modes)
+    need = case.model_spec(**model.spec.shaft())
     if need.structure_key() != model.spec.structure_key():
         raise CaseError(
             f"case {case.name!r} needs a model with its own loads ({need.model_id}); "

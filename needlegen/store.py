@@ -6,7 +6,6 @@ install), else ``~/.cache/needlegen/models``.
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 from dataclasses import dataclass
@@ -68,7 +67,7 @@ class ModelStatus:
 
 
 def model_status(model_dir: Path) -> ModelStatus:
-    from .build import library_path
+    from .build import library_path, sources_digest
     from .codegen import generator_hash
 
     model_dir = Path(model_dir)
@@ -76,12 +75,14 @@ def model_status(model_dir: Path) -> ModelStatus:
         meta = read_metadata(model_dir)
     except CorruptModelError as exc:
         return ModelStatus(model_dir.name, model_dir, False, False, False, str(exc))
-    src = model_dir / "model.c"
-    if not src.exists():
-        return ModelStatus(meta["model_id"], model_dir, False, False, False, "model.c is missing")
-    sha = hashlib.sha256(src.read_bytes()).hexdigest()
+    try:
+        sha = sources_digest(model_dir)
+    except CorruptModelError as exc:
+        return ModelStatus(meta["model_id"], model_dir, False, False, False, str(exc))
     if sha != meta["c_sha256"]:
-        return ModelStatus(meta["model_id"], model_dir, False, False, False, "model.c does not match its recorded hash")
+        return ModelStatus(
+            meta["model_id"], model_dir, False, False, False, "the C files do not match their recorded hash"
+        )
     stale = meta["generator_hash"] != generator_hash()
     built = library_path(model_dir, sha).exists()
     return ModelStatus(meta["model_id"], model_dir, True, stale, built, "stale: generator changed" if stale else "")

@@ -123,4 +123,4 @@ def test_load_parameter_names_may_not_shadow_needlegen_symbols(tmp_path, name):
 
 def test_unknown_linear_solver():
     with pytest.raises(ng.SpecError, match="linear_solver"):
-        ng.ModelSpec(modes=4, linear_solver="lu")
+        ng.ModelSpec(modes=4, linear_solver="cholesky")

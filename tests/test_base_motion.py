@@ -9,7 +9,8 @@ from .conftest import section_props
 
 
 @pytest.mark.parametrize("axis", [0, 2])
-def test_uniformly_accelerating_base_mean_reaction_is_total_mass_times_acceleration(model4, axis):
+def test_uniformly_accelerating_base_mean_reaction_is_total_mass_times_acceleration(basis_model, axis):
+    model4 = basis_model
     a = 3.0  # m/s^2
     pos = ["0", "0", "0"]
     pos[axis] = f"0.5*{a}*t**2"
@@ -23,7 +24,7 @@ def test_uniformly_accelerating_base_mean_reaction_is_total_mass_times_accelerat
     expected = np.zeros(3)
     expected[axis] = mass * a
     np.testing.assert_allclose(mean, expected, rtol=1e-3, atol=1e-6 * mass * a)
-    if axis == 0:  # no axial flexibility: exactly rigid
+    if axis == 0 and model4.basis == "ritz":  # no axial flexibility: exactly rigid
         np.testing.assert_allclose(res.F[:, 0], mass * a, rtol=1e-12)
 
 
@@ -32,11 +33,32 @@ def _energy(model, res, case, p):
     return np.array([sum(model.energy(q, qd, b, p)) for q, qd, b in zip(res.q, res.qd, B)]), B
 
 
-def test_undamped_fixed_base_energy_is_conserved_by_the_trapezoidal_member(model4):
-    m = model4
+def _deflected(m):
+    """A static deflection in both planes (tip force 0.05 N along z_f and 0.03 N along y_F)."""
+    return m.static_deflection(p=m.parameters(F_B=0.05, t_B=0.0), t=1.0, u=(0.0, 0.03, 0.0))
+
+
+def _first_modes(m):
+    """The first bending mode in each plane, 1 mm and 0.5 mm at the tip: only resolved frequencies.
+
+    A static deflection of the element model holds some of every mode up to 10^5 Hz, where no
+    practical step is in the asymptotic range of the scheme's dissipation."""
+    from scipy.linalg import eigh
+
+    M, _, K = m.elastic_matrices()
+    _, X = eigh(K, M, subset_by_index=[0, 1])
+    q = np.zeros(m.nf)
+    for x, target in zip(X.T, (1e-3, 5e-4)):
+        tip = m.tip(x)
+        k = int(np.argmax(np.abs(tip)))
+        q += x * target / tip[k]
+    return q
+
+
+def test_undamped_fixed_base_energy_is_conserved_by_the_trapezoidal_member(basis_model):
+    m = basis_model
     p = m.parameters(mu=0.0, kappa=0.0, F_B=0.0)
-    q0 = m.static_deflection(p=m.parameters(F_B=0.05, t_B=0.0), t=1.0)
-    q0[0] = 0.3 * q0[m.modes]  # deflect both planes
+    q0 = _deflected(m)
     case = ng.Case(
         name="free", t_end=1.0, dt=1e-4, output_dt=1e-3, rho_inf=1.0, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
     )
@@ -45,11 +67,11 @@ def test_undamped_fixed_base_energy_is_conserved_by_the_trapezoidal_member(model
     assert np.max(np.abs(E / E[0] - 1)) < 1e-10
 
 
-def test_numerical_dissipation_vanishes_at_the_scheme_order(model4):
+def test_numerical_dissipation_vanishes_at_the_scheme_order(basis_model):
     """rho_inf < 1 dissipates; the energy error over a fixed time falls at least as h^2."""
-    m = model4
+    m = basis_model
     p = m.parameters(mu=0.0, kappa=0.0, F_B=0.0)
-    q0 = m.static_deflection(p=m.parameters(F_B=0.05, t_B=0.0), t=1.0)
+    q0 = _first_modes(m)
     errs = []
     for dt in (1e-4, 5e-5, 2.5e-5):
         case = ng.Case(
@@ -63,9 +85,9 @@ def test_numerical_dissipation_vanishes_at_the_scheme_order(model4):
     assert np.all(orders > 2.0), orders
 
 
-def test_power_balance_with_a_moving_rotating_base(models):
+def test_power_balance_with_a_moving_rotating_base(basis_model):
     """Undamped, unloaded: the work done by the base reaction equals the change of T + V."""
-    m = models(4)
+    m = basis_model
     params = {"mu": 0.0, "kappa": 0.0, "F_B": 0.0, "m_h": 0.001, "Jh_x": 1e-7, "Jh_t": 2e-7}
     p = m.parameters(params)
     mismatch = []

@@ -73,7 +73,7 @@ def test_generate_reports_stage_timings(tmp_path, capsys):
     assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert rows[0]["model_id"] == "ritz-n01" and set(rows[0]["timings_s"]) == {"derivation", "casadi", "c_generation"}
-    assert rows[0]["c_bytes"] == (tmp_path / "ritz-n01" / "model.c").stat().st_size
+    assert rows[0]["c_bytes"] == sum((tmp_path / "ritz-n01" / f).stat().st_size for f in ("model.c", "model_aux.c"))
     assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile"]) == 2
     assert "--force" in capsys.readouterr().err
 
@@ -83,3 +83,18 @@ def test_bench_smoke(capsys):
     assert main(["bench", "--modes", "1", "--steps", "200", "--no-baseline"]) == 0
     out = capsys.readouterr().out
     assert "needlegen benchmark" in out and out.strip().splitlines()[-1].split()[0] == "1"
+
+
+def test_fem_from_the_command_line(tmp_path, capsys):
+    assert main(["modes", "--basis", "fem", "--elements", "16", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    fams = {r["family"] for r in rows}
+    assert fams == {"bending-y", "bending-z", "axial", "torsion"} and len(rows) == 96
+    first = {r["family"]: r for r in reversed(rows)}  # the lowest of each family
+    assert all(abs(r["rel_diff"]) < 1e-3 for r in first.values())
+    argv = ["simulate", "paper-moving", "--basis", "fem", "--elements", "16", "--t-end", "1.5"]
+    assert main([*argv, "--no-plot", "--out", str(tmp_path), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["model"] == "fem-e16" and (tmp_path / "paper-moving.csv").exists()
+    assert main(["generate", "--modes", "2", "--elements", "4", "--out", str(tmp_path)]) == 2
+    assert "need --basis fem" in capsys.readouterr().err

@@ -18,29 +18,37 @@ REPO = Path(__file__).resolve().parents[1]
 COMMITTED = sorted(d.name for d in (REPO / "generated").iterdir() if d.is_dir() and not d.name.startswith("."))
 
 
-def _generate_in_subprocess(root: Path, modes: int, seed: str) -> None:
-    code = f"import needlegen as ng, sys; ng.generate(ng.ModelSpec(modes={modes}), root=sys.argv[1], compile=False)"
+FILES = ("model.c", "model_aux.c", "metadata.json")
+
+
+def _generate_in_subprocess(root: Path, spec: str, seed: str) -> None:
+    code = f"import needlegen as ng, sys; ng.generate(ng.ModelSpec({spec}), root=sys.argv[1], compile=False)"
     env = {**os.environ, "PYTHONHASHSEED": seed}
     subprocess.run([sys.executable, "-c", code, str(root)], check=True, env=env)
 
 
-def test_same_spec_gives_the_same_bytes(tmp_path):
-    _generate_in_subprocess(tmp_path / "a", 2, "1")
-    _generate_in_subprocess(tmp_path / "b", 2, "12345")
-    for f in ("model.c", "metadata.json"):
-        assert (tmp_path / "a" / "ritz-n02" / f).read_bytes() == (tmp_path / "b" / "ritz-n02" / f).read_bytes()
+@pytest.mark.parametrize(
+    "spec, name",
+    [("modes=2", "ritz-n02"), ("basis='fem', elements=2, segments=(1, 1)", None)],
+)
+def test_same_spec_gives_the_same_bytes(tmp_path, spec, name):
+    _generate_in_subprocess(tmp_path / "a", spec, "1")
+    _generate_in_subprocess(tmp_path / "b", spec, "12345")
+    name = name or next((tmp_path / "a").iterdir()).name
+    for f in FILES:
+        assert (tmp_path / "a" / name / f).read_bytes() == (tmp_path / "b" / name / f).read_bytes()
 
 
 def test_committed_models_are_what_the_generator_makes_now(tmp_path):
-    assert {"ritz-n04"} <= set(COMMITTED)
+    assert {"ritz-n04", "fem-e04", "fem-e16"} <= set(COMMITTED)
     for name in COMMITTED:
         meta = json.loads((REPO / "generated" / name / "metadata.json").read_text())
         spec = ng.ModelSpec.from_json(meta["spec"])
         assert spec.model_id == name
         ng.generate(spec, root=tmp_path, compile=False)
-        for f in ("model.c", "metadata.json"):
+        for f in FILES:
             assert (tmp_path / name / f).read_bytes() == (REPO / "generated" / name / f).read_bytes(), (
-                f"generated/{name}/{f} is out of date: run `needlegen generate --modes {spec.modes} --force`"
+                f"generated/{name}/{f} is out of date: run `needlegen generate {spec.cli_args} --force`"
             )
 
 
@@ -50,19 +58,24 @@ def test_stages_run_separately_and_text_comes_before_side_effects(tmp_path):
     assert "int step(" in rendered.c_source and rendered.metadata["model_id"] == "ritz-n01"
     assert not any(tmp_path.iterdir())
     path = write_model(rendered, tmp_path)
-    assert sorted(p.name for p in path.iterdir()) == [".gitignore", "metadata.json", "model.c"]
+    assert sorted(p.name for p in path.iterdir()) == [".gitignore", "metadata.json", "model.c", "model_aux.c"]
     with pytest.raises(FileExistsError):
         write_model(rendered, tmp_path)
 
 
-@pytest.fixture()
-def model_copy(tmp_path):
-    dst = tmp_path / "ritz-n01"
-    shutil.copytree(REPO / "generated" / "ritz-n01", dst, ignore=shutil.ignore_patterns("build"))
+@pytest.fixture(params=["ritz-n01", "fem-e04"])
+def model_copy(tmp_path, request):
+    dst = tmp_path / request.param
+    shutil.copytree(REPO / "generated" / request.param, dst, ignore=shutil.ignore_patterns("build"))
     return dst
 
 
+def _spec(model_dir: Path) -> ng.ModelSpec:
+    return ng.ModelSpec.from_json(json.loads((model_dir / "metadata.json").read_text())["spec"])
+
+
 def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
+    spec = _spec(model_copy)
     meta = json.loads((model_copy / "metadata.json").read_text())
     meta["generator_hash"] = "0" * 64
     (model_copy / "metadata.json").write_text(json.dumps(meta))
@@ -70,19 +83,25 @@ def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
         ng.Model(model_copy)
     st = ng.list_models(model_copy.parent)
     assert [s.stale for s in st] == [True]
-    with pytest.raises(ng.StaleModelError):
-        ng.load(modes=1, root=model_copy.parent)
-    m = ng.load(modes=1, root=model_copy.parent, regenerate=True)
+    with pytest.raises(ng.StaleModelError, match=spec.cli_args):
+        ng.load_spec(spec, root=model_copy.parent)
+    m = ng.load_spec(spec, root=model_copy.parent, regenerate=True)
     assert not ng.list_models(model_copy.parent)[0].stale
     assert m.natural_frequencies()[0] > 0
 
 
-def test_corrupt_model_is_refused(model_copy):
-    src = model_copy / "model.c"
-    src.write_text(src.read_text() + "\n/* edited */\n")
-    with pytest.raises(ng.CorruptModelError, match="does not match"):
+@pytest.mark.parametrize("name", ["model.c", "model_aux.c"])
+def test_corrupt_model_is_refused(model_copy, name):
+    src = model_copy / name
+    text = src.read_text()
+    src.write_text(text + "\n/* edited */\n")
+    with pytest.raises(ng.CorruptModelError, match="do not match"):
         ng.Model(model_copy)
     assert not ng.list_models(model_copy.parent)[0].ok
+    src.unlink()
+    with pytest.raises(ng.CorruptModelError, match=f"{name} is missing"):
+        ng.Model(model_copy)
+    src.write_text(text)
     (model_copy / "metadata.json").write_text("{ not json")
     with pytest.raises(ng.CorruptModelError, match="not valid JSON"):
         ng.Model(model_copy)

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 
-import needlegen as ng
 from needlegen.symbolic import derive
 
 from .conftest import quat_to_A
@@ -12,6 +11,9 @@ from .conftest import quat_to_A
 
 def _random_point(m, rng, t=None):
     nf = m.nf
+    # typical sizes per coordinate: element axial displacements are tiny next to the deflections
+    # (EA / (E I / L^2) ~ 1e6), slopes ~ 10 deflection / L
+    scale = np.ones(nf) if m.basis == "ritz" else np.tile([1e-3, 1.0, 1.0, 1.0, 5.0, 5.0], nf // 6)
     e = rng.normal(size=4)
     e /= np.linalg.norm(e)
     A = quat_to_A(e)
@@ -23,9 +25,9 @@ def _random_point(m, rng, t=None):
     p = m.parameters(vals)
     return {
         "t": float(rng.uniform(0, 2) if t is None else t),
-        "q": rng.normal(size=nf) * 1e-2,
-        "qd": rng.normal(size=nf) * 0.3,
-        "qdd": rng.normal(size=nf) * 20,
+        "q": rng.normal(size=nf) * 1e-2 * scale,
+        "qd": rng.normal(size=nf) * 0.3 * scale,
+        "qdd": rng.normal(size=nf) * 20 * scale,
         "e": e,
         "A": A,
         "R": rng.normal(size=3) * 0.1,
@@ -63,10 +65,14 @@ def _close(a, b, rtol=1e-10):
     assert np.max(np.abs(a - b)) <= rtol * scale, np.max(np.abs(a - b)) / scale
 
 
-@pytest.mark.parametrize("n", [1, 4])
-def test_compiled_equals_sympy_at_random_states(models, n):
-    m = models(n)
-    d = derive(ng.ModelSpec(modes=n))
+def _model(models, fem_models, basis, n):
+    return models(n) if basis == "ritz" else fem_models(n)
+
+
+@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), ("fem", 4)])
+def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
+    m = _model(models, fem_models, basis, n)
+    d = derive(m.spec)
     rng = np.random.default_rng(n)
     for t in (0.5, 1.0, 1.7):  # before, at and after the step
         x = _random_point(m, rng, t=t)
@@ -78,6 +84,9 @@ def test_compiled_equals_sympy_at_random_states(models, n):
         Fs, Ms = d.reaction()
         _close(F, _ev(Fs, sub))
         _close(M, _ev(Ms, sub))
+        Fr, Mr = d.reaction_from_rows()  # the invariant form of the wrench equals the rows of M zdd + h - Q
+        _close(F, _ev(Fr, sub))
+        _close(M, _ev(Mr, sub))
         _close(m.tip(x["q"], b), _ev(d.tip_F(), sub))
         T, V = m.energy(x["q"], x["qd"], b, x["p"])
         _close([T], _ev(d.T, sub))
@@ -98,9 +107,9 @@ def test_compiled_equals_sympy_at_random_states(models, n):
         _close(m.force(x["t"], qfull, vfull, x["p"], x["u"]), f)
 
 
-@pytest.mark.parametrize("n", [1, 4, 12])
-def test_mass_matrix_is_symmetric_positive_definite(models, n):
-    m = models(n)
+@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), ("ritz", 12), ("fem", 4), ("fem", 16)])
+def test_mass_matrix_is_symmetric_positive_definite(models, fem_models, basis, n):
+    m = _model(models, fem_models, basis, n)
     rng = np.random.default_rng(0)
     for _ in range(5):
         x = _random_point(m, rng)
@@ -119,8 +128,17 @@ def _fd(f, x0, h):
 
 
 def _param_steps(m, p):
+    """Central-difference steps: relative 1e-5 in general; large for the parameters every function is
+    affine in (loads, gravity, hub inertia, damping), where central differences are exact but for
+    round-off and a small step would only amplify the round-off of the large elastic forces."""
     typical = {"g_x": 1.0, "g_y": 1.0, "g_z": 1.0, "m_h": 1e-3, "Jh_x": 1e-7, "Jh_t": 1e-7, "Di": 1e-4}
-    return np.array([1e-5 * (abs(v) if v != 0 else typical.get(nm, 1.0)) for nm, v in zip(m.param_names, p)])
+    affine = {"g_x", "g_y", "g_z", "F_B", "m_h", "Jh_x", "Jh_t", "mu", "kappa"}
+    return np.array(
+        [
+            (0.1 if nm in affine else 1e-5) * (abs(v) if v != 0 else typical.get(nm, 1.0))
+            for nm, v in zip(m.param_names, p)
+        ]
+    )
 
 
 def _check_jac(J, Jfd, rtol=1e-6):
@@ -131,15 +149,18 @@ def _check_jac(J, Jfd, rtol=1e-6):
     assert np.max(err) < rtol, np.max(err)
 
 
-@pytest.mark.parametrize("n", [2, 4])
-def test_generated_jacobians_equal_central_finite_differences(models, n):
-    m = models(n)
+@pytest.mark.parametrize("basis, n", [("ritz", 2), ("ritz", 4), ("fem", 4)])
+def test_generated_jacobians_equal_central_finite_differences(models, fem_models, basis, n):
+    m = _model(models, fem_models, basis, n)
     rng = np.random.default_rng(10 + n)
     x = _random_point(m, rng, t=1.5)
     b = _b(x)
     t, q, qd, qdd, p, u = x["t"], x["q"], x["qd"], x["qdd"], x["p"], x["u"]
     call = m._call
-    hq, hv, ha = np.full(m.nf, 1e-6), np.full(m.nf, 1e-5), np.full(m.nf, 1e-3)
+    # the elastic residual and the ODE are affine in q, qd and qdd for the standard loads: central
+    # differences are exact but for round-off, so the steps are large (round-off of the stiff
+    # element forces divided by a small step would dominate); a curvature would show as a mismatch
+    hq, hv, ha = np.full(m.nf, 1e-3), np.full(m.nf, 1.0), np.full(m.nf, 100.0)
     hp = _param_steps(m, p)
     _check_jac(
         call("residual_jac_q", t, q, qd, qdd, b, p, u)[0], _fd(lambda z: m.residual(t, z, qd, qdd, b, p, u), q, hq)

@@ -38,6 +38,8 @@ ZERO_TOL = 1e-12
 class RitzBasis:
     """Shape symbols, Phi(x) and the invariant table of ``n`` cantilever modes per plane."""
 
+    rotary_inertia = False
+
     def __init__(self, n: int, symbolic_invariants: bool = False):
         self.n = n
         self.nf = 2 * n
@@ -81,7 +83,25 @@ class RitzBasis:
             self.symbol_values = {}
         self._psi_index = {s: k for k, s in enumerate(self.psi)}
 
+    # ------------------------------------------------------------------ section
+    def bind(self, p: dict[str, sp.Symbol]) -> None:
+        """Attach the runtime parameters of the uniform shaft (section formulas or, for display, symbols)."""
+        self.length = L = p["L"]
+        if self.symbolic_invariants:
+            A, I = sp.Symbol("A_s", positive=True), sp.Symbol("I_s", positive=True)
+        else:
+            A = sp.pi / 4 * (p["Do"] ** 2 - p["Di"] ** 2)
+            I = sp.pi / 64 * (p["Do"] ** 4 - p["Di"] ** 4)
+        J = 2 * I
+        rho, E = p["rho"], p["E"]
+        self.section = {"A": A, "I": I, "J": J, "rhoA": rho * A, "rhoI": rho * I, "rhoJ": rho * J, "EI": E * I}
+        self._L = L
+
     # ------------------------------------------------------------------ fields
+    def Theta(self) -> None:
+        """No elastic section rotations: bending rotary inertia is neglected, torsion not modelled."""
+        return None
+
     def Phi(self) -> sp.Matrix:
         """Phi(x) (3 x nf) in the shape symbols."""
         n = self.n
@@ -113,10 +133,15 @@ class RitzBasis:
             out.append(P)
         return out
 
-    def stiffness(self, EI: sp.Expr, L: sp.Expr) -> sp.Matrix:
+    def stiffness(self) -> sp.Matrix:
         """K_ff = int E I Phi''^T Phi'' dx (nf x nf), block diagonal over the two planes."""
-        Kb = (EI / L**3) * self.inv["k"]
+        Kb = (self.section["EI"] / self._L**3) * self.inv["k"]
         return sp.diag(Kb, Kb)
+
+    def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]:
+        """Quadrature points for distributed loads: (x, weight, Phi(x)), x = xi L."""
+        xi, wq = self.load_quadrature(npts)
+        return [(sp.Float(xg) * self._L, sp.Float(wg) * self._L, P) for xg, wg, P in zip(xi, wq, self.Phi_at(xi))]
 
     def load_quadrature(self, npts: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Gauss-Legendre nodes and weights on [0, 1] for distributed loads (0: resolve the last mode)."""
@@ -125,8 +150,8 @@ class RitzBasis:
         return gauss_legendre(npts or int(np.ceil(self.modes.b[-1] / 2.0)) + 20, 1)
 
     # ------------------------------------------------------------------ integration
-    def integrate(self, expr: sp.Expr, rhoA: sp.Expr, L: sp.Expr) -> sp.Expr:
-        """int_0^L rho A * expr dx, where expr is a polynomial in x and the psi_k.
+    def integrate(self, expr: sp.Expr, density: str = "rhoA") -> sp.Expr:
+        """int_0^L w expr dx, w = rho A (or rho I, rho J: ``density``), expr a polynomial in x and the psi_k.
 
         The polynomial is expanded; each monomial x^i psi_k psi_l is replaced by its invariant.
         Raises :class:`SpecError` for a monomial outside the table (degree > 2).
@@ -150,7 +175,7 @@ class RitzBasis:
             groups.setdefault((xp, tuple(sorted(ps))), []).append(sp.Mul(*coeff))
         out = []
         for key in sorted(groups, key=lambda k: (k[0], len(k[1]), k[1])):
-            val = self._invariant(key, rhoA, L)
+            val = self._invariant(key, self.section[density], self._L)
             if val != 0:
                 out.append(val * sp.Add(*groups[key]))
         return sp.Add(*out)

@@ -20,12 +20,26 @@ d'Alembert's principle, int rho A delta r . rdd dx = delta W_ext + delta W_c - d
     M = int rho A Lx^T Lx dx + diag(m_h I_3, J_s + J_h, 0),
     h = int rho A Lx^T (omega x (omega x u) + 2 omega x Phi qd_f) dx + [0; omega x (J_s + J_h) omega; 0],
 
-with the sections' rigid rotary inertia J_s = diag(rho J, rho I, rho I) L (the shaft as a line of
-rigid discs turning with the base; the bending slope's rotary inertia is neglected, as in
-Euler-Bernoulli theory), the hub (m_h, J_h = diag(Jh_x, Jh_t, Jh_t)) at A, K_ff = int E I
-Phi''^T Phi'' dx and Rayleigh damping C = mu M_ff + kappa K_ff on the elastic coordinates
-(internal forces: no rigid-row component). The integrals are the shape invariants of the basis
+with the sections' rigid rotary inertia J_s = int diag(rho J, rho I, rho I) dx (the shaft as a
+line of discs turning with the base), the hub (m_h, J_h = diag(Jh_x, Jh_t, Jh_t)) at A, the
+stiffness K_ff of the basis (int E I Phi''^T Phi'' dx, plus EA and GJ terms for elements) and
+Rayleigh damping C = mu M_ff + kappa K_ff on the elastic coordinates (internal forces: no
+rigid-row component). The integrals are the shape invariants of the basis
 (:mod:`needlegen.symbolic.bases`).
+
+A basis with elastic section rotations theta_e = Theta(x) q_f (finite elements: torsion, and the
+bending slopes when rotary inertia is on) adds the kinetic energy of the discs,
+T_rot = 1/2 int Om^T J' Om dx with Om = omega + Theta qd_f and J' = diag(rho J, rho I, rho I)
+constant in f (exact for torsion of the axisymmetric section; for the slopes the rotation of J'
+is second order). Lagrange's equations in the quasi-velocity omega (Euler's form for the
+pi rows, ordinary for q_f) give
+
+    M[pi, q_f] += int J' Theta dx,   M[q_f, q_f] += int Theta^T J' Theta dx,
+    h[pi] = omega x (J_s omega + int J' Theta dx qd_f)   (no quadratic term in the q_f rows),
+
+so that omega . h[pi] = 0 and the power balance dT/dt = P_ext holds exactly (a test checks it).
+The Rayleigh-Ritz basis has Theta = 0: there the slopes' rotary inertia is neglected, as in
+Euler-Bernoulli theory.
 
 External loads enter through their virtual work: a force F_f at the shaft point x gives
 Q = Lx(x)^T F_f = [F_f; u(x) x F_f; Phi(x)^T F_f].
@@ -131,6 +145,7 @@ class DerivedModel:
     T: sp.Expr
     V: sp.Expr
     tip_f: sp.Matrix
+    wrench_f: sp.Matrix
     section: dict[str, sp.Expr] = field(default_factory=dict)
 
     @property
@@ -145,12 +160,29 @@ class DerivedModel:
         return self.M * self.zdd() + self.h - self.Q
 
     def elastic_residual(self) -> sp.Matrix:
-        """r_e = (M zdd + h - Q)[6:] + C qd + K q  (nf,) [N]: zero on the motion."""
+        """r_e = (M zdd + h - Q)[6:] + C qd + K q  (nf,) [N]: zero on the motion.
+
+        Written with C = mu M_ff + kappa K as M[6:, :6] zdd_r + M_ff (qdd + mu qd) + K (q + kappa qd)
+        + h[6:] - Q[6:], which halves the products with the (banded) elastic matrices.
+        """
         s = self.s
-        return self._lhs()[6:, 0] + self.C * s.qd + self.K * s.q
+        mu, kappa = s.p["mu"], s.p["kappa"]
+        zdd = self.zdd()
+        M = self.M
+        r = M[6:, :6] * zdd[:6, 0] + M[6:, 6:] * (s.qdd + mu * s.qd) + self.K * (s.q + kappa * s.qd)
+        return r + self.h[6:, 0] - self.Q[6:, 0]
 
     def reaction(self) -> tuple[sp.Matrix, sp.Matrix]:
-        """(force, moment about A) that the base applies to the shaft and hub, in F [N, N m]."""
+        """(force, moment about A) that the base applies to the shaft and hub, in F [N, N m].
+
+        From the inertia invariants (:func:`_wrench`), which equals (M zdd + h - Q)[0:6] (a test
+        checks both forms against each other) at a fraction of its operations.
+        """
+        lam = self.wrench_f
+        return self.s.A * lam[:3, 0], self.s.A * lam[3:, 0]
+
+    def reaction_from_rows(self) -> tuple[sp.Matrix, sp.Matrix]:
+        """The same wrench as the first six rows of M zdd + h - Q (for checking)."""
         lam = self._lhs()[:6, 0]
         return self.s.A * lam[:3, 0], self.s.A * lam[3:, 0]
 
@@ -172,25 +204,19 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         raise SpecError(f"parameter names {sorted(clash)} clash with the derivation's own symbols")
     basis = make_basis(spec, symbolic_invariants=symbolic_invariants)
     p = s.p
-    L = p["L"]
-    if symbolic_invariants:  # readable: section area and second moment as symbols
-        Asec, Isec = sp.Symbol("A_s", positive=True), sp.Symbol("I_s", positive=True)
-    else:
-        Asec = sp.pi / 4 * (p["Do"] ** 2 - p["Di"] ** 2)
-        Isec = sp.pi / 64 * (p["Do"] ** 4 - p["Di"] ** 4)
-    Jsec = 2 * Isec
-    rhoA = p["rho"] * Asec
-    EI = p["E"] * Isec
+    basis.bind(p)
+    L = basis.length
     nf = spec.n_elastic
     nz = 6 + nf
     x = basis.x
     Phi = basis.Phi()
+    Theta = basis.Theta()
     u = sp.Matrix([x, 0, 0]) + Phi * s.q
     ut = skew(u)
     Lx = sp.Matrix.hstack(sp.eye(3), -ut, Phi)
 
-    def integ(e):
-        return basis.integrate(e, rhoA, L)
+    def integ(e, density="rhoA"):
+        return basis.integrate(e, density)
 
     # ---- mass matrix: int rho A Lx^T Lx dx, plus section and hub inertia
     M = sp.zeros(nz, nz)
@@ -199,11 +225,27 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         for j in range(i, nz):
             M[i, j] = integ(LtL[i, j])
             M[j, i] = M[i, j]
-    Jrot = sp.diag(p["rho"] * Jsec * L + p["Jh_x"], p["rho"] * Isec * L + p["Jh_t"], p["rho"] * Isec * L + p["Jh_t"])
+    one = sp.S.One
+    Jrot = sp.diag(integ(one, "rhoJ") + p["Jh_x"], integ(one, "rhoI") + p["Jh_t"], integ(one, "rhoI") + p["Jh_t"])
     for i in range(3):
         M[i, i] += p["m_h"]
         for j in range(3):
             M[3 + i, 3 + j] += Jrot[i, j]
+    dens = ("rhoJ", "rhoI", "rhoI")  # rotary inertia per unit length about x_f, y_f, z_f
+    if Theta is not None:
+        # section rotations: angular velocity omega + Theta qd_f, inertia diag(rho J, rho I, rho I) dx
+        JTh = sp.Matrix(3, nf, lambda i, j: integ(Theta[i, j], dens[i]) if Theta[i, j] != 0 else sp.S.Zero)
+        for i in range(3):
+            for j in range(nf):
+                M[3 + i, 6 + j] += JTh[i, j]
+                M[6 + j, 3 + i] += JTh[i, j]
+        Mth = sp.zeros(nf, nf)  # int Theta^T diag(rho J, rho I, rho I) Theta dx
+        for a in range(nf):
+            for c in range(a, nf):
+                val = sp.Add(*[integ(Theta[i, a] * Theta[i, c], dens[i]) for i in range(3) if Theta[i, a] != 0])
+                if val != 0:
+                    Mth[a, c] = Mth[c, a] = val
+        M[6:, 6:] = M[6:, 6:] + Mth
 
     # ---- quadratic-velocity terms (inertia forces not proportional to accelerations)
     w = s.w
@@ -211,12 +253,15 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     acc_v = wt * (wt * u) + 2 * wt * (Phi * s.qd)
     hint = Lx.T * acc_v
     h = sp.Matrix([integ(hint[i]) for i in range(nz)])
-    gyro = wt * (Jrot * w)
+    Hrot = Jrot * w  # angular momentum of the sections and hub about A, in f
+    if Theta is not None:
+        Hrot += JTh * s.qd
+    gyro = wt * Hrot
     for i in range(3):
         h[3 + i] += gyro[i]
 
     # ---- stiffness and Rayleigh damping on the elastic coordinates
-    K = basis.stiffness(EI, L)
+    K = basis.stiffness()
     Mff = M[6:, 6:]
     C = p["mu"] * Mff + p["kappa"] * K
 
@@ -243,24 +288,24 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         Fv = _load_vector(load, allowed, s, L, uB, Phi_B * s.qd, f"tip load {k + 1}")
         Q += LB.T * Fv
     if spec.distributed_loads:
-        xi, wq = basis.load_quadrature(spec.quadrature_points)
-        Phis = basis.Phi_at(xi)
+        points = basis.load_points(spec.quadrature_points)
         for k, load in enumerate(spec.distributed_loads):
-            for xg, wg, Pg in zip(xi, wq, Phis):
-                xs = sp.Float(xg) * L
+            for xs, wg, Pg in points:
                 ug = sp.Matrix([xs, 0, 0]) + Pg * s.q
                 Fv = _load_vector(load, allowed, s, xs, ug, Pg * s.qd, f"distributed load {k + 1}")
                 Lg = sp.Matrix.hstack(sp.eye(3), -skew(ug), Pg)
-                Q += (sp.Float(wg) * L) * (Lg.T * Fv)
+                Q += wg * (Lg.T * Fv)
 
     # ---- energies: kinetic (absolute velocity) and potential (strain + gravity)
     vR_f = A.T * s.Rd
     rd_f = vR_f + wt * u + Phi * s.qd
     T = sp.Rational(1, 2) * integ((rd_f.T * rd_f)[0, 0])
     T += sp.Rational(1, 2) * (w.T * Jrot * w)[0, 0] + sp.Rational(1, 2) * p["m_h"] * (s.Rd.T * s.Rd)[0, 0]
+    if Theta is not None:
+        T += (w.T * JTh * s.qd)[0, 0] + sp.Rational(1, 2) * (s.qd.T * Mth * s.qd)[0, 0]
     gF = sp.Matrix([p["g_x"], p["g_y"], p["g_z"]])
     V = sp.Rational(1, 2) * (s.q.T * K * s.q)[0, 0]
-    V -= (rhoA * L + p["m_h"]) * (gF.T * s.R)[0, 0] + integ((g_f.T * u)[0, 0])
+    V -= (integ(one) + p["m_h"]) * (gF.T * s.R)[0, 0] + integ((g_f.T * u)[0, 0])
 
     return DerivedModel(
         spec=spec,
@@ -274,8 +319,51 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         T=T,
         V=V,
         tip_f=Phi_B * s.q,
-        section={"A": Asec, "I": Isec, "J": Jsec, "rhoA": rhoA, "EI": EI},
+        wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"]),
+        section=dict(basis.section),
     )
+
+
+def _wrench(s: Symbols, basis, integ, u, Phi, Jrot, JTh, Q, m_h) -> sp.Matrix:
+    r"""lambda = (M zdd + h - Q)[0:6] in f from the inertia invariants of the shaft.
+
+    With rdd_f = a_f + alpha x u + omega x (omega x u) + 2 omega x v + a, v = Phi qd_f,
+    a = Phi qdd_f, and the invariants m = int rho A dx, S = int rho A u dx, S_v = int rho A v dx,
+    S_a = int rho A a dx, I = int rho A u u^T dx, P = int rho A u v^T dx, W = int rho A u x a dx:
+
+        F = (m + m_h) a_f + alpha x S + omega x (omega x S) + 2 omega x S_v + S_a - Q_F,
+        M = S x a_f + tr(I) alpha - I alpha - omega x (I omega) + 2 (tr(P) omega - P^T omega) + W
+            + J alpha + omega x (J omega) + (int J' Theta dx) qdd_f + omega x (int J' Theta dx) qd_f - Q_M,
+
+    using u x (alpha x u) = alpha (u.u) - u (u.alpha), u x (omega x (omega x u)) = (omega.u) u x omega
+    and u x (omega x v) = omega (u.v) - v (u.omega) (Shabana, *Dynamics of Multibody Systems*,
+    3rd ed., sec. 5.5, the same invariants in matrix form).
+    """
+    w, al = s.w, s.al
+    a_f = s.A.T * s.Rdd
+    v = Phi * s.qd
+    acc = Phi * s.qdd
+    m = integ(sp.S.One)
+    S = sp.Matrix([integ(u[i]) for i in range(3)])
+    Sv = sp.Matrix([integ(v[i]) for i in range(3)])
+    Sa = sp.Matrix([integ(acc[i]) for i in range(3)])
+    I = sp.Matrix(3, 3, lambda i, j: 0)
+    for i in range(3):
+        for j in range(i, 3):
+            I[i, j] = I[j, i] = integ(u[i] * u[j])
+    P = sp.Matrix(3, 3, lambda i, j: integ(u[i] * v[j]))
+    ua = u.cross(acc)
+    W = sp.Matrix([integ(ua[i]) for i in range(3)])
+    F = (m + m_h) * a_f + al.cross(S) + w.cross(w.cross(S)) + 2 * w.cross(Sv) + Sa - Q[:3, 0]
+    trI, trP = I.trace(), P.trace()
+    Mo = S.cross(a_f) + trI * al - I * al - w.cross(I * w) + 2 * (trP * w - P.T * w) + W
+    Hrot = Jrot * w
+    Mo += Jrot * al
+    if JTh is not None:
+        Mo += JTh * s.qdd
+        Hrot += JTh * s.qd
+    Mo += w.cross(Hrot) - Q[3:6, 0]
+    return sp.Matrix([*F, *Mo])
 
 
 def _load_vector(load, allowed, s: Symbols, xpos, u_pt, du_pt, what: str) -> sp.Matrix:
