@@ -29,6 +29,7 @@ from .needles import needle_parameters, section
 from .params import BASE_PARAMETERS, Parameter
 from .results import SimulationResult
 from .runtime import Model, Stepper, identity_base
+from .sensitivity import misfit_gradient, simulate_sensitivities
 from .spec import DistributedLoad, ModelSpec, PointLoad
 from .store import list_models, models_root
 from .trajectory import Trajectory
@@ -65,9 +66,11 @@ __all__ = [
     "load_case",
     "load_for_case",
     "load_spec",
+    "misfit_gradient",
     "models_root",
     "needle_parameters",
     "section",
+    "simulate_sensitivities",
 ]
 
 

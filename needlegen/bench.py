@@ -20,7 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["run_benchmark", "run_shaft_benchmark", "time_single_step", "time_batch_step", "baseline_paper_fixed"]
+__all__ = [
+    "run_benchmark",
+    "run_shaft_benchmark",
+    "run_sensitivity_benchmark",
+    "time_single_step",
+    "time_batch_step",
+    "baseline_paper_fixed",
+]
 
 
 def _best(fn, repeats: int = 5) -> float:
@@ -265,4 +272,78 @@ def run_shaft_benchmark(
             f"{r['single_step_us']:7.2f} {r['batch_step_us']:7.2f} {r['f1_bending_rel_err']:9.1e} "
             f"{r['f1_torsion_rel_err']:9.1e} {r['f1_axial_rel_err']:9.1e} {r['paper_fixed_Fz_rms_err']:8.1e}"
         )
+    return rows, "\n".join(lines)
+
+
+SENS_PARAMS = ("E", "kappa", "mu", "F_B", "rho", "Do", "Di", "m_h", "g_z", "L")
+
+
+def run_sensitivity_benchmark(
+    models=("ritz-4", "fem-8"), ks=(1, 3, 10), root: Path | None = None, repeats: int = 3
+) -> tuple[list[dict], str]:
+    """Cost of sensitivities against the plain simulation, side by side in one run.
+
+    paper-fixed (3 s, dt = 1e-4 s: 30000 steps), per model: the plain compiled simulation; forward
+    sensitivities for k = 1, 3, 10 parameters (ratio to plain, against the target 1 + 0.5 k);
+    central finite differences for the same k (2 k extra simulations: ratio 1 + 2 k by
+    construction, measured); the adjoint gradient of a least-squares Fz misfit with respect to all
+    parameters. Models come from ``root`` (default: the models folder); sensitivity companions are
+    generated on first use (outside the timings). Best of ``repeats`` after a warm-up.
+    """
+    from .api import load
+    from .cases import paper_fixed
+
+    case = paper_fixed(F_B=0.05)
+    rows = []
+    for key in models:
+        basis, n = key.split("-")
+        model = load(basis=basis, **({"modes": int(n)} if basis == "ritz" else {"elements": int(n)}), root=root)
+        names = SENS_PARAMS
+        plain = _best(lambda m=model: m.simulate(case), repeats)
+        measured = model.simulate(case).F[:, 2] * 1.01
+        for k in ks:
+            model.sensitivity_model(k)  # generate outside the timing
+        model.sensitivity_model(1)
+        adj = _best(lambda m=model, y=measured: m.misfit_gradient(case, {"Fz": y}), repeats)
+        for k in ks:
+            wrt = list(names[:k])
+            fwd = _best(lambda m=model, w=wrt: m.simulate(case, sensitivities=w), repeats)
+
+            def fd(m=model, w=wrt):
+                m.simulate(case)
+                p = m.params.defaults()
+                for nm in w:
+                    for sgn in (1, -1):
+                        m.simulate(case.with_params(**{nm: p[nm] * (1 + sgn * 1e-6) + (1e-6 if p[nm] == 0 else 0)}))
+
+            fdt = _best(fd, 1)
+            rows.append(
+                {
+                    "model": model.model_id,
+                    "k": k,
+                    "plain_s": plain,
+                    "forward_s": fwd,
+                    "forward_ratio": fwd / plain,
+                    "target_ratio": 1 + 0.5 * k,
+                    "fd_s": fdt,
+                    "fd_ratio": fdt / plain,
+                    "adjoint_all_s": adj,
+                    "adjoint_ratio": adj / plain,
+                    "n_params": len(model.param_names),
+                }
+            )
+    lines = [
+        f"needlegen sensitivity benchmark on {platform.machine()} {platform.processor() or ''} "
+        f"(Python {platform.python_version()}); paper-fixed 3 s, dt = 1e-4 s (30000 steps)",
+        f"{'model':<10} {'k':>3} {'plain':>8} {'forward':>8} {'ratio':>6} {'target':>6} {'cent. FD':>9} {'ratio':>6} "
+        f"{'adjoint':>8} {'ratio':>6}",
+        f"{'':<10} {'':>3} {'ms':>8} {'ms':>8} {'x':>6} {'x':>6} {'ms':>9} {'x':>6} {'ms':>8} {'x':>6}",
+    ]
+    for r in rows:
+        lines.append(
+            f"{r['model']:<10} {r['k']:>3} {r['plain_s'] * 1e3:8.1f} {r['forward_s'] * 1e3:8.1f} "
+            f"{r['forward_ratio']:6.2f} {r['target_ratio']:6.1f} {r['fd_s'] * 1e3:9.1f} {r['fd_ratio']:6.1f} "
+            f"{r['adjoint_all_s'] * 1e3:8.1f} {r['adjoint_ratio']:6.2f}"
+        )
+    lines.append("adjoint: the gradient of a least-squares Fz misfit with respect to all parameters (one sweep)")
     return rows, "\n".join(lines)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import casadi as ca
 
-__all__ = ["heaviside", "skew", "quat_to_rotation", "lu_solve"]
+__all__ = ["heaviside", "skew", "quat_to_rotation", "lu_solve", "lu_factor", "lu_back", "LUFactors"]
 
 
 def heaviside(z):
@@ -45,6 +45,18 @@ def lu_solve(S: ca.SX, B: ca.SX) -> ca.SX:
     matrix itself), for which every pivot is positive (Golub & Van Loan, *Matrix Computations*,
     4th ed., sec. 4.2: LU of a positive definite, not necessarily symmetric, matrix).
     """
+    return lu_back(lu_factor(S), B)
+
+
+class LUFactors:
+    """The factors of :func:`lu_factor`: the row operations (L) and the rows of U with 1/pivot."""
+
+    def __init__(self, n: int, ops: list, rows: list, inv: list):
+        self.n, self.ops, self.rows, self.inv = n, ops, rows, inv
+
+
+def lu_factor(S: ca.SX) -> LUFactors:
+    """Symbolic LU of S without pivoting (see :func:`lu_solve`); reuse it for many right-hand sides."""
     n = S.size1()
     if S.size2() != n:
         raise ValueError("lu_solve needs a square matrix")
@@ -54,15 +66,13 @@ def lu_solve(S: ca.SX, B: ca.SX) -> ca.SX:
     for k, (i, j) in enumerate(zip(r_idx, c_idx)):
         if not ca.SX(nz[k]).is_zero():
             rows[i][j] = nz[k]
-    B = ca.SX(B)
-    m = B.size2()
-    rhs = [[B[i, c] for c in range(m)] for i in range(n)]
     cols: list[set[int]] = [set() for _ in range(n)]  # rows below the diagonal holding column k
     for i in range(n):
         for j in rows[i]:
             if j < i:
                 cols[j].add(i)
-    inv = [None] * n
+    inv: list = [None] * n
+    ops: list[tuple[int, int, ca.SX]] = []  # (target row i, pivot row k, multiplier)
     for k in range(n):
         if k not in rows[k]:
             raise ValueError(f"lu_solve: structural zero pivot at {k}; reorder the unknowns")
@@ -70,6 +80,7 @@ def lu_solve(S: ca.SX, B: ca.SX) -> ca.SX:
         upper = [(j, v) for j, v in rows[k].items() if j > k]
         for i in sorted(cols[k]):
             f = rows[i].pop(k) * inv[k]
+            ops.append((i, k, f))
             for j, v in upper:
                 if j in rows[i]:
                     rows[i][j] = rows[i][j] - f * v
@@ -77,14 +88,24 @@ def lu_solve(S: ca.SX, B: ca.SX) -> ca.SX:
                     rows[i][j] = -f * v
                     if j < i:
                         cols[j].add(i)
-            for c in range(m):
-                rhs[i][c] = rhs[i][c] - f * rhs[k][c]
+    return LUFactors(n, ops, rows, inv)
+
+
+def lu_back(fac: LUFactors, B: ca.SX) -> ca.SX:
+    """X with S X = B from the factors of S (forward elimination, then back substitution)."""
+    n = fac.n
+    B = ca.SX(B)
+    m = B.size2()
+    rhs = [[B[i, c] for c in range(m)] for i in range(n)]
+    for i, k, f in fac.ops:
+        for c in range(m):
+            rhs[i][c] = rhs[i][c] - f * rhs[k][c]
     x: list[list] = [None] * n  # type: ignore[list-item]
     for k in reversed(range(n)):
         acc = list(rhs[k])
-        for j, v in rows[k].items():
+        for j, v in fac.rows[k].items():
             if j > k:
                 for c in range(m):
                     acc[c] = acc[c] - v * x[j][c]
-        x[k] = [a * inv[k] for a in acc]
+        x[k] = [a * fac.inv[k] for a in acc]
     return ca.vertcat(*[ca.horzcat(*xx) for xx in x])

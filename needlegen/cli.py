@@ -193,6 +193,46 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def cmd_sensitivity(args) -> int:
+    import time
+
+    import numpy as np
+
+    from .api import load_for_case
+    from .cases import load_case
+    from .plotting import plot_sensitivities
+
+    case = load_case(args.case)
+    model = load_for_case(case, **_shaft(args), root=Path(args.root) if args.root else None)
+    kw = {"params": _sets(args.set)}
+    for k in ("dt", "output_dt", "t_end"):
+        if getattr(args, k) is not None:
+            kw[k] = getattr(args, k)
+    t0 = time.perf_counter()
+    res = model.simulate(case, sensitivities=args.wrt, **kw)
+    wall = time.perf_counter() - t0
+    out = Path(args.out)
+    csv = res.sensitivities_to_csv(out / f"{case.name}-sensitivity.csv")
+    png = None if args.no_plot else plot_sensitivities(res, out / f"{case.name}-sensitivity.png")
+    i = int(np.argmax(np.abs(res.F[:, 2])))
+    peak = {name: float(res.sens["Fz"][name][i]) for name in args.wrt}
+    data = {
+        "case": case.name,
+        "model": model.model_id,
+        "csv": str(csv),
+        "png": str(png) if png else None,
+        "wall_s": wall,
+        "t_peak_s": float(res.t[i]),
+        "dFz_dp_at_peak": peak,
+        "zero_sensitivities": res.info.get("zero_sensitivities", []),
+    }
+    lines = [f"{case.name} with {model.model_id}: sensitivities of {len(res.columns()) - 1} outputs in {wall:.3f} s"]
+    lines += [f"  d(Fz)/d({n}) = {v:.6g} at the peak |Fz| (t = {res.t[i]:.4g} s)" for n, v in peak.items()]
+    lines.append(f"  wrote {csv}" + (f" and {png}" if png else ""))
+    _emit(args, data, "\n".join(lines))
+    return 0
+
+
 def cmd_case_show(args) -> int:
     from .cases import builtin, case_to_toml
 
@@ -203,6 +243,12 @@ def cmd_case_show(args) -> int:
 def cmd_bench(args) -> int:
     from .bench import run_benchmark, run_shaft_benchmark
 
+    if args.sensitivity:
+        from .bench import run_sensitivity_benchmark
+
+        rows, text = run_sensitivity_benchmark(root=Path(args.root) if args.root else None)
+        _emit(args, rows, text)
+        return 0
     if args.basis == "fem" or args.elements:
         rows, text = run_shaft_benchmark(
             elements=args.elements or [4, 8, 16, 32],
@@ -282,6 +328,19 @@ def build_parser() -> argparse.ArgumentParser:
     common(s)
     s.set_defaults(func=cmd_simulate)
 
+    se = sub.add_parser("sensitivity", help="exact sensitivities of a simulation's outputs; write CSV and plot")
+    se.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
+    shaft(se, "default 4")
+    se.add_argument("--wrt", nargs="+", required=True, help="parameter names (or q0[i], qd0[i] initial values)")
+    se.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+    se.add_argument("--dt", type=float, help="internal time step [s]")
+    se.add_argument("--output-dt", type=float, help="output interval [s]")
+    se.add_argument("--t-end", type=float, help="end time [s]")
+    se.add_argument("--out", default="results", help="output folder")
+    se.add_argument("--no-plot", action="store_true")
+    common(se)
+    se.set_defaults(func=cmd_sensitivity)
+
     c = sub.add_parser("case", help="built-in cases")
     csub = c.add_subparsers(dest="case_command", required=True)
     cs = csub.add_parser("show", help="print a built-in case as TOML")
@@ -298,9 +357,22 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--elements", type=int, nargs="+", default=None, help="fem element counts (default 4 8 16 32)")
     b.add_argument("--steps", type=int, default=20000, help="timed steps per measurement")
     b.add_argument("--no-baseline", action="store_true", help="skip the plain-Python baseline")
+    b.add_argument(
+        "--sensitivity", action="store_true", help="cost of forward, finite-difference and adjoint sensitivities"
+    )
     common(b)
     b.set_defaults(func=cmd_bench)
     return ap
+
+
+class _StderrHandler(logging.Handler):
+    """Logs to whatever sys.stderr is at the time of the record (not the stream at creation)."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            print(self.format(record), file=sys.stderr)
+        except Exception:  # noqa: BLE001 - logging must never raise
+            self.handleError(record)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -309,7 +381,7 @@ def main(argv: list[str] | None = None) -> int:
     # progress notes (generation, first-use compilation) go to stderr; -v adds debug detail
     logger = logging.getLogger("needlegen")
     if not logger.handlers:
-        handler = logging.StreamHandler()
+        handler = _StderrHandler()
         handler.setFormatter(logging.Formatter("needlegen: %(message)s"))
         logger.addHandler(handler)
     logger.setLevel(logging.DEBUG if args.verbose else logging.INFO)

@@ -66,7 +66,12 @@ def tool_versions() -> dict[str, str]:
 
 
 #: Functions generated into model.c (compiled with optimisation); the rest go to model_aux.c.
-HOT_FUNCTIONS = ("tip", "ode", "step", "init", "batch")
+HOT_FUNCTIONS = ("tip", "ode", "step", "init", "batch", "sens_step", "sens_batch", "sens_out", "sens_out_map")
+HOT_FUNCTIONS += ("adj_step", "adj_batch", "out_adj", "init_sens", "init_adj")
+#: Functions also stored as serialised CasADi functions (``casadi.json``), for use on symbolic MX
+#: in a user's own optimal control or estimation problem (differentiable to any order).
+SERIALIZED_FUNCTIONS = ("ode", "reaction", "tip", "step", "init")
+CASADI_FILE = "casadi.json"
 
 
 @dataclass
@@ -76,6 +81,7 @@ class RenderedModel:
     model_id: str
     c_sources: dict[str, str]
     metadata: dict
+    casadi_text: str = ""
 
     @property
     def c_source(self) -> str:
@@ -117,6 +123,9 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     for f in functions:
         gens[main if f.name() in HOT_FUNCTIONS else aux].add(f)
     sources = {nm: g.dump() for nm, g in gens.items()}
+    by_name = {f.name(): f for f in functions}
+    serialized = {nm: by_name[nm].serialize() for nm in SERIALIZED_FUNCTIONS if nm in by_name}
+    casadi_text = json.dumps(serialized, indent=0, sort_keys=True) + "\n"
     meta = {
         "model_id": spec.model_id,
         "spec": spec.to_json(),
@@ -125,12 +134,13 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
         "c_sha256": digest_of_texts(sources),
         "c_files": {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()},
         "c_bytes": sum(len(t.encode()) for t in sources.values()),
+        "casadi_sha256": hashlib.sha256(casadi_text.encode()).hexdigest(),
         "tools": tool_versions(),
         "parameters": spec.parameter_table().to_json(),
         "functions": signatures(functions),
         **extra,
     }
-    return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta)
+    return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta, casadi_text=casadi_text)
 
 
 def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Path:
@@ -147,6 +157,7 @@ def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Pat
     try:
         for nm, text in rendered.c_sources.items():
             (tmp / nm).write_text(text)
+        (tmp / CASADI_FILE).write_text(rendered.casadi_text)
         (tmp / "metadata.json").write_text(rendered.metadata_text)
         (tmp / ".gitignore").write_text("build/\n")
         os.chmod(tmp, 0o755)

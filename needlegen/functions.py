@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import casadi as ca
 
-from .casadi_ops import lu_solve, quat_to_rotation
+from .casadi_ops import lu_back, lu_factor, lu_solve, quat_to_rotation
 from .integrators import genalpha_coefficients
 from .symbolic.virtual_work import DerivedModel
 from .to_casadi import to_casadi
@@ -30,6 +30,8 @@ from .to_casadi import to_casadi
 __all__ = ["ModelFunctions", "build_functions", "Y_NAMES", "SPARSE_OUTPUTS"]
 
 SPARSE_OUTPUTS = ("mass_jac_q", "mass_jac_p")
+#: output samples per call of the compiled output-sensitivity map
+SENS_OUT_CHUNK = 100
 FEM_SPARSE_OUTPUTS = (
     "residual_jac_q",
     "residual_jac_qd",
@@ -264,12 +266,62 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
     step = _cse(_dense(step))  # batch must call this very function (else the C holds two copies)
     fns.append(step)
+    K = spec.sensitivity_directions
+    if K:
+        if solver == "qr":
+            from .errors import SpecError
+
+            raise SpecError(
+                "sensitivities need the symbolic or banded-LU Newton solve; this spec uses linear_solver='qr' "
+                "(state-dependent custom loads above 8 modes per plane): set linear_solver='symbolic'"
+            )
+        a_s = SX.sym("a", nf)
+        qa, va, aa = kin(a_s)
+        xa = ca.vertcat(qa, va, a_s, aa)
+        sens = _sensitivity_step(K, x, t1, integ, b1, p, u1, qdd1, a_s, rfun(qa, va, a_s), xa)
+        fns.append(sens)
+        fns.append(_sensitivity_batch(sens, spec.batch_steps))
+        # outputs after a step, from its state x1 = [q1, v1, qdd1, a1]
+        xo = SX.sym("x1", 4 * nf)
+        yo = ca.substitute(
+            ca.vertcat(F, M, tip),
+            ca.vertcat(t, q, qd, qdd, b, u),
+            ca.vertcat(t1, xo[:nf], xo[nf : 2 * nf], xo[2 * nf : 3 * nf], b1, u1),
+        )
+        sout = _sensitivity_outputs(K, xo, t1, b1, p, u1, yo)
+        fns.append(sout)
+        fns.append(_map_named(sout, "sens_out_map", SENS_OUT_CHUNK, broadcast=("p", "dp")))
+        yb = SX.sym("ybar", 9)
+        fns.append(
+            ca.Function(
+                "out_adj",
+                [xo, t1, b1, p, u1, yb],
+                [ca.jtimes(yo, xo, yb, True), ca.jtimes(yo, p, yb, True)],
+                ["x1", "t1", "b1", "p", "u1", "ybar"],
+                ["x1bar", "pbar"],
+            )
+        )
+        adj_one = _adjoint_step(step)
+        fns.append(adj_one)
+        fns.append(_adjoint_batch(adj_one, step, spec.batch_steps))
 
     # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
     ode_f = fns[[f.name() for f in fns].index("ode")] = _cse(fns[[f.name() for f in fns].index("ode")])
     mi = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
     a0 = ode_f(*mi)
-    fns.append(ca.Function("init", mi, [ca.vertcat(mi[1], mi[2], a0, a0)], ode_names, ["x0"]))
+    init_f = ca.Function("init", mi, [ca.vertcat(mi[1], mi[2], a0, a0)], ode_names, ["x0"])
+    fns.append(init_f)
+    if K:
+        # tangent and adjoint of the initial state with respect to (q0, qd0, p)
+        DQ, DV, DP = ca.MX.sym("dq0", nf, K), ca.MX.sym("dqd0", nf, K), ca.MX.sym("dp", npar, K)
+        x0m = init_f(*mi)
+        dx0 = ca.jtimes(x0m, ca.vertcat(mi[1], mi[2], mi[4]), ca.vertcat(DQ, DV, DP))
+        fns.append(ca.Function("init_sens", [*mi, DQ, DV, DP], [dx0], [*ode_names, "dq0", "dqd0", "dp"], ["dx0"]))
+        xb = ca.MX.sym("x0bar", 4 * nf)
+        gq, gv, gp = (ca.jtimes(x0m, v, xb, True) for v in (mi[1], mi[2], mi[4]))
+        fns.append(
+            ca.Function("init_adj", [*mi, xb], [gq, gv, gp], [*ode_names, "x0bar"], ["q0bar", "qd0bar", "pbar"])
+        )
 
     # many steps in one call
     N = spec.batch_steps
@@ -288,9 +340,147 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     # dense outputs for the ctypes path; large, rarely called matrix functions stay sparse (the
     # runtime densifies them): the mass-matrix Jacobians always, every matrix output for elements
     sparse = set(SPARSE_OUTPUTS) | (set(FEM_SPARSE_OUTPUTS) if spec.basis == "fem" else set())
-    done = {"step", "batch", "init", "ode"}
+    done = {"step", "batch", "init", "ode", "sens_step", "sens_batch", "sens_out", "sens_out_map"}
+    done |= {"adj_step", "adj_batch"}
     fns = [f if f.name() in done else _cse(f if f.name() in sparse else _dense(f)) for f in fns]
     return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters, linear_solver=solver)
+
+
+def _sensitivity_step(K, x, t1, integ, b1, p, u1, qdd1, a_s, Ra, xa) -> ca.Function:
+    """Forward sensitivities of one step's state for K directions (dx, dp), by the implicit-function theorem.
+
+    The step's acceleration a solves R(a; x, p) = r(q1(a, x), v1(a, x), a; p) = 0. For seeds
+    (dx, dp): da = -S^-1 (R_x dx + R_p dp) with S = dR/da, the step's own Newton matrix, factored
+    once for the primal update and all K directions (:func:`lu_factor`); dx1 follows from the
+    scheme's kinematics. For the linear elastic equations the single Newton update solves R = 0
+    exactly, so this is the derivative of the discrete scheme (to round-off); for nonlinear loads
+    it is the derivative of the converged step. The outputs' sensitivities are evaluated only at
+    output samples (:func:`_sensitivity_outputs`).
+    """
+    nf = a_s.size1()
+    npar = p.size1()
+    DX = ca.SX.sym("dx", 4 * nf, K)
+    DP = ca.SX.sym("dp", npar, K)
+    DA = ca.SX.sym("da", nf, K)
+    xp = ca.vertcat(x, p)
+
+    def build(explicit: bool):
+        # explicit: the Jacobian is formed once and applied to the K seed columns (cheaper for many
+        # directions); else forward-mode directional derivatives (cheaper for few)
+        dR = ca.jacobian(Ra, xp) @ ca.vertcat(DX, DP) if explicit else ca.jtimes(Ra, xp, ca.vertcat(DX, DP))
+        dX1 = ca.jtimes(xa, ca.vertcat(x, a_s), ca.vertcat(DX, DA))  # xa is affine: cheap either way
+        S = ca.jacobian(Ra, a_s)
+        Rq, S_q, dR_q = ca.substitute([Ra, S, dR], [a_s], [qdd1])
+        sol = lu_back(lu_factor(S_q), ca.horzcat(Rq, dR_q))  # primal correction (0 for an exact step), directions
+        a1 = qdd1 - sol[:, 0]
+        X1, dX1 = ca.substitute([xa, dX1], [a_s, DA], [a1, -sol[:, 1:]])
+        return ca.cse([ca.densify(X1), ca.densify(dX1)])  # accumulated outputs (mapaccum)
+
+    ins = [x, DX, t1, integ, b1, p, DP, u1]
+    names = ["x", "dx", "t1", "integ", "b1", "p", "dp", "u1"]
+    return _cheaper([ca.Function("sens_step", ins, build(e), names, ["x1", "dx1"]) for e in (False, True)])
+
+
+def _sensitivity_outputs(K, x1, t1, b1, p, u1, y1) -> ca.Function:
+    """Outputs y1 = [F, M, tip] (9) after a step and their K directional derivatives from (dx1, dp)."""
+    DX = ca.SX.sym("dx1", x1.size1(), K)
+    DP = ca.SX.sym("dp", p.size1(), K)
+    v = ca.vertcat(x1, p)
+    ins = [x1, DX, t1, b1, p, DP, u1]
+    names = ["x1", "dx1", "t1", "b1", "p", "dp", "u1"]
+    cands = []
+    for explicit in (False, True):
+        dy = ca.jacobian(y1, v) @ ca.vertcat(DX, DP) if explicit else ca.jtimes(y1, v, ca.vertcat(DX, DP))
+        outs = ca.cse([ca.densify(y1), ca.densify(dy)])
+        cands.append(ca.Function("sens_out", ins, outs, names, ["y1", "dy1"]))
+    return _cheaper(cands)
+
+
+def _map_named(f: ca.Function, name: str, N: int, broadcast: tuple[str, ...] = ()) -> ca.Function:
+    """f evaluated on N columns in one call (inputs in ``broadcast`` are shared by all columns)."""
+    mf = f.map(N, "serial")
+    ins = []
+    for i in range(f.n_in()):
+        r, c = f.size_in(i)
+        ins.append(ca.MX.sym(f.name_in(i), r, c if f.name_in(i) in broadcast else c * N))
+    outs = mf(*[ca.repmat(a, 1, N) if f.name_in(i) in broadcast else a for i, a in enumerate(ins)])
+    return ca.Function(name, ins, outs, f.name_in(), f.name_out())
+
+
+def _cheaper(cands: list[ca.Function]) -> ca.Function:
+    return min(cands, key=lambda f: f.n_instructions())
+
+
+def _sensitivity_batch(sens: ca.Function, N: int) -> ca.Function:
+    """N sensitivity steps in one call (mapaccum over the state and its K-direction tangent)."""
+    MX = ca.MX
+    nx, K = sens.size_in(1)
+    npar = sens.size_in(5)[0]
+    x, dx = MX.sym("x", sens.size_in(0)), MX.sym("dx", nx, K)
+    Tt, In, Bm, Pm, DPm, Um = (
+        MX.sym("t1", 1, N),
+        MX.sym("integ", 2),
+        MX.sym("b1", 24, N),
+        MX.sym("p", npar),
+        MX.sym("dp", npar, K),
+        MX.sym("u1", 3, N),
+    )
+    acc = sens.mapaccum("sens_acc", N, 2)
+    X, DX = acc(x, dx, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), ca.repmat(DPm, 1, N), Um)
+    return ca.Function(
+        "sens_batch",
+        [x, dx, Tt, In, Bm, Pm, DPm, Um],
+        [X, DX],
+        ["x", "dx", "t1", "integ", "b1", "p", "dp", "u1"],
+        ["X", "DX"],
+    )
+
+
+def _adjoint_step(step: ca.Function) -> ca.Function:
+    """One step of the reverse sweep: (xbar after the step, pbar) -> (xbar before it, pbar + step's share).
+
+    x is the state before the step, x1 and y1 the step's results, ybar the objective's gradient
+    with respect to y1; the vector-Jacobian products come from CasADi's reverse mode of ``step``.
+    """
+    MX = ca.MX
+    nx, npar, ny = step.size_in(0)[0], step.size_in(4)[0], step.size_out(1)[0]
+    rev = step.reverse(1)
+    xb, pb = MX.sym("xbar", nx), MX.sym("pbar", npar)
+    x, t1, integ, b1, p, u1 = (MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(6))
+    x1, y1, yb = MX.sym("x1", nx), MX.sym("y1", ny), MX.sym("ybar", ny)
+    r = rev(x=x, t1=t1, integ=integ, b1=b1, p=p, u1=u1, out_x1=x1, out_y1=y1, adj_x1=xb, adj_y1=yb)
+    return ca.Function(
+        "adj_step",
+        [xb, pb, x, t1, integ, b1, p, u1, x1, y1, yb],
+        [r["adj_x"], pb + r["adj_p"]],
+        ["xbar", "pbar", "x", "t1", "integ", "b1", "p", "u1", "x1", "y1", "ybar"],
+        ["xbar0", "pbar1"],
+    )
+
+
+def _adjoint_batch(adj: ca.Function, step: ca.Function, N: int) -> ca.Function:
+    """N steps of the reverse sweep in one call; column j of the inputs is sweep step j (backwards in time)."""
+    MX = ca.MX
+    nx, npar, ny = step.size_in(0)[0], step.size_in(4)[0], step.size_out(1)[0]
+    acc = adj.mapaccum("adj_acc", N, 2)
+    XB, PB = MX.sym("xbar", nx), MX.sym("pbar", npar)
+    Xs, Tt, In, Bm, Pm, Um = (
+        MX.sym("x", nx, N),
+        MX.sym("t1", 1, N),
+        MX.sym("integ", 2),
+        MX.sym("b1", 24, N),
+        MX.sym("p", npar),
+        MX.sym("u1", 3, N),
+    )
+    X1s, Y1s, YB = MX.sym("x1", nx, N), MX.sym("y1", ny, N), MX.sym("ybar", ny, N)
+    xbs, pbs = acc(XB, PB, Xs, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), Um, X1s, Y1s, YB)
+    return ca.Function(
+        "adj_batch",
+        [XB, PB, Xs, Tt, In, Bm, Pm, Um, X1s, Y1s, YB],
+        [xbs[:, -1], pbs[:, -1]],
+        ["xbar", "pbar", "x", "t1", "integ", "b1", "p", "u1", "x1", "y1", "ybar"],
+        ["xbar0", "pbar1"],
+    )
 
 
 def _cse(f: ca.Function) -> ca.Function:

@@ -82,6 +82,9 @@ def _layout(spec: ModelSpec, mf) -> dict:
         "newton_iterations": int(mf.newton_iterations),
         "linear_solver": mf.linear_solver,
         "batch_steps": spec.batch_steps,
+        "sensitivity_directions": spec.sensitivity_directions,
+        # which parameters the step (state and outputs) depends on at all (structurally)
+        "depends_on_p": [bool(v) for v in mf.by_name()["step"].which_depends("p", ["x1", "y1"], 1, False)],
     }
 
 

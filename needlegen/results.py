@@ -30,6 +30,10 @@ class SimulationResult:
     q: np.ndarray
     qd: np.ndarray
     info: dict = field(default_factory=dict)
+    #: sensitivities (simulate(..., sensitivities=[...])): sens[column][name] -> (n_t,) d column / d name
+    sens: dict = field(default_factory=dict)
+    #: values of the parameters the sensitivities are taken with respect to
+    param_values: dict = field(default_factory=dict)
 
     @property
     def haptic_force(self) -> np.ndarray:
@@ -62,6 +66,46 @@ class SimulationResult:
         try:
             with os.fdopen(fd, "w") as fh:
                 np.savetxt(fh, self.table(), delimiter=",", header=",".join(self.columns()), comments="", fmt="%.10e")
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+        return path
+
+    def sensitivity_table(self, rel_floor: float = 1e-6) -> tuple[list[str], np.ndarray]:
+        """Columns and rows of the sensitivity CSV: t, then per output column c and name n,
+        ``d(c)/d(n)`` and the normalised ``(n / c) d(c)/d(n)`` (NaN where |c| < rel_floor max |c|, or
+        for initial-value directions)."""
+        if not self.sens:
+            raise ValueError("no sensitivities: simulate(case, sensitivities=[...]) first")
+        heads, cols = ["t"], [self.t]
+        for c in self.columns()[1:]:
+            y = self.column(c)
+            small = np.abs(y) < rel_floor * max(np.abs(y).max(), 1e-300)
+            for name, d in self.sens[c].items():
+                heads.append(f"d({c})/d({name})")
+                cols.append(d)
+                pv = self.param_values.get(name)
+                norm = np.full_like(d, np.nan)
+                if pv is not None:
+                    with np.errstate(divide="ignore", invalid="ignore"):
+                        norm = np.where(small, np.nan, pv * d / y)
+                heads.append(f"rel({c})/rel({name})")
+                cols.append(norm)
+        return heads, np.column_stack(cols)
+
+    def sensitivities_to_csv(self, path: Path) -> Path:
+        """Write the sensitivity CSV (:meth:`sensitivity_table`) atomically."""
+        import os
+        import tempfile
+
+        heads, table = self.sensitivity_table()
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".csv", dir=path.parent)
+        try:
+            with os.fdopen(fd, "w") as fh:
+                np.savetxt(fh, table, delimiter=",", header=",".join(heads), comments="", fmt="%.10e")
             os.replace(tmp, path)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)

@@ -8,6 +8,7 @@ built from exactly that source (built on demand when missing).
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import logging
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -129,6 +130,7 @@ class Model:
         self._cdll = ctypes.CDLL(str(lib))
         self._ext: dict[str, ca.Function] = {}
         self._cfun: dict[str, _CFunction] = {}
+        self._casadi: dict[str, ca.Function] = {}
 
     # ------------------------------------------------------------------ basics
     def __repr__(self) -> str:
@@ -151,6 +153,32 @@ class Model:
         if f is None:
             f = self._ext[name] = ca.external(name, str(self.library))
         return f
+
+    def casadi_function(self, name: str) -> ca.Function:
+        """The model's symbolic CasADi function ``name`` (ode, reaction, tip, step, init).
+
+        Unlike :meth:`function` (the compiled C), this is the full SX/MX expression graph, so it can
+        be called on symbolic MX inside a user's own ``casadi.Opti`` or ``nlpsol`` problem and
+        differentiated to any order; named inputs and outputs as in ``meta["functions"]``.
+        """
+        from .codegen import CASADI_FILE
+
+        if name not in self._casadi:
+            path = self.path / CASADI_FILE
+            if not path.exists():
+                raise CorruptModelError(f"{path} is missing; regenerate the model with `needlegen generate --force`")
+            text = path.read_bytes()
+            if hashlib.sha256(text).hexdigest() != self.meta.get("casadi_sha256"):
+                raise CorruptModelError(
+                    f"{path} does not match the hash recorded in its metadata; regenerate the model"
+                )
+            import json
+
+            table = json.loads(text)
+            if name not in table:
+                raise KeyError(f"no serialised function {name!r}; available: {', '.join(sorted(table))}")
+            self._casadi[name] = ca.Function.deserialize(table[name])
+        return self._casadi[name]
 
     def parameters(self, values: dict | None = None, **overrides: float) -> np.ndarray:
         """Parameter vector p (n_p,): defaults (reference needle), then ``values``, then overrides."""
@@ -291,11 +319,41 @@ class Model:
     def initial_state(self, t0, q0, qd0, b0, p, u0) -> np.ndarray:
         return self._call("init", float(t0), q0, qd0, b0, p, u0)[0].ravel()
 
-    def simulate(self, case: Case | None = None, **kwargs) -> SimulationResult:
+    def simulate(self, case: Case | None = None, sensitivities=None, **kwargs) -> SimulationResult:
+        """Fixed-step simulation (:func:`needlegen.simulate.simulate`); with ``sensitivities`` (names of
+        parameters, or ``"q0[i]"`` / ``"qd0[i]"`` for initial values) also the exact derivatives of
+        every output column, ``res.sens[column][name]`` (:mod:`needlegen.sensitivity`)."""
+        if sensitivities:
+            from .sensitivity import simulate_sensitivities
+
+            return simulate_sensitivities(self, case, list(sensitivities), **kwargs)
+        return self._simulate(case, **kwargs)
+
+    def _simulate(self, case: Case | None = None, **kwargs) -> SimulationResult:
         """Simulate a :class:`~needlegen.cases.Case` with the compiled fixed-step integrator."""
         from .simulate import simulate
 
         return simulate(self, case, **kwargs)
+
+    def sensitivity_model(self, directions: int) -> Model:
+        """The companion model of this structure with the K-direction sensitivity functions
+        (``ModelSpec(sensitivity_directions=K)``), generated next to this one on first use."""
+        from dataclasses import replace
+
+        from .api import load_spec
+
+        if self.spec.sensitivity_directions == directions:
+            return self
+        return load_spec(replace(self.spec, sensitivity_directions=int(directions)), root=self.path.parent)
+
+    def misfit_gradient(self, case: Case | None = None, measured: dict | None = None, **kwargs):
+        """Least-squares misfit of simulated outputs and its gradient over all parameters (adjoint).
+
+        See :func:`needlegen.sensitivity.misfit_gradient`.
+        """
+        from .sensitivity import misfit_gradient
+
+        return misfit_gradient(self, case, measured or {}, **kwargs)
 
     def simulate_reference(self, case: Case | None = None, **kwargs) -> SimulationResult:
         """The same case integrated by SciPy's Radau at tight tolerance (the reference path)."""

@@ -105,6 +105,8 @@ class ModelSpec:
     newton_iterations: int = 0  #: 0: 1 when the elastic equations are linear, else 4
     quadrature_points: int = 0  #: 0: automatic (distributed loads)
     linear_solver: str = "auto"  #: Newton update: "symbolic" (expanded sparse QR), "qr" (generated routine), "auto"
+    #: K > 0 adds the forward-sensitivity step for K directions and the adjoint step (sensitivity models)
+    sensitivity_directions: int = 0
     _checked: bool = field(default=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -146,6 +148,8 @@ class ModelSpec:
             raise SpecError(
                 f"linear_solver must be 'auto', 'symbolic', 'lu' or 'qr', got {self.linear_solver!r}"
             )
+        if not 0 <= self.sensitivity_directions <= 64:
+            raise SpecError(f"sensitivity_directions = {self.sensitivity_directions} must lie in 0..64")
         if not 0 <= self.quadrature_points <= 400:
             raise SpecError(f"quadrature_points = {self.quadrature_points} must lie in 0..400")
         base = {p.name for p in BASE_PARAMETERS}
@@ -233,6 +237,7 @@ class ModelSpec:
             "newton_iterations": self.newton_iterations,
             "quadrature_points": self.quadrature_points,
             "linear_solver": self.linear_solver,
+            **({"sensitivity_directions": self.sensitivity_directions} if self.sensitivity_directions else {}),
         }
 
     @classmethod
@@ -256,6 +261,7 @@ class ModelSpec:
                 newton_iterations=int(d.get("newton_iterations", 0)),
                 quadrature_points=int(d.get("quadrature_points", 0)),
                 linear_solver=str(d.get("linear_solver", "auto")),
+                sensitivity_directions=int(d.get("sensitivity_directions", 0)),
             )
         except (KeyError, TypeError) as exc:
             raise SpecError(f"malformed model spec: {exc}") from None

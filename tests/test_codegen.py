@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -15,10 +16,14 @@ from needlegen.codegen import write_model
 from needlegen.pipeline import casadi_stage, derive_stage, render_stage
 
 REPO = Path(__file__).resolve().parents[1]
-COMMITTED = sorted(d.name for d in (REPO / "generated").iterdir() if d.is_dir() and not d.name.startswith("."))
+# the committed models: standard structures only (custom-load and sensitivity models made on first use
+# land in generated/ too, under ids with a hash suffix, and are not committed)
+COMMITTED = sorted(
+    d.name for d in (REPO / "generated").iterdir() if d.is_dir() and re.fullmatch(r"(ritz-n|fem-e)\d\d", d.name)
+)
 
 
-FILES = ("model.c", "model_aux.c", "metadata.json")
+FILES = ("model.c", "model_aux.c", "casadi.json", "metadata.json")
 
 
 def _generate_in_subprocess(root: Path, spec: str, seed: str) -> None:
@@ -58,7 +63,13 @@ def test_stages_run_separately_and_text_comes_before_side_effects(tmp_path):
     assert "int step(" in rendered.c_source and rendered.metadata["model_id"] == "ritz-n01"
     assert not any(tmp_path.iterdir())
     path = write_model(rendered, tmp_path)
-    assert sorted(p.name for p in path.iterdir()) == [".gitignore", "metadata.json", "model.c", "model_aux.c"]
+    assert sorted(p.name for p in path.iterdir()) == [
+        ".gitignore",
+        "casadi.json",
+        "metadata.json",
+        "model.c",
+        "model_aux.c",
+    ]
     with pytest.raises(FileExistsError):
         write_model(rendered, tmp_path)
 
