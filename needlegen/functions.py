@@ -278,7 +278,10 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         a_s = SX.sym("a", nf)
         qa, va, aa = kin(a_s)
         xa = ca.vertcat(qa, va, a_s, aa)
-        sens = _sensitivity_step(K, x, t1, integ, b1, p, u1, qdd1, a_s, rfun(qa, va, a_s), xa)
+        jq_a, jv_a, _ = Jfun(qa, va, a_s)
+        sens = _sensitivity_step(
+            K, newton, iters, linear, [x, t1, integ, b1, p, u1], a_s, rfun(qa, va, a_s), xa, (qa, va), (jq_a, jv_a)
+        )
         fns.append(sens)
         fns.append(_sensitivity_batch(sens, spec.batch_steps))
         # outputs after a step, from its state x1 = [q1, v1, qdd1, a1]
@@ -346,39 +349,52 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     return ModelFunctions(functions=fns, linear=linear, newton_iterations=iters, linear_solver=solver)
 
 
-def _sensitivity_step(K, x, t1, integ, b1, p, u1, qdd1, a_s, Ra, xa) -> ca.Function:
+def _sensitivity_step(K, newton, iters, linear, ins, a_s, Ra, xa, qv, jqv) -> ca.Function:
     """Forward sensitivities of one step's state for K directions (dx, dp), by the implicit-function theorem.
 
     The step's acceleration a solves R(a; x, p) = r(q1(a, x), v1(a, x), a; p) = 0. For seeds
     (dx, dp): da = -S^-1 (R_x dx + R_p dp) with S = dR/da, the step's own Newton matrix, factored
-    once for the primal update and all K directions (:func:`lu_factor`); dx1 follows from the
-    scheme's kinematics. For the linear elastic equations the single Newton update solves R = 0
-    exactly, so this is the derivative of the discrete scheme (to round-off); for nonlinear loads
-    it is the derivative of the converged step. The outputs' sensitivities are evaluated only at
-    output samples (:func:`_sensitivity_outputs`).
+    once for the update and all K directions (:func:`lu_factor`); dx1 follows from the scheme's
+    kinematics. For the linear elastic equations the single Newton update solves R = 0 exactly and
+    S does not depend on a, so this is the derivative of the discrete scheme (to round-off); for
+    nonlinear loads it is the derivative of the converged step (S refactored there). The outputs'
+    sensitivities are evaluated only at output samples (:func:`_sensitivity_outputs`).
     """
+    x, t1, integ, b1, p, u1 = ins
     nf = a_s.size1()
     npar = p.size1()
     DX = ca.SX.sym("dx", 4 * nf, K)
     DP = ca.SX.sym("dp", npar, K)
     DA = ca.SX.sym("da", nf, K)
-    xp = ca.vertcat(x, p)
+    a = x[2 * nf : 3 * nf]
+    for _ in range(iters):
+        S, rr = newton(*ins, a)
+        fac = lu_factor(S)
+        a = a - lu_back(fac, rr)
+    if not linear:
+        fac = lu_factor(newton(*ins, a)[0])
 
-    def build(explicit: bool):
-        # explicit: the Jacobian is formed once and applied to the K seed columns (cheaper for many
-        # directions); else forward-mode directional derivatives (cheaper for few)
-        dR = ca.jacobian(Ra, xp) @ ca.vertcat(DX, DP) if explicit else ca.jtimes(Ra, xp, ca.vertcat(DX, DP))
+    # R depends on x only through q1 and v1: R_x dx = dr/dq dq1 + dr/dqd dv1 with the step's own
+    # (sparse) Jacobians and the kinematic tangents of q1, v1 at fixed a
+    dq1 = ca.jtimes(qv[0], x, DX)
+    dv1 = ca.jtimes(qv[1], x, DX)
+    dR_x = jqv[0] @ dq1 + jqv[1] @ dv1
+
+    def build(mode: str):
+        # the parameter part: "explicit" forms dR/dp once and applies it to the K seed columns
+        # (cheaper for many directions); "forward": forward-mode directional derivatives (few)
+        if mode == "explicit":
+            dR = dR_x + ca.jacobian(Ra, p) @ DP
+        else:
+            dR = dR_x + ca.jtimes(Ra, p, DP)
         dX1 = ca.jtimes(xa, ca.vertcat(x, a_s), ca.vertcat(DX, DA))  # xa is affine: cheap either way
-        S = ca.jacobian(Ra, a_s)
-        Rq, S_q, dR_q = ca.substitute([Ra, S, dR], [a_s], [qdd1])
-        sol = lu_back(lu_factor(S_q), ca.horzcat(Rq, dR_q))  # primal correction (0 for an exact step), directions
-        a1 = qdd1 - sol[:, 0]
-        X1, dX1 = ca.substitute([xa, dX1], [a_s, DA], [a1, -sol[:, 1:]])
+        da = -lu_back(fac, ca.substitute(dR, a_s, a))
+        X1, dX1 = ca.substitute([xa, dX1], [a_s, DA], [a, da])
         return ca.cse([ca.densify(X1), ca.densify(dX1)])  # accumulated outputs (mapaccum)
 
     ins = [x, DX, t1, integ, b1, p, DP, u1]
     names = ["x", "dx", "t1", "integ", "b1", "p", "dp", "u1"]
-    return _cheaper([ca.Function("sens_step", ins, build(e), names, ["x1", "dx1"]) for e in (False, True)])
+    return _cheaper([ca.Function("sens_step", ins, build(e), names, ["x1", "dx1"]) for e in ("forward", "explicit")])
 
 
 def _sensitivity_outputs(K, x1, t1, b1, p, u1, y1) -> ca.Function:
@@ -389,8 +405,13 @@ def _sensitivity_outputs(K, x1, t1, b1, p, u1, y1) -> ca.Function:
     ins = [x1, DX, t1, b1, p, DP, u1]
     names = ["x1", "dx1", "t1", "b1", "p", "dp", "u1"]
     cands = []
-    for explicit in (False, True):
-        dy = ca.jacobian(y1, v) @ ca.vertcat(DX, DP) if explicit else ca.jtimes(y1, v, ca.vertcat(DX, DP))
+    for mode in ("forward", "explicit", "mixed"):
+        if mode == "explicit":
+            dy = ca.jacobian(y1, v) @ ca.vertcat(DX, DP)
+        elif mode == "forward":
+            dy = ca.jtimes(y1, v, ca.vertcat(DX, DP))
+        else:
+            dy = ca.jacobian(y1, x1) @ DX + ca.jtimes(y1, p, DP)
         outs = ca.cse([ca.densify(y1), ca.densify(dy)])
         cands.append(ca.Function("sens_out", ins, outs, names, ["y1", "dy1"]))
     return _cheaper(cands)
