@@ -142,9 +142,8 @@ def _shaft(args, modes_default: int = 4) -> dict:
     return {"basis": args.basis, "modes": modes}
 
 
-def cmd_simulate(args) -> int:
-    import time
-
+def _case_model(args):
+    """The case, the model it needs and the simulation keywords of a simulate-like command."""
     from .api import load_for_case
     from .cases import load_case
 
@@ -154,6 +153,14 @@ def cmd_simulate(args) -> int:
     for k in ("dt", "output_dt", "t_end"):
         if getattr(args, k) is not None:
             kw[k] = getattr(args, k)
+    return case, model, kw
+
+
+def cmd_simulate(args) -> int:
+    import time
+
+
+    case, model, kw = _case_model(args)
     t0 = time.perf_counter()
     if args.reference:
         res = model.simulate_reference(case, params=kw["params"], output_dt=kw.get("output_dt"), t_end=kw.get("t_end"))
@@ -198,16 +205,9 @@ def cmd_sensitivity(args) -> int:
 
     import numpy as np
 
-    from .api import load_for_case
-    from .cases import load_case
     from .plotting import plot_sensitivities
 
-    case = load_case(args.case)
-    model = load_for_case(case, **_shaft(args), root=Path(args.root) if args.root else None)
-    kw = {"params": _sets(args.set)}
-    for k in ("dt", "output_dt", "t_end"):
-        if getattr(args, k) is not None:
-            kw[k] = getattr(args, k)
+    case, model, kw = _case_model(args)
     t0 = time.perf_counter()
     res = model.simulate(case, sensitivities=args.wrt, **kw)
     wall = time.perf_counter() - t0
