@@ -22,9 +22,9 @@ from needlegen.cli import main
         ({"EE": 1.0}, "unknown parameter 'EE'"),
     ],
 )
-def test_non_physical_parameters(model4, values, match):
+def test_non_physical_parameters(basis_model, values, match):
     with pytest.raises(ng.ParameterError, match=match):
-        model4.parameters(values)
+        basis_model.parameters(values)
 
 
 @pytest.mark.parametrize(
