@@ -16,10 +16,12 @@ from needlegen.codegen import write_model
 from needlegen.pipeline import casadi_stage, derive_stage, render_stage
 
 REPO = Path(__file__).resolve().parents[1]
-# the committed models: standard structures only (custom-load and sensitivity models made on first use
-# land in generated/ too, under ids with a hash suffix, and are not committed)
+# the committed models: the ones .gitignore lets through (every other model, larger element counts,
+# custom loads, sensitivity companions, is generated into generated/ on first use and not committed)
 COMMITTED = sorted(
-    d.name for d in (REPO / "generated").iterdir() if d.is_dir() and re.fullmatch(r"(ritz-n|fem-e)\d\d", d.name)
+    re.fullmatch(r"!/generated/([^/]+)/", line).group(1)
+    for line in (REPO / ".gitignore").read_text().splitlines()
+    if re.fullmatch(r"!/generated/([^/]+)/", line)
 )
 
 
@@ -45,7 +47,8 @@ def test_same_spec_gives_the_same_bytes(tmp_path, spec, name):
 
 
 def test_committed_models_are_what_the_generator_makes_now(tmp_path):
-    assert {"ritz-n04", "fem-e04", "fem-e16"} <= set(COMMITTED)
+    assert {"ritz-n04", "fem-e04", "fem-e08"} <= set(COMMITTED)
+    assert all((REPO / "generated" / name).is_dir() for name in COMMITTED)
     for name in COMMITTED:
         meta = json.loads((REPO / "generated" / name / "metadata.json").read_text())
         spec = ng.ModelSpec.from_json(meta["spec"])
