@@ -313,8 +313,9 @@ def run_sensitivity_benchmark(
                 m.simulate(case)
                 p = m.params.defaults()
                 for nm in w:
+                    h = 1e-6 * (abs(p[nm]) or 1.0)
                     for sgn in (1, -1):
-                        m.simulate(case.with_params(**{nm: p[nm] * (1 + sgn * 1e-6) + (1e-6 if p[nm] == 0 else 0)}))
+                        m.simulate(case.with_params(**{nm: p[nm] + sgn * h}))
 
             fdt = _best(fd, 1)
             rows.append(

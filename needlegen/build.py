@@ -34,20 +34,24 @@ def sources_digest(model_dir: Path) -> str:
     """
     from .errors import CorruptModelError
 
-    h = hashlib.sha256()
+    data = {}
     for name in C_FILES:
         f = Path(model_dir) / name
         if not f.exists():
             raise CorruptModelError(f"{f} is missing; regenerate the model with `needlegen generate ... --force`")
-        h.update(name.encode() + b"\0" + f.read_bytes() + b"\0")
-    return h.hexdigest()
+        data[name] = f.read_bytes()
+    return _digest(data)
 
 
 def digest_of_texts(texts: dict[str, str]) -> str:
     """The same digest for C texts not yet written (name -> text)."""
+    return _digest({name: texts[name].encode() for name in C_FILES})
+
+
+def _digest(data: dict[str, bytes]) -> str:
     h = hashlib.sha256()
     for name in C_FILES:
-        h.update(name.encode() + b"\0" + texts[name].encode() + b"\0")
+        h.update(name.encode() + b"\0" + data[name] + b"\0")
     return h.hexdigest()
 
 

@@ -149,7 +149,8 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     ode_in, ode_names = [t, q, qd, b, p, u], ["t", "q", "qd", "b", "p", "u"]
     if solver == "lu":
         acc = -lu_solve(Mee, r0)
-        fns.append(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        fns.append(ode_f)
         # d qdd / d(q, qd) = -Mff^-1 dr/d(q, qd): a dense result; one generated sparse QR with 2 nf
         # right-hand sides instead of differentiating the unrolled elimination
         parts = ca.Function("ode_parts", ode_in, [Mee, ca.jacobian(r0, q), ca.jacobian(r0, qd)])
@@ -159,7 +160,8 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         fns.append(ca.Function("ode_jac", mx_in, [sol[:, :nf], sol[:, nf:]], ode_names, ["dqdd_dq", "dqdd_dqd"]))
     else:
         acc = -ca.solve(Mee, r0)
-        fns.append(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        fns.append(ode_f)
         fns.append(
             ca.Function(
                 "ode_jac",
@@ -309,7 +311,6 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         fns.append(_adjoint_batch(adj_one, step, spec.batch_steps))
 
     # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
-    ode_f = fns[[f.name() for f in fns].index("ode")] = _cse(fns[[f.name() for f in fns].index("ode")])
     mi = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
     a0 = ode_f(*mi)
     init_f = ca.Function("init", mi, [ca.vertcat(mi[1], mi[2], a0, a0)], ode_names, ["x0"])

@@ -106,21 +106,16 @@ def simulate_sensitivities(
     """The simulation of :func:`needlegen.simulate.simulate` and, in ``res.sens[column][name]``,
     the derivative of every output column (Fx..tip_z, q0..) with respect to each name in ``wrt``
     (arrays over the output times, units of the column per unit of the parameter)."""
-    from .simulate import _setup
+    from .simulate import _prepare
 
     dq0s, dqd0s, dps = _directions(model, wrt)
     K = len(wrt)
     sm = model.sensitivity_model(K)
-    case, p, dt, every, n, times = _setup(sm, case, params, dt, output_dt, t_end)
-    rho = case.rho_inf if rho_inf is None else float(rho_inf)
-    if not 0.0 <= rho <= 1.0:
-        raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
+    run = _prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
+    rho, traj, U, q0, qd0 = run.rho, run.traj, run.U, run.q0, run.qd0
     nf = sm.nf
     nx = 4 * nf
-    traj = trajectory or case.trajectory()
-    U = _inputs(inputs, n)
-    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
-    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
     b0 = traj.kinematics(times[:1])[0]
     x = sm.initial_state(times[0], q0, qd0, b0, p, U[0])
     dx = sm._call("init_sens", times[0], q0, qd0, b0, p, U[0], dq0s, dqd0s, dps)[0].reshape(nx, K, order="F")
@@ -136,9 +131,7 @@ def simulate_sensitivities(
         f.inputs[3][:] = integ
         f.inputs[5][:] = p
         f.inputs[6][:] = dps.ravel(order="F")
-    k = 0
-    while k < n:
-        m = Nb if n - k >= Nb else 1
+    for k, m in run.chunks(Nb):
         f = batch if m == Nb else step
         idx = np.arange(k + 1, k + 1 + m)
         B = traj.kinematics(idx * dt)
@@ -161,7 +154,6 @@ def simulate_sensitivities(
         DXs[idx[keep] // every] = DXseg[keep]
         Bout[idx[keep] // every] = B[keep]
         x, dx = Xseg[-1].copy(), DXseg[-1].T.copy()
-        k += m
     t_out = times[::every]
     Y, DY = _outputs(sm, Xs, DXs, t_out, Bout, p, dps, U[::every])
     res = SimulationResult(
@@ -187,15 +179,6 @@ def simulate_sensitivities(
     res.sens = sens
     res.param_values = {name: float(p[model.params.index[name]]) for name in wrt if name in model.params.index}
     return res
-
-
-def _inputs(inputs, n: int) -> np.ndarray:
-    if inputs is None:
-        return np.zeros((n + 1, 3))
-    U = np.ascontiguousarray(inputs, dtype=float)
-    if U.shape != (n + 1, 3):
-        raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
-    return U
 
 
 def _outputs(sm: Model, X, DX, t, B, p, dps, U):
@@ -249,11 +232,12 @@ def misfit_gradient(
     simulation}. The gradient is exact for the discrete scheme (equal to the forward sensitivities'
     gradient to round-off: a test checks it to 1e-8).
     """
-    from .simulate import _setup
+    from .simulate import _prepare
 
     sm = model if model.spec.sensitivity_directions else model.sensitivity_model(1)
-    case, p, dt, every, n, times = _setup(sm, case, params, dt, output_dt, t_end)
-    rho = case.rho_inf if rho_inf is None else float(rho_inf)
+    run = _prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
+    rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     cols = {}
     for c, arr in measured.items():
         if c not in OUTPUT_COLUMNS:
@@ -267,11 +251,7 @@ def misfit_gradient(
     w = {OUTPUT_COLUMNS.index(c): float(v) for c, v in (weights or {}).items()}
     nf = sm.nf
     nx = 4 * nf
-    traj = trajectory or case.trajectory()
-    U = _inputs(inputs, n)
-    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
-    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
-    B = traj.kinematics(times)
+    B = run.traj.kinematics(times)
     x0 = sm.initial_state(times[0], q0, qd0, B[0], p, U[0])
     # forward sweep, every state kept
     X, Y = np.empty((n + 1, nx)), np.zeros((n + 1, 10))
@@ -282,9 +262,7 @@ def misfit_gradient(
     for f in (fb, fs):
         f.inputs[2][:] = integ
         f.inputs[4][:] = p
-    k = 0
-    while k < n:
-        m = Nb if n - k >= Nb else 1
+    for k, m in run.chunks(Nb):
         f = fb if m == Nb else fs
         f.inputs[0][:] = X[k]
         f.inputs[1][:] = times[k + 1 : k + 1 + m]
@@ -293,7 +271,6 @@ def misfit_gradient(
         f()
         X[k + 1 : k + 1 + m] = f.outputs[0].reshape(m, nx)
         Y[k + 1 : k + 1 + m] = f.outputs[1].reshape(m, 10)
-        k += m
     if not np.isfinite(X).all():
         raise DivergenceError(f"forward sweep of {case.name!r} diverged; reduce dt or check the loads")
     K0 = sm.spec.sensitivity_directions

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -15,6 +16,49 @@ if TYPE_CHECKING:
     from .trajectory import Trajectory
 
 __all__ = ["simulate", "simulate_reference"]
+
+
+@dataclass
+class Run:
+    """A fixed-step run, checked and prepared: case, parameters, time grid, inputs, initial values."""
+
+    case: Case
+    p: np.ndarray
+    dt: float
+    every: int  #: internal steps per output sample
+    n: int  #: internal steps
+    times: np.ndarray  #: (n + 1,) internal step times [s]
+    rho: float
+    traj: Trajectory
+    U: np.ndarray  #: (n + 1, 3) tip force input in F at every step time [N]
+    q0: np.ndarray
+    qd0: np.ndarray
+
+    def chunks(self, Nb: int):
+        """(k, m): steps k + 1 .. k + m, in whole batches of Nb, then the remainder one step at a time."""
+        k = 0
+        while k < self.n:
+            m = Nb if self.n - k >= Nb else 1
+            yield k, m
+            k += m
+
+
+def _prepare(model: Model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory) -> Run:
+    """The checks and defaults every fixed-step run shares (:func:`simulate` and the sensitivities)."""
+    case, p, dt, every, n, times = _setup(model, case, params, dt, output_dt, t_end)
+    rho = case.rho_inf if rho_inf is None else float(rho_inf)
+    if not 0.0 <= rho <= 1.0:
+        raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
+    if inputs is None:
+        U = np.zeros((n + 1, 3))
+    else:
+        U = np.ascontiguousarray(inputs, dtype=float)
+        if U.shape != (n + 1, 3):
+            raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
+    nf = model.nf
+    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
+    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+    return Run(case, p, dt, every, n, times, rho, trajectory or case.trajectory(), U, q0, qd0)
 
 
 def _setup(model: Model, case: Case | None, params, dt, output_dt, t_end):
@@ -64,20 +108,12 @@ def simulate(
     ``trajectory``: a :class:`~needlegen.trajectory.Trajectory` replacing the case's base motion.
     Raises :class:`DivergenceError` naming the time and state if a step fails.
     """
-    case, p, dt, every, n, times = _setup(model, case, params, dt, output_dt, t_end)
-    rho = case.rho_inf if rho_inf is None else float(rho_inf)
-    if not 0.0 <= rho <= 1.0:
-        raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
+    run = _prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
+    rho, traj, U, q0, qd0 = run.rho, run.traj, run.U, run.q0, run.qd0
     nf = model.nf
-    traj = trajectory or case.trajectory()
-    if inputs is not None:
-        U = np.ascontiguousarray(inputs, dtype=float)
-        if U.shape != (n + 1, 3):
-            raise CaseError(f"inputs must have shape ({n + 1}, 3), got {U.shape}")
-    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
-    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
     b0 = traj.kinematics(times[:1])[0]
-    u0 = U[0] if inputs is not None else np.zeros(3)
+    u0 = U[0]
     x = model.initial_state(times[0], q0, qd0, b0, p, u0)
     # only the output samples are kept (every `every`-th step); memory does not grow with n / every
     n_out = n // every
@@ -98,9 +134,7 @@ def simulate(
     max_res = 0.0
     block = 64 * Nb  # base kinematics are evaluated a block of steps at a time (bounded memory)
     Bblk, blk0 = np.empty((0, 24)), 1
-    k = 0
-    while k < n:
-        m = Nb if n - k >= Nb else 1
+    for k, m in run.chunks(Nb):
         f = batch if m == Nb else step
         idx = np.arange(k + 1, k + 1 + m)
         if idx[-1] >= blk0 + len(Bblk):
@@ -109,8 +143,7 @@ def simulate(
         f.inputs[0][:] = x
         f.inputs[1][:] = idx * dt
         f.inputs[3][:] = Bblk[k + 1 - blk0 : k + 1 - blk0 + m].ravel()
-        if inputs is not None:
-            f.inputs[5][:] = U[k + 1 : k + 1 + m].ravel()
+        f.inputs[5][:] = U[k + 1 : k + 1 + m].ravel()
         f()
         Xseg = f.outputs[0].reshape(m, 4 * nf)
         Yseg = f.outputs[1].reshape(m, 10)
@@ -130,7 +163,6 @@ def simulate(
         Xs[idx[keep] // every] = Xseg[keep]
         Ys[idx[keep] // every] = Yseg[keep]
         x = Xseg[-1].copy()
-        k += m
     return SimulationResult(
         case=case.name,
         model_id=model.model_id,
