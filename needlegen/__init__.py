@@ -3,15 +3,14 @@
 Public API (the runtime never imports SymPy; generation does, on demand)::
 
     import needlegen as ng
-    model = ng.load(basis="ritz", modes=4)
+    model = ng.load(basis="ritz", modes=4)           # or ng.load(ng.ModelSpec(...)), ng.load("fem", elements=8)
     res = model.simulate(ng.cases.paper_fixed())
 """
 
 from __future__ import annotations
 
-from . import cases
+from . import _compat
 from .api import load, load_for_case, load_spec
-from .cases import Case, case_to_toml, load_case
 from .errors import (
     CaseError,
     CompilerError,
@@ -25,19 +24,27 @@ from .errors import (
     SpecError,
     StaleModelError,
 )
-from .needles import needle_parameters, section
-from .params import BASE_PARAMETERS, Parameter
-from .results import SimulationResult
-from .runtime import Model, Stepper, identity_base
-from .sensitivity import misfit_gradient, simulate_sensitivities
-from .spec import DistributedLoad, ModelSpec, PointLoad
-from .store import list_models, models_root
-from .trajectory import Trajectory
+from .loads import Load, register_load
+from .loads.formula import DistributedLoad, PointLoad
+from .results.result import SimulationResult
+from .runtime.model import Model, Stepper, identity_base
+from .shafts import BeamElements, Ritz, Shaft, register_shaft
+from .simulation import cases
+from .simulation.cases import Case, case_to_toml, load_case
+from .simulation.sensitivity import MisfitResult, misfit_gradient, simulate_sensitivities
+from .simulation.trajectory import Trajectory
+from .spec.model import BASE_PARAMETERS, ModelSpec
+from .spec.needles import needle_parameters, section
+from .spec.parameters import Parameter
+from .store.folders import list_models, models_root
 
 __version__ = "0.1.0"
 
+_compat.install()
+
 __all__ = [
     "BASE_PARAMETERS",
+    "BeamElements",
     "Case",
     "CaseError",
     "CompilerError",
@@ -45,6 +52,8 @@ __all__ = [
     "DistributedLoad",
     "DivergenceError",
     "ExpressionError",
+    "Load",
+    "MisfitResult",
     "Model",
     "ModelExistsError",
     "ModelNotFoundError",
@@ -53,6 +62,8 @@ __all__ = [
     "Parameter",
     "ParameterError",
     "PointLoad",
+    "Ritz",
+    "Shaft",
     "SimulationResult",
     "SpecError",
     "StaleModelError",
@@ -69,14 +80,16 @@ __all__ = [
     "misfit_gradient",
     "models_root",
     "needle_parameters",
+    "register_load",
+    "register_shaft",
     "section",
     "simulate_sensitivities",
 ]
 
 
 def generate(spec: ModelSpec, **kwargs):
-    """Generate (derive, code-generate, compile) the model of ``spec``; see :func:`needlegen.pipeline.generate`."""
-    from .pipeline import generate as _generate
+    """Derive, code-generate and compile the model of ``spec`` (:func:`needlegen.codegen.pipeline.generate`)."""
+    from .codegen.pipeline import generate as _generate
 
     return _generate(spec, **kwargs)
 

@@ -1,84 +1,74 @@
-"""Top-level entry points: find, generate and load models."""
+"""The entry points: ``load`` a model (by spec or by shaft options), ``load_for_case``.
+
+One rule for defaults: every option's default is its shaft's (``ng.load(basis="fem")`` and
+``ModelSpec(basis="fem")`` are both 16 elements); everything after the spec is keyword-only.
+"""
 
 from __future__ import annotations
 
-import logging
 from pathlib import Path
+from typing import Any
 
-from .cases import Case
-from .runtime import Model
-from .spec import ModelSpec
-from .store import model_status, models_root
+from .errors import SpecError
+from .runtime.model import Model, load_spec
+from .shafts.base import Shaft
+from .simulation.cases import Case
+from .spec.model import ModelSpec
 
 __all__ = ["load", "load_spec", "load_for_case"]
 
-log = logging.getLogger("needlegen")
 
-
-def load_spec(spec: ModelSpec, *, root: Path | None = None, regenerate: bool = False, generate: bool = True) -> Model:
-    """Load the compiled model of ``spec``; generate it first when absent (needs SymPy and a C compiler).
-
-    A stale model (made by another generator version) raises :class:`StaleModelError` unless
-    ``regenerate=True``, which rebuilds it.
-    """
-    root = Path(root) if root else models_root()
-    path = root / spec.model_id
-    if path.exists() and not regenerate:
-        return Model(path)  # refuses a stale or corrupt model, naming the fix
-    if path.exists():
-        st = model_status(path)
-        if st.ok and not st.stale:
-            return Model(path)
-    elif not generate:
-        from .errors import ModelNotFoundError
-
-        raise ModelNotFoundError(
-            f"no model {spec.model_id} under {root}; run `needlegen generate {spec.cli_args}`"
-        )
-    from .pipeline import generate as _generate
-
-    log.info("generating model %s under %s", spec.model_id, root)
-    _generate(spec, root=root, force=path.exists())
-    return Model(path)
+def _spec_of(spec: ModelSpec | Shaft | str | None, options: dict[str, Any], case: Case | None = None) -> ModelSpec:
+    if isinstance(spec, ModelSpec):
+        if options:
+            spec = spec.replace(**options)
+        if case is not None:  # the case's loads on this spec's shaft, with its solver options
+            solver = (
+                "batch_steps",
+                "newton_iterations",
+                "quadrature_points",
+                "linear_solver",
+                "sensitivity_directions",
+            )
+            return case.model_spec(spec.shaft).replace(**{k: getattr(spec, k) for k in solver})
+        return spec
+    basis = options.pop("basis", None)
+    if spec is not None and basis is not None:
+        raise SpecError("give the shaft once: load(spec_or_basis) or load(basis=...), not both")
+    shaft = spec if spec is not None else (basis or "ritz")
+    if case is not None:
+        return case.model_spec(shaft, **options)
+    return ModelSpec(shaft=shaft, **options)
 
 
 def load(
-    basis: str = "ritz",
-    modes: int = 4,
+    spec: ModelSpec | Shaft | str | None = None,
     *,
-    elements: int = 0,
-    segments: tuple[int, ...] = (),
-    rotary_inertia: bool = False,
-    root: Path | None = None,
-    regenerate: bool = False,
+    rebuild: bool = False,
+    root: Path | str | None = None,
+    regenerate: bool | None = None,
+    **options: Any,
 ) -> Model:
-    """The compiled model with the standard loads: ``modes`` cantilever modes per bending plane
-    (``basis="ritz"``) or ``elements`` beam elements (``basis="fem"``, optionally ``segments``
-    and ``rotary_inertia``, see :class:`~needlegen.spec.ModelSpec`)."""
-    return load_spec(_spec(basis, modes, elements, segments, rotary_inertia), root=root, regenerate=regenerate)
+    """The compiled model of ``spec``: a :class:`~needlegen.spec.ModelSpec`, a
+    :class:`~needlegen.shafts.base.Shaft`, or a basis name, with shaft and spec options as keywords
+    (``load(basis="ritz", modes=4)``, ``load("fem", elements=8)``, ``load(spec)``).
 
-
-def _spec(basis, modes, elements, segments, rotary_inertia, case: Case | None = None) -> ModelSpec:
-    if basis == "fem":
-        shaft = {"elements": elements or 16, "segments": tuple(segments), "rotary_inertia": rotary_inertia}
-    else:
-        shaft = {"modes": modes}
-    if case is not None:
-        return case.model_spec(basis, **shaft)
-    return ModelSpec(basis=basis, **shaft)
+    Generated and compiled on first use (needs SymPy and a C compiler); a stale or corrupt model
+    is refused naming the fix unless ``rebuild=True`` (``regenerate`` is its deprecated name).
+    """
+    rebuild = bool(rebuild or regenerate)
+    return load_spec(_spec_of(spec, dict(options)), root=root, rebuild=rebuild)
 
 
 def load_for_case(
     case: Case,
-    basis: str = "ritz",
-    modes: int = 4,
+    spec: ModelSpec | Shaft | str | None = None,
     *,
-    elements: int = 0,
-    segments: tuple[int, ...] = (),
-    rotary_inertia: bool = False,
-    root: Path | None = None,
-    regenerate: bool = False,
+    rebuild: bool = False,
+    root: Path | str | None = None,
+    regenerate: bool | None = None,
+    **options: Any,
 ) -> Model:
-    """The model a case needs (the standard one, or one with the case's compiled-in loads)."""
-    spec = _spec(basis, modes, elements, segments, rotary_inertia, case=case)
-    return load_spec(spec, root=root, regenerate=regenerate)
+    """The model a case needs: the standard one, or one with the case's compiled-in loads."""
+    rebuild = bool(rebuild or regenerate)
+    return load_spec(_spec_of(spec, dict(options), case=case), root=root, rebuild=rebuild)

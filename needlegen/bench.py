@@ -16,9 +16,12 @@ from __future__ import annotations
 import platform
 import tempfile
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+
+from .shafts import BeamElements, Ritz, Shaft, shaft_class
 
 __all__ = [
     "run_benchmark",
@@ -54,7 +57,7 @@ def time_single_step(model, steps: int = 20000) -> float:
 
 def time_batch_step(model, batches: int = 20) -> float:
     """Microseconds per step inside the compiled batch function (model.layout batch_steps per call)."""
-    from .runtime import identity_base
+    from .runtime.model import identity_base
 
     p = model.parameters()
     nb = int(model.layout["batch_steps"])
@@ -76,9 +79,9 @@ def baseline_paper_fixed(modes: int, t_end: float = 3.0):
     import sympy as sp
     from scipy.integrate import solve_ivp
 
-    from .params import ParameterTable
-    from .runtime import identity_base
-    from .spec import ModelSpec
+    from .runtime.model import identity_base
+    from .spec.model import ModelSpec
+    from .spec.parameters import ParameterTable
     from .symbolic import derive
 
     spec = ModelSpec(modes=modes)
@@ -126,10 +129,10 @@ def baseline_paper_fixed(modes: int, t_end: float = 3.0):
 
 def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = True, root: Path | None = None):
     """Run the benchmark; return (rows, table text)."""
-    from .cases import paper_fixed
-    from .pipeline import generate
-    from .runtime import Model
-    from .spec import ModelSpec
+    from .codegen.pipeline import generate
+    from .runtime.model import Model
+    from .simulation.cases import paper_fixed
+    from .spec.model import ModelSpec
 
     rows = []
     with tempfile.TemporaryDirectory(prefix="needlegen-bench-") as tmp:
@@ -198,9 +201,10 @@ def run_benchmark(modes=(1, 2, 4, 8, 12), steps: int = 20000, baseline: bool = T
 
 
 def run_shaft_benchmark(
-    elements=(4, 8, 16, 32), modes=(4, 8, 12), steps: int = 5000, root: Path | None = None
+    shafts: Sequence[Shaft] | None = None, steps: int = 5000, root: Path | None = None
 ) -> tuple[list[dict], str]:
-    """Cost against accuracy for both bases, to choose the cheapest model for a given accuracy.
+    """Cost against accuracy of shafts (default: Rayleigh-Ritz 4, 8, 12 modes and 4, 8, 16, 32 beam
+    elements), to choose the cheapest model for a given accuracy.
 
     Per model (fresh generation in a temporary folder): derivation, CasADi, C generation and
     compile times, C size, microseconds per single step and per batch step, the relative error of
@@ -208,28 +212,32 @@ def run_shaft_benchmark(
     frequencies (fem), and the RMS error of Fz over its peak on paper-fixed at F_B = 0.05 N
     (fixed step 1e-4 s) against the converged answer: the rtol 1e-10 reference solution of the
     Rayleigh-Ritz model with the most modes in the run (its spatial error is below 1e-5 for
-    this load). The Rayleigh-Ritz rows are the side-by-side baseline.
+    this load; without one, of the last model). The Rayleigh-Ritz rows are the side-by-side
+    baseline. Any registered shaft can be benchmarked: the table asks the models, not the basis.
     """
-    from .cases import paper_fixed
-    from .modal import closed_form_hz
-    from .pipeline import generate
-    from .runtime import Model
-    from .spec import ModelSpec
+    from .codegen.pipeline import generate
+    from .runtime.modal import closed_form_hz
+    from .runtime.model import Model
+    from .simulation.cases import paper_fixed
+    from .spec.model import ModelSpec
 
     case = paper_fixed(F_B=0.05)
-    specs = [ModelSpec(modes=n) for n in modes] + [ModelSpec(basis="fem", elements=n) for n in elements]
+    if shafts is None:
+        shafts = [Ritz(modes=n) for n in (4, 8, 12)] + [BeamElements(elements=n) for n in (4, 8, 16, 32)]
+    specs = [ModelSpec(shaft=sh) for sh in shafts]
     rows = []
     with tempfile.TemporaryDirectory(prefix="needlegen-bench-") as tmp:
         built = []
         for spec in specs:
             rep = generate(spec, root=Path(tmp))
             built.append((spec, rep, Model(rep.path)))
-        ref_model = max((b for b in built if b[0].basis == "ritz"), key=lambda b: b[0].modes, default=None)
+        ritz = [b for b in built if isinstance(b[0].shaft, Ritz)]
+        ref_model = max(ritz, key=lambda b: b[0].size, default=None)
         ref = (ref_model[2] if ref_model else built[-1][2]).simulate_reference(case)
         peak = np.abs(ref.F[:, 2]).max()
         for spec, rep, model in built:
             pd = model.params.defaults()
-            fam = {}
+            fam: dict[str, float] = {}
             for md in model.natural_modes():
                 fam.setdefault(md.family, md.f_hz)
             rel = {k: fam[k] / float(closed_form_hz(k, 1, pd)[0]) - 1 for k in fam}
@@ -291,13 +299,14 @@ def run_sensitivity_benchmark(
     generated on first use (outside the timings). Best of ``repeats`` after a warm-up.
     """
     from .api import load
-    from .cases import paper_fixed
+    from .simulation.cases import paper_fixed
 
     case = paper_fixed(F_B=0.05)
     rows = []
     for key in models:
-        basis, n = key.split("-")
-        model = load(basis=basis, **({"modes": int(n)} if basis == "ritz" else {"elements": int(n)}), root=root)
+        basis, n = key.rsplit("-", 1)
+        cls = shaft_class(basis)
+        model = load(cls(**{cls.size_option().name: int(n)}), root=root)
         names = SENS_PARAMS
         plain = _best(lambda m=model: m.simulate(case), repeats)
         measured = model.simulate(case).F[:, 2] * 1.01

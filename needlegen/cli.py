@@ -36,29 +36,20 @@ def _emit(args, data, text: str) -> None:
 def cmd_generate(args) -> int:
     from tqdm import tqdm
 
-    from .pipeline import generate
-    from .spec import ModelSpec
+    from .codegen.pipeline import generate
+    from .spec.model import ModelSpec
 
     root = Path(args.out) if args.out else None
-    if args.basis == "fem":
-        specs = [
-            ModelSpec(basis="fem", elements=n, rotary_inertia=args.rotary_inertia) for n in (args.elements or [16])
-        ]
-    else:
-        if args.elements or args.rotary_inertia:
-            raise ParameterError("--elements and --rotary-inertia need --basis fem")
-        specs = [ModelSpec(basis=args.basis, modes=n) for n in (args.modes or [4])]
+    specs = [ModelSpec(shaft=sh) for sh in _shafts(args)]
     reports = []
     bar = tqdm(specs, desc="generate", unit="model", disable=args.json or not sys.stderr.isatty())
     for spec in bar:
         bar.set_postfix_str(spec.model_id)
-        rep = generate(
-            spec,
-            root=root,
-            force=args.force,
-            compile=not args.no_compile,
-            progress=lambda s, i=spec.model_id: bar.set_postfix_str(f"{i}: {s}"),
-        )
+
+        def note(stage: str, model_id: str = spec.model_id) -> None:
+            bar.set_postfix_str(f"{model_id}: {stage}")
+
+        rep = generate(spec, root=root, force=args.force, compile=not args.no_compile, progress=note)
         reports.append(rep)
     rows = [r.to_json() for r in reports]
     lines = [f"{'model':<12} {'derive s':>9} {'casadi s':>9} {'C s':>6} {'compile s':>10} {'C size kB':>10}  path"]
@@ -73,7 +64,7 @@ def cmd_generate(args) -> int:
 
 
 def cmd_list(args) -> int:
-    from .store import list_models, models_root
+    from .store.folders import list_models, models_root
 
     root = Path(args.root) if args.root else models_root()
     sts = list_models(root)
@@ -91,18 +82,18 @@ def cmd_list(args) -> int:
 
 
 def cmd_equations(args) -> int:
-    from .equations import equations_text
-    from .spec import ModelSpec
+    from .spec.model import ModelSpec
+    from .symbolic.equations import equations_text
 
-    print(equations_text(ModelSpec(**_shaft(args, modes_default=1)), latex=args.latex), end="")
+    print(equations_text(ModelSpec(shaft=_shaft(args)), latex=args.latex), end="")
     return 0
 
 
 def cmd_modes(args) -> int:
     from .api import load
-    from .modal import closed_form_hz
+    from .runtime.modal import closed_form_hz
 
-    model = load(**_shaft(args), root=Path(args.root) if args.root else None)
+    model = load(_shaft(args), root=Path(args.root) if args.root else None)
     p = model.parameters(_sets(args.set))
     pd = model.params.as_dict(p)
     uniform = "Do" in pd
@@ -131,24 +122,44 @@ def cmd_modes(args) -> int:
     return 0
 
 
-def _shaft(args, modes_default: int = 4) -> dict:
-    """basis and size options of a command (one model)."""
-    if args.basis == "fem":
-        el = args.elements if isinstance(args.elements, int) else (args.elements or [16])[0]
-        return {"basis": "fem", "elements": el or 16, "rotary_inertia": bool(getattr(args, "rotary_inertia", False))}
-    if getattr(args, "elements", None) or getattr(args, "rotary_inertia", False):
-        raise ParameterError("--elements and --rotary-inertia need --basis fem")
-    modes = args.modes if isinstance(args.modes, int) else (args.modes or [modes_default])[0]
-    return {"basis": args.basis, "modes": modes}
+def _shafts(args) -> list:
+    """The shafts a command asks for: its --basis with the options given (several for the count option)."""
+    from .shafts import SHAFTS, shaft_class
+
+    cls = shaft_class(args.basis)
+    mine = {o.name for o in cls.options}
+    given = {}
+    for other in SHAFTS.values():
+        for o in other.options:
+            if not o.cli:
+                continue
+            v = getattr(args, o.name, None)
+            if v is None or v is False or v == []:
+                continue
+            if o.name not in mine:
+                raise ParameterError(f"{o.flag} is an option of --basis {other.name}, not of --basis {cls.name}")
+            given[o.name] = v
+    size = cls.size_option().name
+    counts = given.pop(size, None)
+    if counts is None:
+        counts = [cls.size_option().default]
+    elif not isinstance(counts, list):
+        counts = [counts]
+    return [cls(**{size: int(n)}, **given) for n in counts]
+
+
+def _shaft(args):
+    """The one shaft of a command that takes a single model."""
+    return _shafts(args)[0]
 
 
 def _case_model(args):
     """The case, the model it needs and the simulation keywords of a simulate-like command."""
     from .api import load_for_case
-    from .cases import load_case
+    from .simulation.cases import load_case
 
     case = load_case(args.case)
-    model = load_for_case(case, **_shaft(args), root=Path(args.root) if args.root else None)
+    model = load_for_case(case, _shaft(args), root=Path(args.root) if args.root else None)
     kw = {"params": _sets(args.set)}
     for k in ("dt", "output_dt", "t_end"):
         if getattr(args, k) is not None:
@@ -158,7 +169,6 @@ def _case_model(args):
 
 def cmd_simulate(args) -> int:
     import time
-
 
     case, model, kw = _case_model(args)
     t0 = time.perf_counter()
@@ -205,7 +215,7 @@ def cmd_sensitivity(args) -> int:
 
     import numpy as np
 
-    from .plotting import plot_sensitivities
+    from .results.plotting import plot_sensitivities
 
     case, model, kw = _case_model(args)
     t0 = time.perf_counter()
@@ -234,7 +244,7 @@ def cmd_sensitivity(args) -> int:
 
 
 def cmd_case_show(args) -> int:
-    from .cases import builtin, case_to_toml
+    from .simulation.cases import builtin, case_to_toml
 
     print(case_to_toml(builtin(args.name)), end="")
     return 0
@@ -249,10 +259,16 @@ def cmd_bench(args) -> int:
         rows, text = run_sensitivity_benchmark(root=Path(args.root) if args.root else None)
         _emit(args, rows, text)
         return 0
-    if args.basis == "fem" or args.elements:
+    if args.basis != "ritz" or args.elements:
+        # cost against accuracy: the requested shafts beside the Rayleigh-Ritz baseline
+        from .shafts import Ritz, shaft_class
+
+        baseline = [Ritz(modes=n) for n in (args.modes or [4, 8, 12])]
+        cls = shaft_class(args.basis if args.basis != "ritz" else "fem")
+        size = cls.size_option().name
+        counts = getattr(args, size, None) or list(cls.bench_sizes)
         rows, text = run_shaft_benchmark(
-            elements=args.elements or [4, 8, 16, 32],
-            modes=args.modes or [4, 8, 12],
+            shafts=baseline + [cls(**{size: n}) for n in counts],
             steps=args.steps,
             root=Path(args.root) if args.root else None,
         )
@@ -276,14 +292,25 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("-v", "--verbose", action="store_true", help="log progress")
     sub = ap.add_subparsers(dest="command", required=True)
 
-    def shaft(p, modes_default, many=False):
-        p.add_argument("--basis", default="ritz", choices=["ritz", "fem"], help="shaft discretisation")
-        nargs = "+" if many else None
-        p.add_argument(
-            "--modes", type=int, nargs=nargs, default=None, help=f"ritz: modes per bending plane ({modes_default})"
-        )
-        p.add_argument("--elements", type=int, nargs=nargs, default=None, help="fem: number of beam elements (16)")
-        p.add_argument("--rotary-inertia", action="store_true", help="fem: rotary inertia of the bending slopes")
+    def shaft(p, many=False):
+        """--basis and the options of every registered shaft (a flag shared by shafts is added once)."""
+        from .shafts import SHAFTS
+
+        names = ", ".join(f"{n} ({cls.title})" for n, cls in SHAFTS.items())
+        p.add_argument("--basis", default="ritz", choices=list(SHAFTS), help=f"shaft discretisation: {names}")
+        flags: dict[str, list] = {}
+        for cls in SHAFTS.values():
+            for o in cls.options:
+                if o.cli:
+                    flags.setdefault(o.name, []).append((cls, o))
+        for name, owners in flags.items():
+            o = owners[0][1]
+            helps = "; ".join(f"{cls.name}: {opt.help} (default {opt.default})" for cls, opt in owners)
+            if o.kind is bool:
+                p.add_argument(o.flag, dest=name, action="store_true", default=None, help=helps)
+            else:
+                nargs = "+" if (many and o.size) else None
+                p.add_argument(o.flag, dest=name, type=int, nargs=nargs, default=None, help=helps)
 
     def common(p, json_flag=True, root=True):
         if json_flag:
@@ -292,7 +319,7 @@ def build_parser() -> argparse.ArgumentParser:
             p.add_argument("--root", help="models folder (default: $NEEDLEGEN_MODELS or the repository's generated/)")
 
     g = sub.add_parser("generate", help="derive, code-generate and compile models")
-    shaft(g, "default 4; one model each", many=True)
+    shaft(g, many=True)
     g.add_argument("--out", help="models folder (default: $NEEDLEGEN_MODELS or generated/)")
     g.add_argument("--force", action="store_true", help="replace existing model folders")
     g.add_argument("--no-compile", action="store_true", help="write C and metadata only")
@@ -304,19 +331,19 @@ def build_parser() -> argparse.ArgumentParser:
     sp_.set_defaults(func=cmd_list)
 
     e = sub.add_parser("equations", help="print the derived equations of motion (SymPy)")
-    shaft(e, "default 1")
+    shaft(e)
     e.add_argument("--latex", action="store_true")
     e.set_defaults(func=cmd_equations)
 
     m = sub.add_parser("modes", help="natural frequencies of the clamped needle vs Euler-Bernoulli")
-    shaft(m, "default 4")
+    shaft(m)
     m.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     common(m)
     m.set_defaults(func=cmd_modes)
 
     s = sub.add_parser("simulate", help="simulate a built-in case or a TOML case file; write CSV and plot")
     s.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
-    shaft(s, "default 4")
+    shaft(s)
     s.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     s.add_argument("--dt", type=float, help="internal time step [s] (default: the case's, 1e-4)")
     s.add_argument("--output-dt", type=float, help="output interval [s] (default 1e-3)")
@@ -330,7 +357,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     se = sub.add_parser("sensitivity", help="exact sensitivities of a simulation's outputs; write CSV and plot")
     se.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
-    shaft(se, "default 4")
+    shaft(se)
     se.add_argument("--wrt", nargs="+", required=True, help="parameter names (or q0[i], qd0[i] initial values)")
     se.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     se.add_argument("--dt", type=float, help="internal time step [s]")
@@ -348,13 +375,7 @@ def build_parser() -> argparse.ArgumentParser:
     cs.set_defaults(func=cmd_case_show)
 
     b = sub.add_parser("bench", help="benchmark generation and step times against a SymPy/SciPy baseline")
-    b.add_argument(
-        "--basis", default="ritz", choices=["ritz", "fem"], help="fem: the cost/accuracy table of both bases"
-    )
-    b.add_argument(
-        "--modes", type=int, nargs="+", default=None, help="ritz mode counts (default 1 2 4 8 12; with fem: 4 8 12)"
-    )
-    b.add_argument("--elements", type=int, nargs="+", default=None, help="fem element counts (default 4 8 16 32)")
+    shaft(b, many=True)
     b.add_argument("--steps", type=int, default=20000, help="timed steps per measurement")
     b.add_argument("--no-baseline", action="store_true", help="skip the plain-Python baseline")
     b.add_argument(

@@ -1,12 +1,66 @@
-"""Shared fixtures: compiled models (built once per session from generated/) and helpers."""
+"""Shared fixtures and helpers: a models root of the session's own, compiled models, reference formulas.
+
+Isolation: every test session works in its own models root (a temporary folder, exported as
+NEEDLEGEN_MODELS so that subprocesses use it too), seeded with copies of the committed models of
+generated/; nothing is written into the checkout. Compiled libraries are reused across sessions
+from a cache outside the checkout ($NEEDLEGEN_TEST_CACHE, default ~/.cache/needlegen/test-libraries):
+a library's name is a key over its sources, compiler, flags and CasADi version, so a cached one
+is only ever used for exactly what it was built from.
+"""
 
 from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 import needlegen as ng
-from needlegen.bases.ritz import cantilever_roots
+from needlegen.shafts.cantilever import cantilever_roots
+
+REPO = Path(__file__).resolve().parents[1]
+_ROOT = Path(tempfile.mkdtemp(prefix="needlegen-test-models-"))
+_CACHE = Path(os.environ.get("NEEDLEGEN_TEST_CACHE", Path.home() / ".cache" / "needlegen" / "test-libraries"))
+
+
+def _seed_models_root() -> None:
+    for src in sorted((REPO / "generated").iterdir()):
+        if not (src / "metadata.json").is_file():
+            continue
+        dst = _ROOT / src.name
+        shutil.copytree(src, dst, ignore=shutil.ignore_patterns("build", ".gitignore"))
+        cached = _CACHE / src.name
+        if cached.is_dir():
+            shutil.copytree(cached, dst / "build", dirs_exist_ok=True)
+
+
+def pytest_configure(config):
+    os.environ["NEEDLEGEN_MODELS"] = str(_ROOT)
+    _seed_models_root()
+
+
+def pytest_unconfigure(config):
+    # keep the libraries built in this session for the next one, then remove the session's root
+    try:
+        for d in _ROOT.iterdir():
+            build = d / "build"
+            if (REPO / "generated" / d.name).is_dir() and build.is_dir():
+                (_CACHE / d.name).mkdir(parents=True, exist_ok=True)
+                for lib in build.glob("libmodel-*.so"):
+                    if not (_CACHE / d.name / lib.name).exists():
+                        shutil.copy2(lib, _CACHE / d.name / lib.name)
+    except OSError:
+        pass
+    shutil.rmtree(_ROOT, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def models_root() -> Path:
+    """The session's models root (NEEDLEGEN_MODELS)."""
+    return _ROOT
 
 
 @pytest.fixture(scope="session")
@@ -61,7 +115,7 @@ def fem_matrices(n: int, values: dict | None = None, segments=(), rotary_inertia
     spec = ng.ModelSpec(basis="fem", elements=n, segments=tuple(segments), rotary_inertia=rotary_inertia)
     table = spec.parameter_table()
     vals = {**table.defaults(), **(values or {})}
-    basis = FemBasis(spec)
+    basis = FemBasis(spec.shaft)
     syms = {nm: sp.Symbol(nm, real=True) for nm in table.names}
     basis.bind(syms)
     sub = {syms[k]: v for k, v in vals.items()}
@@ -77,7 +131,7 @@ def section_props(p: dict) -> tuple[float, float]:
 
 
 def euler_bernoulli_hz(p: dict, n: int) -> np.ndarray:
-    """f_k = (beta_k L)^2 sqrt(E I / (rho A L^4)) / (2 pi), k = 1..n (shared/reference/needle-18g.md)."""
+    """f_k = (beta_k L)^2 sqrt(E I / (rho A L^4)) / (2 pi), k = 1..n (docs/reference-needle.md)."""
     rhoA, EI = section_props(p)
     b = cantilever_roots(n)
     return b**2 * np.sqrt(EI / (rhoA * p["L"] ** 4)) / (2 * np.pi)

@@ -3,10 +3,11 @@
 import json
 
 import numpy as np
+import pytest
 
 import needlegen as ng
-from needlegen.cases import parse_case
 from needlegen.cli import main
+from needlegen.simulation.cases import parse_case
 
 
 def test_simulate_paper_fixed_writes_csv_and_png(tmp_path, capsys):
@@ -78,6 +79,7 @@ def test_generate_reports_stage_timings(tmp_path, capsys):
     assert "--force" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_bench_smoke(capsys):
     """The benchmark runs and prints its table (timings are reported, never asserted)."""
     assert main(["bench", "--modes", "1", "--steps", "200", "--no-baseline"]) == 0
@@ -85,6 +87,7 @@ def test_bench_smoke(capsys):
     assert "needlegen benchmark" in out and out.strip().splitlines()[-1].split()[0] == "1"
 
 
+@pytest.mark.slow
 def test_fem_from_the_command_line(tmp_path, capsys):
     assert main(["modes", "--basis", "fem", "--elements", "16", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
@@ -97,4 +100,4 @@ def test_fem_from_the_command_line(tmp_path, capsys):
     data = json.loads(capsys.readouterr().out)
     assert data["model"] == "fem-e16" and (tmp_path / "paper-moving.csv").exists()
     assert main(["generate", "--modes", "2", "--elements", "4", "--out", str(tmp_path)]) == 2
-    assert "need --basis fem" in capsys.readouterr().err
+    assert "--elements is an option of --basis fem" in capsys.readouterr().err

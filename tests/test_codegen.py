@@ -11,9 +11,9 @@ from pathlib import Path
 import pytest
 
 import needlegen as ng
-from needlegen.build import compile_model, find_compiler
-from needlegen.codegen import write_model
-from needlegen.pipeline import casadi_stage, derive_stage, render_stage
+from needlegen.codegen.pipeline import casadi_stage, derive_stage, render_stage
+from needlegen.store.build import compile_model, find_compiler
+from needlegen.store.files import write_model
 
 REPO = Path(__file__).resolve().parents[1]
 # the committed models: the ones .gitignore lets through (every other model, larger element counts,
@@ -34,6 +34,7 @@ def _generate_in_subprocess(root: Path, spec: str, seed: str) -> None:
     subprocess.run([sys.executable, "-c", code, str(root)], check=True, env=env)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "spec, name",
     [("modes=2", "ritz-n02"), ("basis='fem', elements=2, segments=(1, 1)", None)],
@@ -46,6 +47,7 @@ def test_same_spec_gives_the_same_bytes(tmp_path, spec, name):
         assert (tmp_path / "a" / name / f).read_bytes() == (tmp_path / "b" / name / f).read_bytes()
 
 
+@pytest.mark.slow
 def test_committed_models_are_what_the_generator_makes_now(tmp_path):
     assert {"ritz-n04", "fem-e04", "fem-e08"} <= set(COMMITTED)
     assert all((REPO / "generated" / name).is_dir() for name in COMMITTED)
@@ -88,6 +90,7 @@ def _spec(model_dir: Path) -> ng.ModelSpec:
     return ng.ModelSpec.from_json(json.loads((model_dir / "metadata.json").read_text())["spec"])
 
 
+@pytest.mark.slow
 def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
     spec = _spec(model_copy)
     meta = json.loads((model_copy / "metadata.json").read_text())
@@ -99,7 +102,7 @@ def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
     assert [s.stale for s in st] == [True]
     with pytest.raises(ng.StaleModelError, match=spec.cli_args):
         ng.load_spec(spec, root=model_copy.parent)
-    m = ng.load_spec(spec, root=model_copy.parent, regenerate=True)
+    m = ng.load_spec(spec, root=model_copy.parent, rebuild=True)
     assert not ng.list_models(model_copy.parent)[0].stale
     assert m.natural_frequencies()[0] > 0
 
@@ -150,6 +153,7 @@ def test_missing_compiler_gives_a_clear_error_and_no_library(model_copy, monkeyp
     assert not (model_copy / "build").exists() or not any((model_copy / "build").iterdir())
 
 
+@pytest.mark.slow
 def test_failing_compiler_carries_its_message(model_copy, monkeypatch):
     (model_copy / "model.c").write_text("this is not C;\n")
     monkeypatch.setenv("CC", shutil.which("cc") or shutil.which("gcc"))
@@ -158,18 +162,38 @@ def test_failing_compiler_carries_its_message(model_copy, monkeypatch):
     assert [p for p in (model_copy / "build").iterdir()] == []
 
 
-def test_library_is_named_by_the_source_hash(models):
+def test_library_is_named_by_source_compiler_flags_and_casadi(models):
+    from needlegen.store.build import library_key
+
     m = models(1)
     meta = json.loads((m.path / "metadata.json").read_text())
-    assert m.library.name == f"libmodel-{meta['c_sha256'][:16]}.so"
+    key = library_key(meta["c_sha256"])
+    assert m.library.name == f"libmodel-{key[:16]}.so"
+    assert library_key(meta["c_sha256"], ("-fPIC", "-ffast-math")) != key  # other flags, another library
+    assert library_key("0" * 64) != key
 
 
-def test_generator_hash_covers_every_derivation_module():
-    from needlegen.codegen import GENERATOR_FILES
+def test_library_key_changes_with_the_compiler(monkeypatch, tmp_path):
+    from needlegen.store import build
+
+    key = build.library_key("a" * 64)
+    fake = tmp_path / "mycc"
+    fake.write_text("#!/bin/sh\necho 'mycc 9.9'\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("CC", str(fake))
+    assert build.library_key("a" * 64) != key
+
+
+def test_generator_hash_covers_every_file_of_the_generating_packages(tmp_path):
+    from needlegen.store.hashing import GENERATING_PACKAGES, generator_files, generator_hash
 
     pkg = REPO / "needlegen"
-    assert "pipeline.py" in GENERATOR_FILES  # it writes the metadata layout
-    for sub in ("symbolic", "bases"):
-        for f in (pkg / sub).glob("*.py"):
-            if f.name != "__init__.py":
-                assert f"{sub}/{f.name}" in GENERATOR_FILES, f"{sub}/{f.name} changes generated code but is not hashed"
+    walked = {f for sub in GENERATING_PACKAGES for f in (pkg / sub).rglob("*.py")}
+    assert set(generator_files()) == walked
+    assert {"codegen/pipeline.py", "symbolic/fem.py", "shafts/ritz.py", "loads/standard.py"} <= {
+        f.relative_to(pkg).as_posix() for f in walked
+    }
+    # a plugin from outside the package enters the hash through its source
+    plugin = tmp_path / "plugin.py"
+    plugin.write_text("x = 1\n")
+    assert generator_hash([plugin]) != generator_hash()

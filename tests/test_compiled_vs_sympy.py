@@ -69,7 +69,7 @@ def _model(models, fem_models, basis, n):
     return models(n) if basis == "ritz" else fem_models(n)
 
 
-@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), ("fem", 4)])
+@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), pytest.param("fem", 4, marks=pytest.mark.slow)])
 def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
     m = _model(models, fem_models, basis, n)
     d = derive(m.spec)
@@ -92,7 +92,7 @@ def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
         _close([T], _ev(d.T, sub))
         _close([V], _ev(d.V, sub))
         Mf = _ev(d.M, sub)
-        _close(m._call("mass_f", x["q"], x["p"])[0], Mf)
+        _close(m.evaluate("mass_f", q=x["q"], p=x["p"])["M"], Mf)
         # full system: velocity coordinates [Rd_F, omega_f, qd]; M = T M_f T^T, T = diag(A, I, I)
         qfull = np.concatenate([x["R"], x["e"], x["q"]])
         vfull = np.concatenate([x["Rd"], x["w"], x["qd"]])
@@ -107,7 +107,9 @@ def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
         _close(m.force(x["t"], qfull, vfull, x["p"], x["u"]), f)
 
 
-@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), ("ritz", 12), ("fem", 4), ("fem", 16)])
+@pytest.mark.parametrize(
+    "basis, n", [("ritz", 1), ("ritz", 4), ("ritz", 12), ("fem", 4), pytest.param("fem", 16, marks=pytest.mark.slow)]
+)
 def test_mass_matrix_is_symmetric_positive_definite(models, fem_models, basis, n):
     m = _model(models, fem_models, basis, n)
     rng = np.random.default_rng(0)

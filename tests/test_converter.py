@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from needlegen.codegen.to_casadi import to_casadi
 from needlegen.errors import SpecError
-from needlegen.expressions import FUNCTIONS, build_casadi, build_sympy, parse
-from needlegen.to_casadi import to_casadi
+from needlegen.spec.expressions import FUNCTIONS, build_casadi, build_sympy, parse
 
 x, y = sp.symbols("x y", real=True)
 

@@ -117,13 +117,13 @@ def test_nonlinear_tissue_case_matches_the_reference(tissue):
     assert err < 1e-3
 
 
+@pytest.mark.slow
 def test_generated_qr_solver_equals_the_symbolic_solve(tissue, tmp_path):
     """Dense Newton matrices may use the generated sparse-QR routine: same steps to round-off."""
-    from dataclasses import replace
 
     case, m = tissue
     assert m.layout["linear_solver"] == "symbolic"  # n = 4: small enough to expand
-    m_qr = ng.load_spec(replace(m.spec, linear_solver="qr"), root=tmp_path)
+    m_qr = ng.load_spec(m.spec.replace(linear_solver="qr"), root=tmp_path)
     assert m_qr.layout["linear_solver"] == "qr"
     params = {"k_t": 2.0, "c_t": 0.01, "k3": 2e4}
     a = m.simulate(case, params=params, t_end=0.3)

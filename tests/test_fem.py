@@ -5,8 +5,8 @@ import pytest
 import sympy as sp
 
 import needlegen as ng
-from needlegen.modal import classify_modes, closed_form_hz
 from needlegen.runtime import identity_base
+from needlegen.runtime.modal import classify_modes, closed_form_hz
 from needlegen.symbolic.fem import FemBasis
 
 from .conftest import fem_matrices, section_props
@@ -15,13 +15,13 @@ F = 0.05  # N, the linear range of the reference needle
 
 
 def _layout(n):
-    return {"basis": "fem", "n_elastic": 6 * n}
+    return {"n_elastic": 6 * n, "families": ng.BeamElements(elements=n).coordinate_families()}
 
 
 def test_element_matrices_are_the_textbook_ones():
     """One element: K and M_ff equal Przemieniecki's frame-element matrices (node 2 rows/columns)."""
     spec = ng.ModelSpec(basis="fem", elements=1)
-    b = FemBasis(spec)
+    b = FemBasis(spec.shaft)
     p = {nm: sp.Symbol(nm, positive=True) for nm in spec.parameter_table().names}
     b.bind(p)
     L, E, nu, rho = p["L"], p["E"], p["nu"], p["rho"]
@@ -130,7 +130,7 @@ def test_bending_rotary_inertia_lowers_the_frequencies_as_rayleigh_beam_theory_p
     """With the slopes' rotary inertia (Rayleigh beam) each bending frequency drops; to first order
     in r^2 = I / A the Rayleigh quotient gives -d(omega)/omega = (r^2 / 2) int phi'^2 dx / int phi^2 dx
     for the Euler-Bernoulli mode phi (evaluated here with the stable cantilever modes)."""
-    from needlegen.bases.ritz import CantileverModes, gauss_legendre
+    from needlegen.shafts.cantilever import CantileverModes, gauss_legendre
 
     n = 32
     M0, K = fem_matrices(n)
@@ -160,6 +160,7 @@ def stepped(tmp_path_factory):
     return ng.load_spec(spec, root=tmp_path_factory.mktemp("stepped"))
 
 
+@pytest.mark.slow
 def test_stepped_needle_static_deflection_and_weight(stepped):
     m = stepped
     assert "len_1" in m.param_names and "Do_2" in m.param_names and "Do" not in m.param_names
@@ -179,6 +180,7 @@ def test_stepped_needle_static_deflection_and_weight(stepped):
     np.testing.assert_allclose(Fr, [0, 0, weight], rtol=1e-12)
 
 
+@pytest.mark.slow
 def test_stepped_needle_first_frequency_against_the_piecewise_beam_equation(stepped):
     """Independent check: the first bending frequency of the two-segment Euler-Bernoulli cantilever
     from the exact piecewise solution (8x8 determinant of clamp, continuity and free-end conditions)."""
@@ -245,6 +247,7 @@ def test_fem_spec_errors():
         ng.ModelSpec(basis="fem", elements=2, extra_params=(ng.Parameter("Do_1", "m", 1.0, ""),))
 
 
+@pytest.mark.slow
 def test_segment_parameters_are_checked(stepped):
     with pytest.raises(ng.ParameterError, match="segment 1"):
         stepped.parameters(Do_1=0.3e-3, Di_1=0.4e-3)

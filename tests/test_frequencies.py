@@ -20,7 +20,7 @@ def test_first_three_bending_frequencies_each_plane_within_1e6(models, n):
 
 
 def test_reference_needle_first_frequency_is_about_26_hz(model4):
-    # shared/reference/needle-18g.md quotes about 26.16, 163.9, 459.0 Hz: a sanity check of units
+    # docs/reference-needle.md quotes about 26.16, 163.9, 459.0 Hz: a sanity check of units
     f = model4.natural_frequencies()[0::2]
     assert 26.0 < f[0] < 26.3 and 163 < f[1] < 165 and 458 < f[2] < 460
 

@@ -43,6 +43,7 @@ def test_fixed_step_error_is_second_order(model4, references):
     assert np.all((orders > 1.8) & (orders < 2.3)), orders
 
 
+@pytest.mark.slow
 def test_12_plus_12_modes_stable_and_accurate_at_1ms(models):
     """The 12th mode is near 10 kHz: far beyond 1 kHz stepping, the A-stable scheme stays bounded."""
     m = models(12)

@@ -31,6 +31,7 @@ def _fd(model, case, name, rel):
     return {c: (up.column(c) - dn.column(c)) / (2 * h) for c in COLS}
 
 
+@pytest.mark.slow
 def test_forward_sensitivities_equal_central_differences(basis_model):
     m = basis_model
     case = _case()
@@ -51,6 +52,7 @@ def test_forward_sensitivities_equal_central_differences(basis_model):
             assert err < 1e-6, (m.model_id, name, c, err)
 
 
+@pytest.mark.slow
 def test_initial_state_sensitivity_equals_central_differences(models):
     m = models(4)
     case = ng.cases.paper_fixed(F_B=F).with_time(t_end=0.3)
@@ -69,10 +71,11 @@ def test_initial_state_sensitivity_equals_central_differences(models):
         assert not np.any(res.sens["Fy"][name])  # the y plane is not excited
 
 
+@pytest.mark.slow
 def test_sensitivities_converge_to_cvodes_as_the_step_shrinks(models):
     """Free vibration from a deflected shape (smooth): d Fz / d(E, kappa) of the discrete scheme
     against CVODES forward sensitivities of the continuous equations (rtol 1e-10)."""
-    from needlegen.functions import build_functions
+    from needlegen.codegen.functions import build_functions
     from needlegen.runtime import identity_base
     from needlegen.symbolic import derive
 
@@ -112,6 +115,7 @@ def test_sensitivities_converge_to_cvodes_as_the_step_shrinks(models):
     assert np.all(errs[:-1] / errs[1:] > 3.0), errs  # second order in dt
 
 
+@pytest.mark.slow
 def test_adjoint_gradient_equals_the_forward_sensitivity_gradient(basis_model):
     m = basis_model
     case = _case()
@@ -123,7 +127,11 @@ def test_adjoint_gradient_equals_the_forward_sensitivity_gradient(basis_model):
     }
     weights = {"Fz": 1.0, "tip_z": 1e4}
     # the companion with K = len(WRT) (already generated above) carries the adjoint functions too
-    J, grad, extra = m.sensitivity_model(len(WRT)).misfit_gradient(case, measured, weights=weights)
+    adj = m.sensitivity_model(len(WRT)).misfit_gradient(case, measured, weights=weights)
+    J, grad = adj.J, adj.gradient
+    with pytest.warns(DeprecationWarning, match="deprecated"):
+        J_old, grad_old, extra = adj  # the 0.1 tuple still unpacks
+    assert J_old == J and grad_old == grad and extra["q0"] is adj.q0
     res = m.simulate(case, sensitivities=list(WRT))
     J_fwd = 0.5 * sum(weights[c] * float(np.sum((res.column(c) - measured[c]) ** 2)) for c in measured)
     assert abs(J - J_fwd) <= 1e-12 * J_fwd
@@ -133,6 +141,7 @@ def test_adjoint_gradient_equals_the_forward_sensitivity_gradient(basis_model):
     assert set(grad) == set(m.param_names)
 
 
+@pytest.mark.slow
 def test_identification_recovers_E_kappa_mu_within_one_percent(models):
     sys.path.insert(0, str(REPO / "examples"))
     try:
@@ -182,6 +191,7 @@ def test_base_trajectory_ocp_example_meets_its_constraints(models):
     assert np.abs(r["Fz"]).max() <= 3e-3 + 1e-7  # IPOPT's constraint tolerance (1e-8 scaled)
 
 
+@pytest.mark.slow
 def test_bad_sensitivity_requests(models):
     m = models(4)
     case = ng.cases.paper_fixed(F_B=F).with_time(t_end=1.2)
@@ -201,6 +211,7 @@ def test_bad_sensitivity_requests(models):
         m.misfit_gradient(case, {"bogus": np.zeros(1201)})
 
 
+@pytest.mark.slow
 def test_sensitivity_command_writes_csv_and_plot(tmp_path, capsys):
     argv = ["sensitivity", "paper-fixed", "--modes", "4", "--wrt", "E", "kappa", "F_B", "--t-end", "1.5"]
     assert main([*argv, "--out", str(tmp_path), "--json"]) == 0

@@ -3,7 +3,7 @@
 import mpmath as mp
 import numpy as np
 
-from needlegen.bases.ritz import CantileverModes, cantilever_roots
+from needlegen.shafts.cantilever import CantileverModes, cantilever_roots
 
 TABLE = [1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839]
 

@@ -37,7 +37,7 @@ def test_tip_deflection_converges_monotonically(models):
     assert all(a > b for a, b in zip(errs, errs[1:]))
     # the n-mode tip deflection is the truncated modal series (F L^3 / EI) sum_k phi_k(1)^2 / beta_k^4
     # with phi_k(1)^2 = 4; its relative error 1 - 12 sum_{k<=n} beta_k^-4 decays like n^-3
-    from needlegen.bases.ritz import cantilever_roots
+    from needlegen.shafts.cantilever import cantilever_roots
 
     for n, e in zip((1, 2, 4, 5, 8, 12), errs):
         expected = 1 - 12 * np.sum(cantilever_roots(n) ** -4.0)

@@ -35,11 +35,14 @@ same integrals of rho A, rho I and rho J (:mod:`needlegen.symbolic.virtual_work`
 from __future__ import annotations
 
 from functools import cache
+from typing import TYPE_CHECKING
 
 import sympy as sp
 
 from ..errors import SpecError
-from ..spec import ModelSpec
+
+if TYPE_CHECKING:
+    from ..shafts.fem import BeamElements
 
 __all__ = ["FemBasis", "LOCAL"]
 
@@ -81,16 +84,13 @@ def _moment(k: int, fa: str | None, fb: str | None) -> sp.Rational:
 class FemBasis:
     """Global shape symbols, Phi and Theta, exact element integrals and the assembled stiffness."""
 
-    def __init__(self, spec: ModelSpec, symbolic_invariants: bool = False):
-        if spec.basis != "fem":  # pragma: no cover - make_basis dispatches on the basis
-            raise SpecError("FemBasis needs basis='fem'")
-        self.spec = spec
-        self.N = spec.elements
-        self.n = spec.elements
+    def __init__(self, shaft: BeamElements, symbolic_invariants: bool = False):
+        self.N = shaft.elements
+        self.n = shaft.elements
         self.nf = 6 * self.N
         self.x = sp.Symbol("x", real=True)
-        self.segments = tuple(spec.segments) if spec.segments else (self.N,)
-        self.rotary_inertia = spec.rotary_inertia
+        self.segments = tuple(shaft.segments) if shaft.segments else (self.N,)
+        self.rotary_inertia = shaft.rotary_inertia
         self.symbolic_invariants = symbolic_invariants
         self.symbol_values: dict = {}
         # global function symbols g[kind][j], j = 1..N (names with a dot cannot clash with parameters)
@@ -183,12 +183,23 @@ class FemBasis:
             P[r, self.idx(self.N, dof)] = sp.S.One
         return P
 
+    def Phi_tip_slope(self) -> sp.Matrix:
+        """dPhi/dx at the tip (3 x nf): u' of the last (linear) element, the node slopes v', w'."""
+        P = sp.zeros(3, self.nf)
+        le = self.elem[-1][0]
+        P[0, self.idx(self.N, "u")] = 1 / le
+        if self.N > 1:
+            P[0, self.idx(self.N - 1, "u")] = -1 / le
+        P[1, self.idx(self.N, "dv")] = sp.S.One
+        P[2, self.idx(self.N, "dw")] = sp.S.One
+        return P
+
     def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]:
         """Gauss-Legendre points per element: (x, weight, Phi(x)) with symbolic element lengths.
 
         ``npts`` points per element (0: 4, exact for cubic loads times cubic shape functions).
         """
-        from ..bases.ritz import gauss_legendre
+        from ..shafts.cantilever import gauss_legendre
 
         xi, wq = gauss_legendre(npts or 4, 1)
         out = []
@@ -230,12 +241,13 @@ class FemBasis:
             j = self._info[s][1]
             mine = {e for e in (j - 1, j) if e < self.N}
             es = mine if es is None else es & mine
-        return sorted(es)
+        return sorted(es or ())
 
     def _element_integral(self, e: int, xp: int, syms: tuple[sp.Symbol, ...], density: str) -> sp.Expr:
         le, x0, sec = self.elem[e]
-        fs = [self._local(s, e) for s in syms]
-        if any(f is None for f in fs):
+        local = [self._local(s, e) for s in syms]
+        fs = [f for f in local if f is not None]
+        if len(fs) != len(local):
             return sp.S.Zero
         pw = sum(LOCAL[f][1] for f in fs) + 1  # + 1: dx = l dxi
         fa = fs[0] if fs else None
@@ -286,9 +298,7 @@ class FemBasis:
         ck = (key, density)
         if ck not in self._cache:
             xp, syms = key
-            self._cache[ck] = sp.Add(
-                *[self._element_integral(e, xp, syms, density) for e in self._elements_of(syms)]
-            )
+            self._cache[ck] = sp.Add(*[self._element_integral(e, xp, syms, density) for e in self._elements_of(syms)])
         return self._cache[ck]
 
     # ------------------------------------------------------------------ stiffness
@@ -339,4 +349,3 @@ class FemBasis:
     def node_positions(self) -> list[sp.Expr]:
         """x of nodes 0..N [m] (symbolic in the segment lengths)."""
         return [sp.S.Zero] + [x0 + le for le, x0, _ in self.elem]
-

@@ -6,7 +6,7 @@ The elastic displacement field in the floating frame f is u_e(x) = Phi(x) q_f wi
               [psi_1 .. psi_n | 0 ... 0],      (bending along y_f: q_f[0:n])
               [0 ... 0 | psi_1 .. psi_n]]      (bending along z_f: q_f[n:2n])
 
-psi_k(x) = phi_k(x / L) the orthonormal cantilever modes of :mod:`needlegen.bases.ritz`
+psi_k(x) = phi_k(x / L) the orthonormal cantilever modes of :mod:`needlegen.shafts.cantilever`
 (dimensionless; q_f in metres). Integrals over the uniform shaft of rho A times a monomial in x
 and the psi_k are the inertia shape invariants (Shabana, *Dynamics of Multibody Systems*, 3rd ed.,
 sec. 5.5), evaluated once by quadrature:
@@ -27,8 +27,8 @@ from collections.abc import Sequence
 import numpy as np
 import sympy as sp
 
-from ..bases.ritz import CantileverModes
 from ..errors import SpecError
+from ..shafts.cantilever import CantileverModes
 
 __all__ = ["RitzBasis"]
 
@@ -52,7 +52,7 @@ class RitzBasis:
         c[off & (np.abs(c) < ZERO_TOL)] = 0.0
         scale = np.sqrt(np.outer(np.diag(kk), np.diag(kk)))
         kk[off & (np.abs(kk) < ZERO_TOL * scale)] = 0.0
-        self.numeric = {"a": inv["a"], "b": inv["b"], "c": c, "k": kk, "tip": inv["tip"]}
+        self.numeric = {"a": inv["a"], "b": inv["b"], "c": c, "k": kk, "tip": inv["tip"], "tip_slope": inv["tip_slope"]}
         self.symbolic_invariants = symbolic_invariants
         if symbolic_invariants:
             # readable form: a_k, b_k, beta_k named; c = I and k = diag(beta^4) by orthonormality
@@ -120,7 +120,16 @@ class RitzBasis:
             P[2, n + k] = self.inv["tip"][k]
         return P
 
-    def Phi_at(self, xi: Sequence[float]) -> list[sp.Matrix]:
+    def Phi_tip_slope(self) -> sp.Matrix:
+        """dPhi/dx at the tip (3 x nf): psi_k'(L) = phi_k'(1) / L (after bind)."""
+        n = self.n
+        P = sp.zeros(3, self.nf)
+        for k in range(n):
+            P[1, k] = sp.Float(self.numeric["tip_slope"][k]) / self._L
+            P[2, n + k] = sp.Float(self.numeric["tip_slope"][k]) / self._L
+        return P
+
+    def Phi_at(self, xi: Sequence[float] | np.ndarray) -> list[sp.Matrix]:
         """Phi at nondimensional points xi (numeric 3 x nf matrices)."""
         out = []
         n = self.n
@@ -145,7 +154,7 @@ class RitzBasis:
 
     def load_quadrature(self, npts: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """Gauss-Legendre nodes and weights on [0, 1] for distributed loads (0: resolve the last mode)."""
-        from ..bases.ritz import gauss_legendre
+        from ..shafts.cantilever import gauss_legendre
 
         return gauss_legendre(npts or int(np.ceil(self.modes.b[-1] / 2.0)) + 20, 1)
 

@@ -42,7 +42,9 @@ The Rayleigh-Ritz basis has Theta = 0: there the slopes' rotary inertia is negle
 Euler-Bernoulli theory.
 
 External loads enter through their virtual work: a force F_f at the shaft point x gives
-Q = Lx(x)^T F_f = [F_f; u(x) x F_f; Phi(x)^T F_f].
+Q = Lx(x)^T F_f = [F_f; u(x) x F_f; Phi(x)^T F_f]. Each load plugin (:mod:`needlegen.loads`)
+gives its Q from the kinematics in :class:`needlegen.symbolic.loading.LoadContext`; the standard
+loads first, then the spec's own, summed in that order.
 
 With the base motion prescribed, the last nf rows are the elastic equations and the first six
 rows give the constraint wrench lambda = (M zdd + h - Q_ext)[0:6]: the force and the moment about
@@ -51,14 +53,14 @@ A that the base applies to the shaft (plus hub), in f; the reaction outputs are 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
 from ..errors import SpecError
-from ..expressions import build_sympy, parse
-from ..spec import ModelSpec
-from .bases import ShaftBasis, make_basis
+from ..spec.model import ModelSpec
+from .basis import ShaftBasis
+from .loading import LoadContext, skew
 
 __all__ = ["Symbols", "DerivedModel", "derive", "skew", "BASE_LAYOUT"]
 
@@ -71,11 +73,6 @@ BASE_LAYOUT: tuple[tuple[str, int, str, str], ...] = (
     ("Rdd", 3, "m/s^2", "acceleration of A in F"),
     ("alpha", 3, "rad/s^2", "angular acceleration of f, components in f"),
 )
-
-
-def skew(w) -> sp.Matrix:
-    """w~ with w~ v = w x v."""
-    return sp.Matrix([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
 
 
 @dataclass
@@ -94,6 +91,8 @@ class Symbols:
     al: sp.Matrix
     u: sp.Matrix
     p: dict[str, sp.Symbol]
+    z: sp.Matrix = field(default_factory=lambda: sp.zeros(0, 1))  #: the loads' internal states
+    m: sp.Matrix = field(default_factory=lambda: sp.zeros(0, 1))  #: the loads' discrete memory
 
     @property
     def b(self) -> list[sp.Symbol]:
@@ -123,6 +122,8 @@ def _symbols(spec: ModelSpec) -> Symbols:
         al=vec("al", 3),
         u=vec("u", 3),
         p={pp.name: sp.Symbol(pp.name, real=True) for pp in spec.parameter_table().params},
+        z=vec("z", sum(len(ld.state_names) for ld in spec.all_loads)),
+        m=vec("m", sum(len(ld.memory_names) for ld in spec.all_loads)),
     )
 
 
@@ -147,6 +148,22 @@ class DerivedModel:
     tip_f: sp.Matrix
     wrench_f: sp.Matrix
     section: dict[str, sp.Expr] = field(default_factory=dict)
+    #: the loads' internal states: rates dz/dt and initial values, with names
+    z_rate: list = field(default_factory=list)
+    z_init: list = field(default_factory=list)
+    z_names: list[str] = field(default_factory=list)
+    #: the loads' discrete memory: value after a converged step, initial values, names
+    m_next: list = field(default_factory=list)
+    m_init: list = field(default_factory=list)
+    m_names: list[str] = field(default_factory=list)
+    #: the loads' output columns: values and names
+    outputs: list = field(default_factory=list)
+    output_names: list[str] = field(default_factory=list)
+
+    @property
+    def stateful(self) -> bool:
+        """True when a load carries internal states, memory or output columns (the general step)."""
+        return bool(self.z_names or self.m_names or self.output_names)
 
     @property
     def nf(self) -> int:
@@ -202,10 +219,9 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     clash = own & set(s.p)
     if clash:  # pragma: no cover - ModelSpec validation refuses these names first
         raise SpecError(f"parameter names {sorted(clash)} clash with the derivation's own symbols")
-    basis = make_basis(spec, symbolic_invariants=symbolic_invariants)
+    basis = spec.shaft.basis(symbolic_invariants=symbolic_invariants)
     p = s.p
     basis.bind(p)
-    L = basis.length
     nf = spec.n_elastic
     nz = 6 + nf
     x = basis.x
@@ -265,47 +281,52 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     Mff = M[6:, 6:]
     C = p["mu"] * Mff + p["kappa"] * K
 
-    # ---- external loads
-    A = s.A
+    # ---- external loads: the virtual work of every load plugin
+    ctx0 = LoadContext(s=s, basis=basis, allowed=spec.load_symbols(), quadrature_points=spec.quadrature_points)
     Q = sp.zeros(nz, 1)
+    V_loads = []
+    count: dict[str, int] = {}
+    extra: dict[str, list] = {k: [] for k in ("zr", "z0", "zn", "mn", "m0", "mm", "y", "yn")}
+    iz = im = 0
+    for load in spec.all_loads:
+        nzl, nml = len(load.state_names), len(load.memory_names)
+        ctx = replace(
+            ctx0,
+            index=count.get(load.kind, 0),
+            state=dict(zip(load.state_names, s.z[iz : iz + nzl])),
+            memory=dict(zip(load.memory_names, s.m[im : im + nml])),
+        )
+        iz, im = iz + nzl, im + nml
+        count[load.kind] = ctx.index + 1
+        Q += load.generalized_force(ctx)
+        V_loads.append(load.potential(ctx))
+        tag = f"{load.kind}[{ctx.index}]"
+        for key, vals, names, nm_key in (
+            ("zr", load.state_rates(ctx) if nzl else [], load.state_names, "zn"),
+            ("mm", load.memory_update(ctx) if nml else [], load.memory_names, "mn"),
+            ("y", load.outputs(ctx) if load.output_names else [], load.output_names, "yn"),
+        ):
+            if len(vals) != len(names):
+                raise SpecError(f"load {tag} gives {len(vals)} values for its {len(names)} {nm_key[0]} names")
+            extra[key] += list(vals)
+            extra[nm_key] += [n if key == "y" else f"{tag}.{n}" for n in names]
+        z0 = load.initial_state(ctx) if nzl else []
+        m0 = load.initial_memory(ctx) if nml else []
+        extra["z0"] += list(z0) or [sp.S.Zero] * nzl
+        extra["m0"] += list(m0) or [sp.S.Zero] * nml
     Phi_B = basis.Phi_tip()
-    uB = sp.Matrix([L, 0, 0]) + Phi_B * s.q
-    LB = sp.Matrix.hstack(sp.eye(3), -skew(uB), Phi_B)
-    # paper's step at the tip, in f
-    F_step = sp.Matrix([0, 0, p["F_B"] * sp.Heaviside(s.t - p["t_B"], sp.S.Half)])
-    Q += LB.T * F_step
-    # runtime input: tip force in F
-    Q += LB.T * (A.T * s.u)
-    # gravity, a distributed load rho A g (and m_h g on the hub)
-    g_f = A.T * sp.Matrix([p["g_x"], p["g_y"], p["g_z"]])
-    Qg = Lx.T * g_f
-    Q += sp.Matrix([integ(Qg[i]) for i in range(nz)])
-    for i in range(3):
-        Q[i] += p["m_h"] * g_f[i]
-    # compiled-in formulas
-    allowed = spec.load_symbols()
-    for k, load in enumerate(spec.tip_loads):
-        Fv = _load_vector(load, allowed, s, L, uB, Phi_B * s.qd, f"tip load {k + 1}")
-        Q += LB.T * Fv
-    if spec.distributed_loads:
-        points = basis.load_points(spec.quadrature_points)
-        for k, load in enumerate(spec.distributed_loads):
-            for xs, wg, Pg in points:
-                ug = sp.Matrix([xs, 0, 0]) + Pg * s.q
-                Fv = _load_vector(load, allowed, s, xs, ug, Pg * s.qd, f"distributed load {k + 1}")
-                Lg = sp.Matrix.hstack(sp.eye(3), -skew(ug), Pg)
-                Q += wg * (Lg.T * Fv)
 
-    # ---- energies: kinetic (absolute velocity) and potential (strain + gravity)
+    # ---- energies: kinetic (absolute velocity) and potential (strain + the loads' potentials)
+    A = s.A
     vR_f = A.T * s.Rd
     rd_f = vR_f + wt * u + Phi * s.qd
     T = sp.Rational(1, 2) * integ((rd_f.T * rd_f)[0, 0])
     T += sp.Rational(1, 2) * (w.T * Jrot * w)[0, 0] + sp.Rational(1, 2) * p["m_h"] * (s.Rd.T * s.Rd)[0, 0]
     if Theta is not None:
         T += (w.T * JTh * s.qd)[0, 0] + sp.Rational(1, 2) * (s.qd.T * Mth * s.qd)[0, 0]
-    gF = sp.Matrix([p["g_x"], p["g_y"], p["g_z"]])
     V = sp.Rational(1, 2) * (s.q.T * K * s.q)[0, 0]
-    V -= (integ(one) + p["m_h"]) * (gF.T * s.R)[0, 0] + integ((g_f.T * u)[0, 0])
+    for v_load in V_loads:
+        V += v_load
 
     return DerivedModel(
         spec=spec,
@@ -321,6 +342,14 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         tip_f=Phi_B * s.q,
         wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"]),
         section=dict(basis.section),
+        z_rate=extra["zr"],
+        z_init=extra["z0"],
+        z_names=extra["zn"],
+        m_next=extra["mm"],
+        m_init=extra["m0"],
+        m_names=extra["mn"],
+        outputs=extra["y"],
+        output_names=extra["yn"],
     )
 
 
@@ -364,19 +393,3 @@ def _wrench(s: Symbols, basis, integ, u, Phi, Jrot, JTh, Q, m_h) -> sp.Matrix:
         Hrot += JTh * s.qd
     Mo += w.cross(Hrot) - Q[3:6, 0]
     return sp.Matrix([*F, *Mo])
-
-
-def _load_vector(load, allowed, s: Symbols, xpos, u_pt, du_pt, what: str) -> sp.Matrix:
-    """The load's force in f at a point with relative position u_pt and velocity du_pt (f)."""
-    A = s.A
-    r = s.R + A * u_pt
-    v = s.Rd + A * (skew(s.w) * u_pt + du_pt)
-    env = {"t": s.t, "x": xpos, **s.p}
-    for c, name in enumerate("xyz"):
-        env["p" + name] = r[c]
-        env["v" + name] = v[c]
-        env["u" + name] = u_pt[c]
-        env["du" + name] = du_pt[c]
-    comps = [build_sympy(parse(txt, allowed, what=f"{what}, {'xyz'[c]}"), env) for c, txt in enumerate(load.force)]
-    Fv = sp.Matrix(comps)
-    return A.T * Fv if load.frame == "F" else Fv

@@ -1,0 +1,666 @@
+"""The named CasADi functions of a model, built from the derived SymPy equations.
+
+Inputs (names as in the generated C and the metadata):
+
+    t (1) [s], q (nf) [m], qd (nf) [m/s], qdd (nf) [m/s^2]  elastic coordinates and rates,
+    b (24)   base kinematics (layout :data:`needlegen.symbolic.virtual_work.BASE_LAYOUT`),
+    p (n_p)  runtime parameters (:mod:`needlegen.spec.parameters` order), u (3) [N] tip force input in F,
+    qfull (7 + nf) = [R (m), e (unit quaternion, scalar first), q_f],
+    vfull (6 + nf) = [Rd in F (m/s), omega in f (rad/s), qd_f],
+    x (4 nf) = [q, qd, qdd, a] integrator state, integ (2) = [h (s), rho_inf (-)].
+
+Output y (10) of the step: [F (3), M (3), tip (3), res (1)]: reaction force [N] and moment about
+A [N m] that the base applies to the shaft, in F; elastic tip displacement in F [m]; the relative
+residual |r|_1 / (|dr/dq q|_1 + |dr/dqd qd|_1 + |dr/dqdd qdd|_1) of the step's equations after
+the Newton iterations, 0 for linear elastic equations (one Newton update solves them exactly, so
+the check is skipped); NaN or inf when any state or output is not finite.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from ..symbolic.virtual_work import DerivedModel
+from .integrators import genalpha_coefficients
+from .linalg import lu_back, lu_factor, lu_solve, quat_to_rotation
+from .to_casadi import to_casadi
+
+__all__ = ["ModelFunctions", "build_functions", "Y_NAMES", "SPARSE_OUTPUTS"]
+
+SPARSE_OUTPUTS = ("mass_jac_q", "mass_jac_p")
+#: output samples per call of the compiled output-sensitivity map
+SENS_OUT_CHUNK = 100
+#: matrix outputs stored sparse when the shaft asks for it (``Shaft.sparse_matrices``: banded element matrices)
+MATRIX_OUTPUTS = (
+    "residual_jac_q",
+    "residual_jac_qd",
+    "residual_jac_qdd",
+    "residual_jac_p",
+    "elastic_matrices",
+    "mass_f",
+    "mass",
+    "force_jac_q",
+    "force_jac_v",
+    "force_jac_p",
+)
+Y_NAMES = ("Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z", "res")
+
+
+@dataclass
+class ModelFunctions:
+    """All functions of one model, in generation order, and whether its equations are linear."""
+
+    functions: list[ca.Function]
+    linear: bool
+    newton_iterations: int
+    linear_solver: str = "symbolic"
+    state_names: tuple[str, ...] = ()  #: the loads' internal states z
+    memory_names: tuple[str, ...] = ()  #: the loads' memory m
+    output_names: tuple[str, ...] = ()  #: the loads' output columns (after Y_NAMES in y)
+
+    def by_name(self) -> dict[str, ca.Function]:
+        return {f.name(): f for f in self.functions}
+
+
+def build_functions(d: DerivedModel) -> ModelFunctions:
+    spec = d.spec
+    s = d.s
+    nf = spec.n_elastic
+    npar = len(s.p)
+    SX = ca.SX
+    t = SX.sym("t")
+    q = SX.sym("q", nf)
+    qd = SX.sym("qd", nf)
+    qdd = SX.sym("qdd", nf)
+    b = SX.sym("b", 24)
+    p = SX.sym("p", npar)
+    u = SX.sym("u", 3)
+    # the loads' internal states z and memory m (a "stateful" model: the general step below)
+    nzs, nm = len(d.z_names), len(d.m_names)
+    stateful = d.stateful
+    zs = SX.sym("z", nzs)
+    ms = SX.sym("m", nm)
+    zm_in, zm_names = ([zs, ms], ["z", "m"]) if stateful else ([], [])
+    mapping = {s.t: t}
+    mapping.update({sym: q[i] for i, sym in enumerate(s.q)})
+    mapping.update({sym: qd[i] for i, sym in enumerate(s.qd)})
+    mapping.update({sym: qdd[i] for i, sym in enumerate(s.qdd)})
+    mapping.update({sym: b[i] for i, sym in enumerate(s.b)})
+    mapping.update({sym: p[i] for i, sym in enumerate(s.pvec)})
+    mapping.update({sym: u[i] for i, sym in enumerate(s.u)})
+    mapping.update({sym: zs[i] for i, sym in enumerate(s.z)})
+    mapping.update({sym: ms[i] for i, sym in enumerate(s.m)})
+
+    Fr, Mr = d.reaction()
+    sym_out = {
+        "r": list(d.elastic_residual()),
+        "F": list(Fr),
+        "M": list(Mr),
+        "tip": list(d.tip_F()),
+        "T": [d.T],
+        "V": [d.V],
+        "Mf": list(d.M.reshape(d.M.rows * d.M.cols, 1)),
+        "h": list(d.h),
+        "Q": list(d.Q),
+        "K": list(d.K.reshape(nf * nf, 1)),
+        "C": list(d.C.reshape(nf * nf, 1)),
+    }
+    if stateful:
+        sym_out.update({"zr": d.z_rate, "z0": d.z_init, "mm": d.m_next, "m0": d.m_init, "yx": d.outputs})
+    flat = [e for v in sym_out.values() for e in v]
+    conv = to_casadi(flat, mapping)
+    out: dict[str, ca.SX] = {}
+    k = 0
+    for key, v in sym_out.items():
+        out[key] = ca.vertcat(*conv[k : k + len(v)])
+        k += len(v)
+    nz = 6 + nf
+    Mf = ca.reshape(out["Mf"], nz, nz)
+    Kff = ca.reshape(out["K"], nf, nf)
+    Cff = ca.reshape(out["C"], nf, nf)
+    r, F, M, tip = out["r"], out["F"], out["M"], out["tip"]
+
+    fns: list[ca.Function] = []
+    elastic_in = [t, q, qd, qdd, b, p, u, *zm_in]
+    elastic_names = ["t", "q", "qd", "qdd", "b", "p", "u", *zm_names]
+
+    # ---------------------------------------------------------------- elastic (prescribed base)
+    fns.append(ca.Function("residual", elastic_in, [r], elastic_names, ["r"]))
+    fns.append(ca.Function("residual_jac_q", elastic_in, [ca.jacobian(r, q)], elastic_names, ["dr_dq"]))
+    fns.append(ca.Function("residual_jac_qd", elastic_in, [ca.jacobian(r, qd)], elastic_names, ["dr_dqd"]))
+    fns.append(ca.Function("residual_jac_qdd", elastic_in, [ca.jacobian(r, qdd)], elastic_names, ["dr_dqdd"]))
+    fns.append(ca.Function("residual_jac_p", elastic_in, [ca.jacobian(r, p)], elastic_names, ["dr_dp"]))
+    fns.append(ca.Function("reaction", elastic_in, [F, M], elastic_names, ["F", "M"]))
+    fns.append(ca.Function("tip", [q, b], [tip], ["q", "b"], ["tip"]))
+    fns.append(ca.Function("energy", [q, qd, b, p], [out["T"], out["V"]], ["q", "qd", "b", "p"], ["T", "V"]))
+    fns.append(ca.Function("elastic_matrices", [q, p], [Mf[6:, 6:], Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))
+    fns.append(ca.Function("mass_f", [q, p], [Mf], ["q", "p"], ["M"]))
+
+    # linearity: the elastic equations are linear in (q, qd, qdd) when their Jacobian is constant
+    z = ca.vertcat(q, qd, qdd)
+    Jz = ca.jacobian(r, z)
+    linear = not any(ca.depends_on(Jz, zz) for zz in (q, qd, qdd))
+    if stateful:  # with internal states: the elastic equations and the state rates, in (q, qd, qdd, z)
+        eqs, unk = ca.vertcat(r, out["zr"]), ca.vertcat(q, qd, qdd, zs)
+        linear = not ca.depends_on(ca.jacobian(eqs, unk), unk)
+    iters = spec.newton_iterations or (1 if linear else 4)
+
+    # linear solver of the Newton update (and of the ODE's mass matrix): CasADi's sparse symbolic
+    # QR ("symbolic") keeps block-structured matrices small (Rayleigh-Ritz with the built-in loads
+    # gives 2x2 blocks); a banded matrix (finite elements) goes to the symbolic banded LU ("lu",
+    # O(n b^2)); a dense one (state-dependent custom loads) would expand into O(nf^3)
+    # instructions, so it goes to CasADi's generated sparse QR routine ("qr") instead
+    solver = spec.linear_solver
+    if solver == "auto":
+        S_pattern = ca.jacobian(r, qdd) + ca.jacobian(r, q) + ca.jacobian(r, qd)
+        solver = spec.shaft.linear_solver(int(S_pattern.nnz()))
+
+    # explicit ODE (reference path): qdd = -Mff^-1 r(qdd = 0) since r is affine in qdd
+    Mee = ca.jacobian(r, qdd)
+    r0 = ca.substitute(r, qdd, ca.DM.zeros(nf))
+    ode_in, ode_names = [t, q, qd, b, p, u, *zm_in], ["t", "q", "qd", "b", "p", "u", *zm_names]
+    if solver == "lu":
+        acc = -lu_solve(Mee, r0)
+        ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        fns.append(ode_f)
+        # d qdd / d(q, qd) = -Mff^-1 dr/d(q, qd): a dense result; one generated sparse QR with 2 nf
+        # right-hand sides instead of differentiating the unrolled elimination
+        parts = ca.Function("ode_parts", ode_in, [Mee, ca.jacobian(r0, q), ca.jacobian(r0, qd)])
+        mx_in = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
+        Mm, Jq, Jqd = parts(*mx_in)
+        sol = -ca.solve(Mm, ca.horzcat(Jq, Jqd), "qr")
+        fns.append(ca.Function("ode_jac", mx_in, [sol[:, :nf], sol[:, nf:]], ode_names, ["dqdd_dq", "dqdd_dqd"]))
+    else:
+        acc = -ca.solve(Mee, r0)
+        ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        fns.append(ode_f)
+        fns.append(
+            ca.Function(
+                "ode_jac",
+                ode_in,
+                [ca.jacobian(acc, q), ca.jacobian(acc, qd)],
+                ode_names,
+                ["dqdd_dq", "dqdd_dqd"],
+            )
+        )
+
+    if stateful:
+        ode_state = [t, q, qd, b, p, u, zs, ms]
+        fns.append(ca.Function("state_rate", ode_state, [out["zr"]], ode_names, ["zd"]))
+        xs_o = ca.vertcat(out["F"], out["M"], out["tip"], out["yx"])
+        fns.append(ca.Function("outputs", [t, q, qd, qdd, b, p, u, zs, ms], [xs_o], elastic_names, ["y"]))
+
+    # ---------------------------------------------------------------- full system
+    qfull = SX.sym("qfull", 7 + nf)
+    vfull = SX.sym("vfull", 6 + nf)
+    Aq = quat_to_rotation(qfull[3:7])
+    qe = qfull[7:]
+    qde = vfull[6:]
+    bfull = ca.vertcat(qfull[0:3], ca.reshape(Aq.T, 9, 1), vfull[0:3], vfull[3:6], ca.DM.zeros(6))
+    Mf_q = ca.substitute(Mf, q, qe)
+    Tm = ca.diagcat(Aq, ca.DM.eye(3), ca.DM.eye(nf))
+    Mfull = Tm @ Mf_q @ Tm.T
+    hq = ca.substitute([out["h"]], [q, qd, b], [qe, qde, bfull])[0]
+    Qq = ca.substitute([out["Q"]], [q, qd, b], [qe, qde, bfull])[0]
+    Kq = ca.substitute(Kff, q, qe)
+    Cq = ca.substitute(Cff, q, qe)
+    ffull = Tm @ (Qq - hq) - ca.vertcat(ca.DM.zeros(6), Cq @ qde + Kq @ qe)
+    fin = [t, qfull, vfull, p, u, *zm_in]
+    fnames = ["t", "q", "v", "p", "u", *zm_names]
+    fns.append(ca.Function("mass", [qfull, p], [Mfull], ["q", "p"], ["M"]))
+    fns.append(ca.Function("mass_jac_q", [qfull, p], [ca.jacobian(Mfull, qfull)], ["q", "p"], ["dM_dq"]))
+    fns.append(ca.Function("mass_jac_p", [qfull, p], [ca.jacobian(Mfull, p)], ["q", "p"], ["dM_dp"]))
+    fns.append(ca.Function("force", fin, [ffull], fnames, ["f"]))
+    fns.append(ca.Function("force_jac_q", fin, [ca.jacobian(ffull, qfull)], fnames, ["df_dq"]))
+    fns.append(ca.Function("force_jac_v", fin, [ca.jacobian(ffull, vfull)], fnames, ["df_dv"]))
+    fns.append(ca.Function("force_jac_p", fin, [ca.jacobian(ffull, p)], fnames, ["df_dp"]))
+
+    # ---------------------------------------------------------------- integrator
+    # x = [q, qd, qdd, a] (generalised-alpha) and, for loads with states and memory,
+    # [z, zd, w] (their first-order generalised-alpha) and [m used in the step, m after it]
+    nx = 4 * nf + 3 * nzs + 2 * nm
+    x = SX.sym("x", nx)
+    integ = SX.sym("integ", 2)
+    t1 = SX.sym("t1")
+    b1 = SX.sym("b1", 24)
+    u1 = SX.sym("u1", 3)
+    h, rho_inf = integ[0], integ[1]
+    am, af, gam, bet = genalpha_coefficients(rho_inf)
+    qn, vn, qddn, an = x[:nf], x[nf : 2 * nf], x[2 * nf : 3 * nf], x[3 * nf : 4 * nf]
+    rall = ca.Function("r_all", elastic_in, [r])
+    jall = ca.Function("j_all", elastic_in, [ca.jacobian(r, q), ca.jacobian(r, qd), ca.jacobian(r, qdd)])
+
+    def rfun(q_, v_, a_):  # the shaft alone (models without load states)
+        return rall(t1, q_, v_, a_, b1, p, u1)
+
+    def Jfun(q_, v_, a_):
+        return jall(t1, q_, v_, a_, b1, p, u1)
+
+    cq = h**2 * bet * (1 - af) / (1 - am)
+    cv = h * gam * (1 - af) / (1 - am)
+
+    def kin(qdd1):
+        a1 = (af * qddn - am * an + (1 - af) * qdd1) / (1 - am)
+        q1 = qn + h * vn + h**2 * (0.5 - bet) * an + h**2 * bet * a1
+        v1 = vn + h * (1 - gam) * an + h * gam * a1
+        return q1, v1, a1
+
+    # one Newton update and the completion of the step, as functions of the acceleration iterate
+    if stateful:
+        step_parts = _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs, nm, s)
+        newton, finish, guess, complete = step_parts
+    else:
+        qs = SX.sym("qdd1", nf)
+        q1, v1, a1 = kin(qs)
+        res1 = rfun(q1, v1, qs)
+        jq1, jv1, ja1 = Jfun(q1, v1, qs)
+        newton = ca.Function("newton", [x, t1, integ, b1, p, u1, qs], [ja1 + cq * jq1 + cv * jv1, res1])
+        # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
+        scale = (
+            ca.norm_1(jq1 @ q1)
+            + ca.norm_1(jv1 @ v1)
+            + ca.norm_1(ja1 @ qs)
+            + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
+            + 1e-300
+        )
+        # linear elastic equations: the single Newton update solves them exactly (to round-off), so the
+        # residual check, which costs as much as the update, is skipped and res reports 0
+        rel = 0 if linear else ca.norm_1(res1) / scale
+        F1, M1 = ca.substitute([F, M], [t, q, qd, qdd, b, u], [t1, q1, v1, qs, b1, u1])
+        tip1 = ca.substitute(tip, ca.vertcat(q, b), ca.vertcat(q1, b1))
+        x1 = ca.vertcat(q1, v1, qs, a1)
+        # a NaN or inf anywhere in the new state or outputs makes the health value NaN or inf
+        # (the 1-norm propagates them; fmax-based norms would not)
+        health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1)))
+        finish = ca.Function("finish", [x, t1, integ, b1, p, u1, qs], [x1, ca.vertcat(F1, M1, tip1, health)])
+        guess = qddn
+
+    names_in = ["x", "t1", "integ", "b1", "p", "u1"]
+    if solver in ("symbolic", "lu"):
+        ins = [x, t1, integ, b1, p, u1]
+        qdd1 = guess
+        for _ in range(iters):
+            S, rr = newton(*ins, qdd1)
+            qdd1 = qdd1 - (lu_solve(S, rr) if solver == "lu" else ca.solve(S, rr))
+        x1, y1 = ca.cse(finish(*ins, qdd1))
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+    else:
+        ins = [ca.MX.sym(nm, *v.shape) for nm, v in zip(names_in, [x, t1, integ, b1, p, u1])]
+        qdd1 = ca.Function("guess", [x], [guess])(ins[0]) if stateful else ins[0][2 * nf : 3 * nf]
+        for _ in range(iters):
+            S, rr = newton(*ins, qdd1)
+            qdd1 = qdd1 - ca.solve(S, rr, "qr")
+        x1, y1 = finish(*ins, qdd1)
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+    step = _cse(_dense(step))  # batch must call this very function (else the C holds two copies)
+    fns.append(step)
+    K = spec.sensitivity_directions
+    if K:
+        if solver == "qr":
+            from ..errors import SpecError
+
+            raise SpecError(
+                "sensitivities need the symbolic or banded-LU Newton solve; this spec uses linear_solver='qr' "
+                "(state-dependent custom loads above 8 modes per plane): set linear_solver='symbolic'"
+            )
+        if stateful:
+            a_s = SX.sym("a", nf + nzs)
+            xa, Ra = complete(a_s)
+            sens = _sensitivity_step(K, newton, iters, linear, [x, t1, integ, b1, p, u1], a_s, Ra, xa, guess)
+        else:
+            a_s = SX.sym("a", nf)
+            qa, va, aa = kin(a_s)
+            xa = ca.vertcat(qa, va, a_s, aa)
+            jq_a, jv_a, _ = Jfun(qa, va, a_s)
+            sens = _sensitivity_step(
+                K, newton, iters, linear, [x, t1, integ, b1, p, u1], a_s, rfun(qa, va, a_s), xa, guess, (jq_a, jv_a)
+            )
+        fns.append(sens)
+        fns.append(_sensitivity_batch(sens, spec.batch_steps))
+        # outputs after a step, from its state x1 = [q1, v1, qdd1, a1]
+        xo = SX.sym("x1", nx)
+        if stateful:  # z; the memory used in the step for the forces, the updated one for the outputs
+            z_o, m_o, m_next_o = _zm_of(xo, nf, nzs, nm)
+            at = ca.vertcat(t1, xo[:nf], xo[nf : 2 * nf], xo[2 * nf : 3 * nf], b1, u1, z_o)
+            syms = ca.vertcat(t, q, qd, qdd, b, u, zs, ms)
+            yo = ca.vertcat(
+                ca.substitute(ca.vertcat(F, M, tip), syms, ca.vertcat(at, m_o)),
+                ca.substitute(out["yx"], syms, ca.vertcat(at, m_next_o)),
+            )
+        else:
+            yo = ca.substitute(
+                ca.vertcat(F, M, tip),
+                ca.vertcat(t, q, qd, qdd, b, u),
+                ca.vertcat(t1, xo[:nf], xo[nf : 2 * nf], xo[2 * nf : 3 * nf], b1, u1),
+            )
+        sout = _sensitivity_outputs(K, xo, t1, b1, p, u1, yo)
+        fns.append(sout)
+        fns.append(_map_named(sout, "sens_out_map", SENS_OUT_CHUNK, broadcast=("p", "dp")))
+        yb = SX.sym("ybar", yo.size1())
+        fns.append(
+            ca.Function(
+                "out_adj",
+                [xo, t1, b1, p, u1, yb],
+                [ca.jtimes(yo, xo, yb, True), ca.jtimes(yo, p, yb, True)],
+                ["x1", "t1", "b1", "p", "u1", "ybar"],
+                ["x1bar", "pbar"],
+            )
+        )
+        adj_one = _adjoint_step(step)
+        fns.append(adj_one)
+        fns.append(_adjoint_batch(adj_one, step, spec.batch_steps))
+
+    # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
+    init_in, init_names = ode_in[:6], ode_names[:6]
+    mi = [ca.MX.sym(nm, *v.shape) for nm, v in zip(init_names, init_in)]
+    if stateful:  # the loads' initial states and memory, their rates, then the acceleration
+        zm0 = ca.Function("zm0", init_in, [out["z0"], out["m0"]])(*mi)
+        a0 = ode_f(*mi, *zm0)
+        zd0 = ca.Function("zd0", ode_state, [out["zr"]])(*mi, *zm0)
+        x0 = ca.vertcat(mi[1], mi[2], a0, a0, zm0[0], zd0, zd0, zm0[1], zm0[1])
+    else:
+        a0 = ode_f(*mi)
+        x0 = ca.vertcat(mi[1], mi[2], a0, a0)
+    init_f = ca.Function("init", mi, [x0], init_names, ["x0"])
+    fns.append(init_f)
+    if K:
+        # tangent and adjoint of the initial state with respect to (q0, qd0, p)
+        DQ, DV, DP = ca.MX.sym("dq0", nf, K), ca.MX.sym("dqd0", nf, K), ca.MX.sym("dp", npar, K)
+        x0m = init_f(*mi)
+        dx0 = ca.jtimes(x0m, ca.vertcat(mi[1], mi[2], mi[4]), ca.vertcat(DQ, DV, DP))
+        fns.append(ca.Function("init_sens", [*mi, DQ, DV, DP], [dx0], [*init_names, "dq0", "dqd0", "dp"], ["dx0"]))
+        xb = ca.MX.sym("x0bar", nx)
+        gq, gv, gp = (ca.jtimes(x0m, v, xb, True) for v in (mi[1], mi[2], mi[4]))
+        adj_names = [*init_names, "x0bar"]
+        fns.append(ca.Function("init_adj", [*mi, xb], [gq, gv, gp], adj_names, ["q0bar", "qd0bar", "pbar"]))
+
+    # many steps in one call
+    N = spec.batch_steps
+    MX = ca.MX
+    X0 = MX.sym("x", nx)
+    Tt = MX.sym("t1", 1, N)
+    In = MX.sym("integ", 2)
+    Bm = MX.sym("b1", 24, N)
+    Pm = MX.sym("p", npar)
+    Um = MX.sym("u1", 3, N)
+    acc_f = step.mapaccum("step_acc", N)
+    Xs, Ys = acc_f(X0, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), Um)
+    fns.append(
+        ca.Function("batch", [X0, Tt, In, Bm, Pm, Um], [Xs, Ys], ["x", "t1", "integ", "b1", "p", "u1"], ["X", "Y"])
+    )
+    # dense outputs for the ctypes path; large, rarely called matrix functions stay sparse (the
+    # runtime densifies them): the mass-matrix Jacobians always, every matrix output for elements
+    sparse = set(SPARSE_OUTPUTS) | (set(MATRIX_OUTPUTS) if spec.shaft.sparse_matrices else set())
+    done = {"step", "batch", "init", "ode", "sens_step", "sens_batch", "sens_out", "sens_out_map"}
+    done |= {"adj_step", "adj_batch"}
+    fns = [f if f.name() in done else _cse(f if f.name() in sparse else _dense(f)) for f in fns]
+    return ModelFunctions(
+        functions=fns,
+        linear=linear,
+        newton_iterations=iters,
+        linear_solver=solver,
+        state_names=tuple(d.z_names),
+        memory_names=tuple(d.m_names),
+        output_names=tuple(d.output_names),
+    )
+
+
+def _sensitivity_step(K, newton, iters, linear, ins, a_s, Ra, xa, guess, jqv=None) -> ca.Function:
+    """Forward sensitivities of one step's state for K directions (dx, dp), by the implicit-function theorem.
+
+    The step's acceleration a solves R(a; x, p) = r(q1(a, x), v1(a, x), a; p) = 0. For seeds
+    (dx, dp): da = -S^-1 (R_x dx + R_p dp) with S = dR/da, the step's own Newton matrix, factored
+    once for the update and all K directions (:func:`lu_factor`); dx1 follows from the scheme's
+    kinematics. For the linear elastic equations the single Newton update solves R = 0 exactly and
+    S does not depend on a, so this is the derivative of the discrete scheme (to round-off); for
+    nonlinear loads it is the derivative of the converged step (S refactored there). The outputs'
+    sensitivities are evaluated only at output samples (:func:`_sensitivity_outputs`).
+
+    The unknowns a are the accelerations (and, for loads with internal states, the state rates);
+    ``guess`` is the Newton start from x. ``jqv`` = (dR/dq, dR/dqd) at the step lets R_x dx be formed
+    from the sparse Jacobians of the elastic equations; without it (internal states) R_x dx is a
+    forward-mode directional derivative.
+    """
+    x, t1, integ, b1, p, u1 = ins
+    na = a_s.size1()
+    npar = p.size1()
+    DX = ca.SX.sym("dx", x.size1(), K)
+    DP = ca.SX.sym("dp", npar, K)
+    DA = ca.SX.sym("da", na, K)
+    a = guess
+    for _ in range(iters):
+        S, rr = newton(*ins, a)
+        fac = lu_factor(S)
+        a = a - lu_back(fac, rr)
+    if not linear:
+        fac = lu_factor(newton(*ins, a)[0])
+
+    # R depends on x only through q1 and v1: R_x dx = dr/dq dq1 + dr/dqd dv1 with the step's own
+    # (sparse) Jacobians and the kinematic tangents of q1, v1 at fixed a
+    if jqv is not None:
+        nf = na
+        qa, va = xa[:nf], xa[nf : 2 * nf]
+        dq1 = ca.jtimes(qa, x, DX)
+        dv1 = ca.jtimes(va, x, DX)
+        dR_x = jqv[0] @ dq1 + jqv[1] @ dv1
+    else:
+        dR_x = ca.jtimes(Ra, x, DX)
+
+    def build(mode: str):
+        # the parameter part: "explicit" forms dR/dp once and applies it to the K seed columns
+        # (cheaper for many directions); "forward": forward-mode directional derivatives (few)
+        if mode == "explicit":
+            dR = dR_x + ca.jacobian(Ra, p) @ DP
+        else:
+            dR = dR_x + ca.jtimes(Ra, p, DP)
+        dX1 = ca.jtimes(xa, ca.vertcat(x, a_s), ca.vertcat(DX, DA))  # xa is affine: cheap either way
+        da = -lu_back(fac, ca.substitute(dR, a_s, a))
+        X1, dX1 = ca.substitute([xa, dX1], [a_s, DA], [a, da])
+        return ca.cse([ca.densify(X1), ca.densify(dX1)])  # accumulated outputs (mapaccum)
+
+    ins = [x, DX, t1, integ, b1, p, DP, u1]
+    names = ["x", "dx", "t1", "integ", "b1", "p", "dp", "u1"]
+    return _cheaper([ca.Function("sens_step", ins, build(e), names, ["x1", "dx1"]) for e in ("forward", "explicit")])
+
+
+def _zm_of(x, nf: int, nzs: int, nm: int) -> tuple:
+    """(z, m used in the step, m after it) from a state x = [q, qd, qdd, a, z, zd, w, m_step, m_next]."""
+    o = 4 * nf + 3 * nzs
+    return x[4 * nf : 4 * nf + nzs], x[o : o + nm], x[o + nm : o + 2 * nm]
+
+
+def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs, nm, s):
+    r"""The step for loads with internal states z, memory m or output columns.
+
+    Unknowns w = [qdd1, zd1]: the shaft's accelerations (generalised-alpha, Arnold and Bruls 2007,
+    as for the shaft alone) and the states' rates, integrated by the same scheme in first-order
+    form (the velocity update of the generalised-alpha method with zd in place of the
+    acceleration; Jansen, Whiting and Hulbert, CMAME 190, 2000, give its analysis):
+
+        (1 - alpha_m) w1 + alpha_m w_n = (1 - alpha_f) zd1 + alpha_f zd_n,
+        z1 = z_n + h (1 - gamma) w_n + h gamma w1,
+
+    second order for gamma = 1/2 + alpha_f - alpha_m, and the equations hold at the step points:
+
+        R(w) = [ r(t1, q1, qd1, qdd1, z1; m_n) ;  zd1 - g(t1, q1, qd1, z1; m_n) ] = 0,
+
+    solved by Newton with the exact Jacobian dR/dw, together with the shaft, implicitly. The
+    memory used in the step is m_n; after the converged step it becomes m_next(q1, qd1, qdd1, z1;
+    m_n). The outputs [F, M, tip, res] are evaluated at the new state with m_n (the forces of the
+    step), the loads' output columns with the updated memory.
+    """
+    SX = ca.SX
+    t, q, qd, qdd, b, pp, u, zs, ms = elastic_in
+    h = integ[0]
+    am, af, gam, _ = genalpha_coefficients(integ[1])
+    o = 4 * nf
+    zn, zdn, wn = x[o : o + nzs], x[o + nzs : o + 2 * nzs], x[o + 2 * nzs : o + 3 * nzs]
+    mn = x[o + 3 * nzs + nm : o + 3 * nzs + 2 * nm]  # the memory after the previous step
+    sym = [t, q, qd, qdd, b, pp, u, zs, ms]
+    fun = ca.Function("general", sym, [out["r"], out["zr"], out["mm"], out["F"], out["M"], out["tip"]])
+    fun_y = ca.Function("general_y", sym, [out["yx"]])
+
+    def complete(wv):
+        qs, zds = wv[:nf], wv[nf:]
+        q1, v1, a1 = kin(qs)
+        w1 = (af * zdn - am * wn + (1 - af) * zds) / (1 - am)
+        z1 = zn + h * (1 - gam) * wn + h * gam * w1
+        r1, g1, m1, F1, M1, tip1 = fun(t1, q1, v1, qs, b1, p, u1, z1, mn)
+        y1 = fun_y(t1, q1, v1, qs, b1, p, u1, z1, m1)  # the loads' outputs see the updated memory
+        R = ca.vertcat(r1, zds - g1)
+        x1 = ca.vertcat(q1, v1, qs, a1, z1, zds, w1, mn, m1)
+        return x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1)
+
+    wv = SX.sym("w1", nf + nzs)
+    x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1) = complete(wv)
+    S = ca.jacobian(R, wv)
+    newton = ca.Function("newton", [x, t1, integ, b1, p, u1, wv], [S, R])
+    # relative residual of the elastic equations (as for the shaft alone) and of the state equations
+    L = p[list(s.p).index("L")]
+    scale_r = ca.norm_1(S[:nf, :nf] @ wv[:nf]) + 1e-12 * ca.norm_inf(S[:nf, :nf]) * L * h**-2 + 1e-300
+    scale_z = ca.norm_1(zds) + ca.norm_1(g1) + 1e-12 * ca.norm_1(z1) / h + 1e-300
+    rel = 0 if linear else ca.norm_1(r1) / scale_r + ca.norm_1(R[nf:]) / scale_z
+    health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1, y1)))
+    y = ca.vertcat(F1, M1, tip1, health, y1)
+    finish = ca.Function("finish", [x, t1, integ, b1, p, u1, wv], [x1, y])
+    guess = ca.vertcat(x[2 * nf : 3 * nf], zdn)
+
+    def complete_xR(a_s):
+        xa, Ra, _ = complete(a_s)
+        return xa, Ra
+
+    return newton, finish, guess, complete_xR
+
+
+def _sensitivity_outputs(K, x1, t1, b1, p, u1, y1) -> ca.Function:
+    """Outputs y1 = [F, M, tip] (9) after a step and their K directional derivatives from (dx1, dp)."""
+    DX = ca.SX.sym("dx1", x1.size1(), K)
+    DP = ca.SX.sym("dp", p.size1(), K)
+    v = ca.vertcat(x1, p)
+    ins = [x1, DX, t1, b1, p, DP, u1]
+    names = ["x1", "dx1", "t1", "b1", "p", "dp", "u1"]
+    cands = []
+    for mode in ("forward", "explicit", "mixed"):
+        if mode == "explicit":
+            dy = ca.jacobian(y1, v) @ ca.vertcat(DX, DP)
+        elif mode == "forward":
+            dy = ca.jtimes(y1, v, ca.vertcat(DX, DP))
+        else:
+            dy = ca.jacobian(y1, x1) @ DX + ca.jtimes(y1, p, DP)
+        outs = ca.cse([ca.densify(y1), ca.densify(dy)])
+        cands.append(ca.Function("sens_out", ins, outs, names, ["y1", "dy1"]))
+    return _cheaper(cands)
+
+
+def _map_named(f: ca.Function, name: str, N: int, broadcast: tuple[str, ...] = ()) -> ca.Function:
+    """f evaluated on N columns in one call (inputs in ``broadcast`` are shared by all columns)."""
+    mf = f.map(N, "serial")
+    ins = []
+    for i in range(f.n_in()):
+        r, c = f.size_in(i)
+        ins.append(ca.MX.sym(f.name_in(i), r, c if f.name_in(i) in broadcast else c * N))
+    outs = mf(*[ca.repmat(a, 1, N) if f.name_in(i) in broadcast else a for i, a in enumerate(ins)])
+    return ca.Function(name, ins, outs, f.name_in(), f.name_out())
+
+
+def _cheaper(cands: list[ca.Function]) -> ca.Function:
+    return min(cands, key=lambda f: f.n_instructions())
+
+
+def _sensitivity_batch(sens: ca.Function, N: int) -> ca.Function:
+    """N sensitivity steps in one call (mapaccum over the state and its K-direction tangent)."""
+    MX = ca.MX
+    nx, K = sens.size_in(1)
+    npar = sens.size_in(5)[0]
+    x, dx = MX.sym("x", sens.size_in(0)), MX.sym("dx", nx, K)
+    Tt, In, Bm, Pm, DPm, Um = (
+        MX.sym("t1", 1, N),
+        MX.sym("integ", 2),
+        MX.sym("b1", 24, N),
+        MX.sym("p", npar),
+        MX.sym("dp", npar, K),
+        MX.sym("u1", 3, N),
+    )
+    acc = sens.mapaccum("sens_acc", N, 2)
+    X, DX = acc(x, dx, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), ca.repmat(DPm, 1, N), Um)
+    return ca.Function(
+        "sens_batch",
+        [x, dx, Tt, In, Bm, Pm, DPm, Um],
+        [X, DX],
+        ["x", "dx", "t1", "integ", "b1", "p", "dp", "u1"],
+        ["X", "DX"],
+    )
+
+
+def _adjoint_step(step: ca.Function) -> ca.Function:
+    """One step of the reverse sweep: (xbar after the step, pbar) -> (xbar before it, pbar + step's share).
+
+    x is the state before the step, x1 and y1 the step's results, ybar the objective's gradient
+    with respect to y1; the vector-Jacobian products come from CasADi's reverse mode of ``step``.
+    """
+    MX = ca.MX
+    nx, npar, ny = step.size_in(0)[0], step.size_in(4)[0], step.size_out(1)[0]
+    rev = step.reverse(1)
+    xb, pb = MX.sym("xbar", nx), MX.sym("pbar", npar)
+    x, t1, integ, b1, p, u1 = (MX.sym(step.name_in(i), step.sparsity_in(i)) for i in range(6))
+    x1, y1, yb = MX.sym("x1", nx), MX.sym("y1", ny), MX.sym("ybar", ny)
+    r = rev(x=x, t1=t1, integ=integ, b1=b1, p=p, u1=u1, out_x1=x1, out_y1=y1, adj_x1=xb, adj_y1=yb)
+    return ca.Function(
+        "adj_step",
+        [xb, pb, x, t1, integ, b1, p, u1, x1, y1, yb],
+        [r["adj_x"], pb + r["adj_p"]],
+        ["xbar", "pbar", "x", "t1", "integ", "b1", "p", "u1", "x1", "y1", "ybar"],
+        ["xbar0", "pbar1"],
+    )
+
+
+def _adjoint_batch(adj: ca.Function, step: ca.Function, N: int) -> ca.Function:
+    """N steps of the reverse sweep in one call; column j of the inputs is sweep step j (backwards in time)."""
+    MX = ca.MX
+    nx, npar, ny = step.size_in(0)[0], step.size_in(4)[0], step.size_out(1)[0]
+    acc = adj.mapaccum("adj_acc", N, 2)
+    XB, PB = MX.sym("xbar", nx), MX.sym("pbar", npar)
+    Xs, Tt, In, Bm, Pm, Um = (
+        MX.sym("x", nx, N),
+        MX.sym("t1", 1, N),
+        MX.sym("integ", 2),
+        MX.sym("b1", 24, N),
+        MX.sym("p", npar),
+        MX.sym("u1", 3, N),
+    )
+    X1s, Y1s, YB = MX.sym("x1", nx, N), MX.sym("y1", ny, N), MX.sym("ybar", ny, N)
+    xbs, pbs = acc(XB, PB, Xs, Tt, ca.repmat(In, 1, N), Bm, ca.repmat(Pm, 1, N), Um, X1s, Y1s, YB)
+    return ca.Function(
+        "adj_batch",
+        [XB, PB, Xs, Tt, In, Bm, Pm, Um, X1s, Y1s, YB],
+        [xbs[:, -1], pbs[:, -1]],
+        ["xbar", "pbar", "x", "t1", "integ", "b1", "p", "u1", "x1", "y1", "ybar"],
+        ["xbar0", "pbar1"],
+    )
+
+
+def _cse(f: ca.Function) -> ca.Function:
+    """Common-subexpression elimination over all outputs of an SX function together."""
+    if not f.is_a("SXFunction"):
+        return f
+    ins = f.sx_in()
+    outs = ca.cse(f.call(ins))
+    return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())
+
+
+def s_index(s, name: str) -> int:
+    return list(s.p).index(name)
+
+
+def _dense(f: ca.Function) -> ca.Function:
+    """The same function with dense outputs (the runtime passes plain column-major buffers)."""
+    if all(f.sparsity_out(i).is_dense() for i in range(f.n_out())):
+        return f
+    if f.is_a("SXFunction"):
+        ins = f.sx_in()
+    else:
+        ins = f.mx_in()
+    outs = [ca.densify(o) for o in f.call(ins)]
+    return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())

@@ -1,0 +1,155 @@
+"""SymPy -> CasADi SX, node by node, with a free-symbol check.
+
+There is no official bridge; lambdify onto casadi misses Heaviside, Piecewise and Abs. This walker
+maps each SymPy node kind explicitly and shares repeated subtrees (one SX node per distinct SymPy
+subexpression). An expression with a symbol that is not a declared input is refused by name.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+
+import casadi as ca
+import sympy as sp
+
+from ..errors import SpecError
+from ..spec.expressions import heaviside
+
+__all__ = ["check_free_symbols", "to_casadi", "SUPPORTED_FUNCTIONS"]
+
+_UNARY = {
+    sp.sin: ca.sin,
+    sp.cos: ca.cos,
+    sp.tan: ca.tan,
+    sp.exp: ca.exp,
+    sp.log: ca.log,
+    sp.sinh: ca.sinh,
+    sp.cosh: ca.cosh,
+    sp.tanh: ca.tanh,
+    sp.asin: ca.asin,
+    sp.acos: ca.acos,
+    sp.atan: ca.atan,
+    sp.Abs: ca.fabs,
+    sp.sign: ca.sign,
+}
+SUPPORTED_FUNCTIONS = (*_UNARY, sp.atan2, sp.Heaviside, sp.Min, sp.Max, sp.Piecewise)
+
+
+def check_free_symbols(exprs: Iterable[sp.Basic], inputs: Iterable[sp.Symbol], what: str = "model") -> None:
+    """Raise :class:`SpecError` naming any free symbol of ``exprs`` not in ``inputs``."""
+    allowed = set(inputs)
+    bad: set[sp.Symbol] = set()
+    for e in exprs:
+        bad |= set(sp.sympify(e).free_symbols) - allowed
+    if bad:
+        names = ", ".join(sorted(str(b) for b in bad))
+        raise SpecError(f"{what}: expressions use symbols that are not inputs of the generated functions: {names}")
+
+
+def to_casadi(exprs: Iterable[sp.Basic], mapping: Mapping[sp.Symbol, ca.SX]) -> list[ca.SX]:
+    """Convert SymPy expressions to SX; ``mapping`` gives the SX of every input symbol."""
+    exprs = [sp.sympify(e) for e in exprs]
+    check_free_symbols(exprs, mapping.keys())
+    memo: dict[sp.Basic, ca.SX] = dict(mapping)
+
+    def rec(e: sp.Basic) -> ca.SX:
+        hit = memo.get(e)
+        if hit is not None:
+            return hit
+        out = _node(e, rec)
+        memo[e] = out
+        return out
+
+    return [rec(e) for e in exprs]
+
+
+def _node(e: sp.Basic, rec) -> ca.SX:
+    if e.is_Number:
+        if e.is_Rational or e.is_Float or e.is_Integer:
+            return ca.SX(float(e))
+        raise SpecError(f"cannot convert the number {e}")  # pragma: no cover
+    if e is sp.pi:
+        return ca.SX(float(sp.pi))
+    if e is sp.E:
+        return ca.SX(float(sp.E))
+    if e.is_Add:
+        args = [rec(a) for a in e.args]
+        out = args[0]
+        for a in args[1:]:
+            out = out + a
+        return out
+    if e.is_Mul:
+        args = [rec(a) for a in e.args]
+        out = args[0]
+        for a in args[1:]:
+            out = out * a
+        return out
+    if e.is_Pow:
+        base, ex = e.args
+        b = rec(base)
+        if ex.is_Integer:
+            k = int(ex)
+            if k == 2:
+                return b * b
+            if k == -1:
+                return 1.0 / b
+            return ca.constpow(b, float(k))
+        if ex == sp.S.Half:
+            return ca.sqrt(b)
+        if ex == -sp.S.Half:
+            return 1.0 / ca.sqrt(b)
+        if ex.is_Number:
+            return ca.constpow(b, float(ex))
+        return b ** rec(ex)
+    f = type(e)
+    if f in _UNARY:
+        return _UNARY[f](rec(e.args[0]))
+    if f is sp.atan2:
+        return ca.atan2(rec(e.args[0]), rec(e.args[1]))
+    if f is sp.Heaviside:
+        if len(e.args) > 1 and e.args[1] != sp.S.Half:
+            raise SpecError("only Heaviside(x, 1/2) (value 1/2 at 0) is supported")
+        return heaviside(rec(e.args[0]))
+    if f in (sp.Min, sp.Max):
+        op = ca.fmin if f is sp.Min else ca.fmax
+        args = [rec(a) for a in e.args]
+        out = args[0]
+        for a in args[1:]:
+            out = op(out, a)
+        return out
+    if f is sp.Piecewise:
+        out = None
+        for val, cond in reversed(e.args):
+            v = rec(val)
+            if cond is sp.true:
+                out = v
+            else:
+                if out is None:
+                    out = ca.SX(float("nan"))
+                out = ca.if_else(_cond(cond, rec), v, out)
+        return out
+    raise SpecError(
+        f"cannot convert {f.__name__} to CasADi; supported: {', '.join(g.__name__ for g in SUPPORTED_FUNCTIONS)}"
+    )
+
+
+def _cond(c: sp.Basic, rec) -> ca.SX:
+    if isinstance(c, sp.StrictGreaterThan):
+        return rec(c.lhs) > rec(c.rhs)
+    if isinstance(c, sp.GreaterThan):
+        return rec(c.lhs) >= rec(c.rhs)
+    if isinstance(c, sp.StrictLessThan):
+        return rec(c.lhs) < rec(c.rhs)
+    if isinstance(c, sp.LessThan):
+        return rec(c.lhs) <= rec(c.rhs)
+    if isinstance(c, sp.And):
+        out = _cond(c.args[0], rec)
+        for a in c.args[1:]:
+            out = ca.logic_and(out, _cond(a, rec))
+        return out
+    if isinstance(c, sp.Or):
+        out = _cond(c.args[0], rec)
+        for a in c.args[1:]:
+            out = ca.logic_or(out, _cond(a, rec))
+        return out
+    raise SpecError(f"cannot convert the condition {c} to CasADi")

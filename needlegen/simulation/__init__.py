@@ -1,0 +1,1 @@
+"""Stage 6, running a model: cases, base trajectories, the run loop, the reference, sensitivities."""

@@ -1,0 +1,267 @@
+"""Simulation cases: the seed paper's built-ins and TOML case files.
+
+A case is what to simulate: base trajectory, parameter values, time span and step, and (for
+custom structure) compiled-in loads. Formulas in case files are text, parsed against a whitelist
+(:mod:`needlegen.spec.expressions`): a case file cannot run code.
+
+TOML layout (``needlegen case show paper-moving`` prints a complete example)::
+
+    name = "my-case"
+    description = "..."
+    [time]      t_end, dt, output_dt, rho_inf, breakpoints (times of discontinuities)
+    [params]    values of model parameters (names of needlegen.spec.parameters, and loads.params)
+    [base]      position = [3 formulas of t] (m, in F); euler_zyx = [3 formulas of t] (rad)
+    [[loads.tip]]           frame = "f" | "F"; force = [3 formulas] (N)
+    [[loads.distributed]]   frame = "f" | "F"; force = [3 formulas] (N/m)
+    [loads.params.NAME]     value, unit, doc: a new parameter for the load formulas
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+from ..errors import CaseError, NeedlegenError
+from ..loads import LOADS, DistributedLoad, Load, PointLoad
+from ..shafts.base import Shaft
+from ..spec.model import BASE_PARAMETERS, ModelSpec
+from ..spec.parameters import Parameter
+from .trajectory import Trajectory
+
+__all__ = ["Case", "paper_fixed", "paper_moving", "BUILTIN", "builtin", "load_case", "case_to_toml"]
+
+
+@dataclass(frozen=True)
+class Case:
+    """A simulation case. Times in s; ``params`` override the model's defaults."""
+
+    name: str
+    description: str = ""
+    t_end: float = 3.0
+    dt: float = 1e-4
+    output_dt: float = 1e-3
+    rho_inf: float = 0.9
+    params: dict[str, float] = field(default_factory=dict)
+    position: tuple[str, str, str] = ("0", "0", "0")
+    euler_zyx: tuple[str, str, str] = ("0", "0", "0")
+    tip_loads: tuple[PointLoad, ...] = ()
+    distributed_loads: tuple[DistributedLoad, ...] = ()
+    extra_params: tuple[Parameter, ...] = ()
+    breakpoints: tuple[float, ...] | None = None  #: None: the standard step time t_B
+    loads: tuple[Load, ...] = ()  #: load plugins other than the formula loads
+
+    def __post_init__(self) -> None:
+        for k in ("t_end", "dt", "output_dt"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise CaseError(f"case {self.name!r}: {k} must be a positive number of seconds, got {v!r}")
+        if not 0.0 <= self.rho_inf <= 1.0:
+            raise CaseError(f"case {self.name!r}: rho_inf must lie in [0, 1], got {self.rho_inf}")
+        ratio = self.output_dt / self.dt
+        if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
+            raise CaseError(
+                f"case {self.name!r}: output_dt = {self.output_dt} s must be a whole multiple of dt = {self.dt} s"
+            )
+        steps = self.t_end / self.dt
+        if abs(steps - round(steps)) > 1e-6 * steps:
+            raise CaseError(f"case {self.name!r}: t_end = {self.t_end} s must be a whole multiple of dt = {self.dt} s")
+
+    def model_spec(self, shaft: str | Shaft | None = None, **options) -> ModelSpec:
+        """The structure this case needs (its loads) on ``shaft`` (a Shaft, or a basis name with its
+        options, e.g. ``case.model_spec("fem", elements=8)``; default: the Rayleigh-Ritz shaft)."""
+        if isinstance(shaft, str) and "basis" in options:  # pragma: no cover - defensive
+            raise CaseError("give the basis once")
+        basis = options.pop("basis", None)
+        return ModelSpec(
+            shaft=shaft if shaft is not None else (basis or "ritz"),
+            **options,
+            tip_loads=self.tip_loads,
+            distributed_loads=self.distributed_loads,
+            loads=self.loads,
+            extra_params=self.extra_params,
+        )
+
+    def trajectory(self) -> Trajectory:
+        return Trajectory.from_text(self.position, self.euler_zyx)
+
+    def with_params(self, **values: float) -> Case:
+        return replace(self, params={**self.params, **values})
+
+    def with_time(self, **kw) -> Case:
+        return replace(self, **kw)
+
+
+def paper_fixed(**params: float) -> Case:
+    """Seed paper, Fig. 2a: tip step F_B^f = [0, 0, F_B H(t - 1)] N, fixed base, t in [0, 3] s."""
+    return Case(
+        name="paper-fixed",
+        description="Martsopoulos et al. 2020, Fig. 2a: tip step load in f at t = 1 s, base fixed",
+        params={"F_B": 0.5, "t_B": 1.0, **params},
+    )
+
+
+def paper_moving(**params: float) -> Case:
+    """Seed paper, Fig. 2b: the same step, base R(t) = [0, 0, 0.2 sin(2 pi 2 t)] m."""
+    return Case(
+        name="paper-moving",
+        description="Martsopoulos et al. 2020, Fig. 2b: tip step in f at t = 1 s, base moving sinusoidally in z",
+        params={"F_B": 0.5, "t_B": 1.0, **params},
+        position=("0", "0", "0.2*sin(2*pi*2.0*t)"),
+    )
+
+
+BUILTIN = {"paper-fixed": paper_fixed, "paper-moving": paper_moving}
+
+
+def builtin(name: str) -> Case:
+    if name not in BUILTIN:
+        raise CaseError(f"unknown built-in case {name!r}; built-ins are {', '.join(BUILTIN)} (or give a .toml file)")
+    return BUILTIN[name]()
+
+
+_TOP = {"name", "description", "time", "params", "base", "loads"}
+_TIME = {"t_end", "dt", "output_dt", "rho_inf", "breakpoints"}
+_BASE = {"position", "euler_zyx"}
+_LPARAM = {"value", "unit", "doc"}
+
+
+def _unknown(d: dict, allowed: set[str], where: str) -> None:
+    extra = sorted(set(d) - allowed)
+    if extra:
+        raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(allowed))}")
+
+
+def _num(v, where: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise CaseError(f"{where} must be a number, got {v!r}")
+    return float(v)
+
+
+def _formulas(v, where: str) -> tuple[str, str, str]:
+    if not isinstance(v, list) or len(v) != 3:
+        raise CaseError(f"{where} must be a list of three formulas, got {v!r}")
+    out = []
+    for x in v:
+        if isinstance(x, bool) or not isinstance(x, (str, int, float)):
+            raise CaseError(f"{where}: each entry must be a formula (text) or a number, got {x!r}")
+        out.append(x if isinstance(x, str) else repr(float(x)))
+    return tuple(out)  # type: ignore[return-value]
+
+
+def parse_case(d: dict, source: str = "case") -> Case:
+    """Build a :class:`Case` from a TOML table, checking every key and value."""
+    _unknown(d, _TOP, source)
+    if "name" not in d or not isinstance(d["name"], str) or not d["name"]:
+        raise CaseError(f"{source}: missing value: 'name' (a non-empty string)")
+    kw: dict = {"name": d["name"], "description": str(d.get("description", ""))}
+    time = d.get("time", {})
+    if not isinstance(time, dict):
+        raise CaseError(f"{source}: [time] must be a table")
+    _unknown(time, _TIME, f"{source} [time]")
+    for k in ("t_end", "dt", "output_dt", "rho_inf"):
+        if k in time:
+            kw[k] = _num(time[k], f"{source} [time] {k}")
+    if "breakpoints" in time:
+        if not isinstance(time["breakpoints"], list):
+            raise CaseError(f"{source} [time] breakpoints must be a list of times")
+        kw["breakpoints"] = tuple(_num(v, f"{source} [time] breakpoints") for v in time["breakpoints"])
+    loads = d.get("loads", {})
+    if not isinstance(loads, dict):
+        raise CaseError(f"{source}: [loads] must be a table")
+    extra = []
+    for name, spec in loads.get("params", {}).items():
+        if not isinstance(spec, dict):
+            raise CaseError(f"{source} [loads.params.{name}] must be a table with value, unit, doc")
+        _unknown(spec, _LPARAM, f"{source} [loads.params.{name}]")
+        if "value" not in spec:
+            raise CaseError(f"{source} [loads.params.{name}]: missing value: 'value'")
+        extra.append(
+            Parameter(name, str(spec.get("unit", "-")), _num(spec["value"], f"{name}.value"), str(spec.get("doc", "")))
+        )
+    kw["extra_params"] = tuple(extra)
+    tables = {cls.table: cls for cls in LOADS.values() if cls.table}
+    _unknown(loads, set(tables) | {"params"}, f"{source} [loads]")
+    by_kind: dict[str, list[Load]] = {"tip": [], "distributed": [], "other": []}
+    for key, items in loads.items():
+        if key == "params":
+            continue
+        cls = tables[key]
+        if not isinstance(items, list):
+            raise CaseError(f"{source}: loads.{key} must be an array of tables ([[loads.{key}]])")
+        for i, ld in enumerate(items):
+            where = f"{source} [[loads.{key}]] #{i + 1}"
+            if not isinstance(ld, dict):
+                raise CaseError(f"{where} must be a table")
+            load = cls.from_case(ld, where)
+            by_kind[key if key in ("tip", "distributed") else "other"].append(load)
+    kw["tip_loads"] = tuple(by_kind["tip"])
+    kw["distributed_loads"] = tuple(by_kind["distributed"])
+    kw["loads"] = tuple(by_kind["other"])
+    base = d.get("base", {})
+    if not isinstance(base, dict):
+        raise CaseError(f"{source}: [base] must be a table")
+    _unknown(base, _BASE, f"{source} [base]")
+    for k in _BASE:
+        if k in base:
+            kw[k] = _formulas(base[k], f"{source} [base] {k}")
+    params = d.get("params", {})
+    if not isinstance(params, dict):
+        raise CaseError(f"{source}: [params] must be a table")
+    known = {p.name for p in BASE_PARAMETERS} | {p.name for p in extra}
+    known |= {q.name for ld in kw["loads"] for q in ld.parameters()}
+    _unknown(params, known, f"{source} [params]")
+    kw["params"] = {k: _num(v, f"{source} [params] {k}") for k, v in params.items()}
+    try:
+        case = Case(**kw)
+        # check every formula now (whitelist), before anything is generated
+        case.model_spec()
+        case.trajectory()
+    except CaseError:
+        raise
+    except NeedlegenError as exc:
+        raise CaseError(f"{source}: {exc}") from None
+    return case
+
+
+def load_case(name_or_path: str | Path) -> Case:
+    """A built-in case by name, or a TOML case file by path."""
+    s = str(name_or_path)
+    if s in BUILTIN:
+        return builtin(s)
+    path = Path(s)
+    if not path.exists():
+        raise CaseError(f"{s!r} is neither a built-in case ({', '.join(BUILTIN)}) nor an existing file")
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise CaseError(f"{path}: not valid TOML: {exc}") from None
+    return parse_case(data, source=str(path))
+
+
+def case_to_toml(case: Case) -> str:
+    """The case as TOML text (round-trips through :func:`parse_case`)."""
+    import tomli_w
+
+    d: dict = {"name": case.name, "description": case.description}
+    time: dict[str, float | list[float]] = {
+        "t_end": case.t_end,
+        "dt": case.dt,
+        "output_dt": case.output_dt,
+        "rho_inf": case.rho_inf,
+    }
+    if case.breakpoints is not None:
+        time["breakpoints"] = list(case.breakpoints)
+    d["time"] = time
+    d["params"] = dict(case.params)
+    d["base"] = {"position": list(case.position), "euler_zyx": list(case.euler_zyx)}
+    loads: dict = {}
+    for ld in (*case.tip_loads, *case.distributed_loads, *case.loads):
+        if type(ld).table:
+            loads.setdefault(type(ld).table, []).append(ld.to_case())
+    if case.extra_params:
+        loads["params"] = {p.name: {"value": p.default, "unit": p.unit, "doc": p.doc} for p in case.extra_params}
+    if loads:
+        d["loads"] = loads
+    return tomli_w.dumps(d)

@@ -1,0 +1,176 @@
+"""Simulation of a case with a loaded model: compiled batches of fixed steps, or the reference."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..results.result import SimulationResult
+from .run import check_case, prepare, sweep
+
+if TYPE_CHECKING:
+    from ..runtime.model import Model
+    from .cases import Case
+    from .trajectory import Trajectory
+
+__all__ = ["simulate", "simulate_reference"]
+
+
+def simulate(
+    model: Model,
+    case: Case | None = None,
+    *,
+    params: dict | None = None,
+    dt: float | None = None,
+    output_dt: float | None = None,
+    t_end: float | None = None,
+    rho_inf: float | None = None,
+    q0=None,
+    qd0=None,
+    inputs: np.ndarray | None = None,
+    trajectory: Trajectory | None = None,
+) -> SimulationResult:
+    """Fixed-step generalised-alpha simulation of ``case`` (compiled batches of steps).
+
+    ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
+    ``trajectory``: a :class:`~needlegen.simulation.trajectory.Trajectory` replacing the case's base motion.
+    Raises :class:`DivergenceError` naming the time and state if a step fails.
+    """
+    run = prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    case, p, every, times, nf = run.case, run.p, run.every, run.times, model.nf
+    b0 = run.traj.kinematics(times[:1])[0]
+    u0 = run.U[0]
+    x0 = model.initial_state(times[0], run.q0, run.qd0, b0, p, u0)
+    # only the output samples are kept (every `every`-th step); memory does not grow with n / every
+    kept = sweep(model, run, batch="batch", step="step", state={"x": x0}, fixed={"integ": run.integ, "p": p})
+    Xs, Ys = kept["x1"], kept["y1"]
+    Xs[0] = x0
+    Ys[0] = 0.0
+    Ys[0, :9], Ys[0, 10:] = _initial_outputs(model, times[0], x0, b0, p, u0)
+    max_res = float(kept["max_residual"][0])
+    dt, n, rho = run.dt, run.n, run.rho
+    return SimulationResult(
+        case=case.name,
+        model_id=model.model_id,
+        t=times[::every],
+        F=Ys[:, :3],
+        M=Ys[:, 3:6],
+        tip=Ys[:, 6:9],
+        q=Xs[:, :nf],
+        qd=Xs[:, nf : 2 * nf],
+        info={"dt": dt, "rho_inf": rho, "steps": n, "max_residual": max_res, "method": "generalised-alpha"},
+        outputs={name: Ys[:, 10 + j] for j, name in enumerate(model.output_names)},
+    )
+
+
+def _initial_outputs(model: Model, t0: float, x0: np.ndarray, b0, p, u0) -> tuple[np.ndarray, np.ndarray]:
+    """([F, M, tip] (9,), the loads' outputs) at the initial state x0."""
+    parts = model.split_state(x0)
+    if model.stateful:
+        y = model.evaluate(
+            "outputs",
+            t=t0,
+            q=parts["q"],
+            qd=parts["qd"],
+            qdd=parts["qdd"],
+            b=b0,
+            p=p,
+            u=u0,
+            z=parts["z"],
+            m=parts["m"],
+        )["y"].ravel()
+        return y[:9], y[9:]
+    F0, M0 = model.reaction(t0, parts["q"], parts["qd"], parts["qdd"], b0, p, u0)
+    return np.concatenate([F0, M0, model.tip(parts["q"], b0)]), np.zeros(0)
+
+
+def simulate_reference(
+    model: Model,
+    case: Case | None = None,
+    *,
+    params: dict | None = None,
+    output_dt: float | None = None,
+    t_end: float | None = None,
+    rtol: float = 1e-10,
+    method: str = "DOP853",
+    q0=None,
+    qd0=None,
+    trajectory: Trajectory | None = None,
+) -> SimulationResult:
+    """The case integrated by SciPy (DOP853 or Radau) at tolerance ``rtol`` with the compiled ODE.
+
+    Restarts at the case's breakpoints (default: the standard step time t_B).
+    """
+    from .reference import integrate_reference
+
+    case, p, _, _, _, _ = check_case(model, case, params, None, output_dt, t_end)  # checks case, params, times
+    output_dt = float(output_dt or case.output_dt)
+    t_end = float(t_end or case.t_end)
+    n_out = int(round(t_end / output_dt))
+    t_out = np.arange(n_out + 1) * output_dt
+    nf = model.nf
+    traj = trajectory or case.trajectory()
+    ode = model.cfunction("ode")
+    ode_jac = model.cfunction("ode_jac")
+    for f in (ode, ode_jac):
+        f.inputs[4][:] = p
+        f.inputs[5][:] = 0.0
+    u = np.zeros(3)
+    J = np.zeros((2 * nf, 2 * nf))
+    J[:nf, nf:] = np.eye(nf)
+    counter = {"rhs": 0, "jac": 0}
+
+    def rhs(t, y):
+        counter["rhs"] += 1
+        ode.inputs[0][0] = t
+        ode.inputs[1][:] = y[:nf]
+        ode.inputs[2][:] = y[nf:]
+        ode.inputs[3][:] = traj.at(t)
+        ode()
+        return np.concatenate([y[nf:], ode.outputs[0]])
+
+    def jac(t, y):
+        counter["jac"] += 1
+        f = ode_jac
+        f.inputs[0][0] = t
+        f.inputs[1][:] = y[:nf]
+        f.inputs[2][:] = y[nf:]
+        f.inputs[3][:] = traj.at(t)
+        f()
+        J[nf:, :nf] = f.outputs[0].reshape(nf, nf, order="F")
+        J[nf:, nf:] = f.outputs[1].reshape(nf, nf, order="F")
+        return J.copy()
+
+    q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
+    qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+    bp = case.breakpoints if case.breakpoints is not None else (float(p[model.params.index["t_B"]]),)
+    L = float(p[model.params.index["L"]])
+    Y = integrate_reference(
+        rhs, jac, np.concatenate([q0, qd0]), t_out, bp, rtol=rtol, atol=rtol * 1e-3 * L, method=method
+    )
+    F = np.empty((t_out.size, 3))
+    M = np.empty((t_out.size, 3))
+    tip = np.empty((t_out.size, 3))
+    for i, t in enumerate(t_out):
+        b = traj.at(t)
+        qq, vv = Y[i, :nf], Y[i, nf:]
+        acc = model.acceleration(t, qq, vv, b, p, u)
+        F[i], M[i] = model.reaction(t, qq, vv, acc, b, p, u)
+        tip[i] = model.tip(qq, b)
+    return SimulationResult(
+        case=case.name,
+        model_id=model.model_id,
+        t=t_out,
+        F=F,
+        M=M,
+        tip=tip,
+        q=Y[:, :nf],
+        qd=Y[:, nf:],
+        info={
+            "method": method,
+            "rtol": rtol,
+            "rhs_evaluations": counter["rhs"],
+            "jacobian_evaluations": counter["jac"],
+        },
+    )

@@ -1,0 +1,204 @@
+"""Safe parsing of user-written expressions (load and trajectory formulas in case files).
+
+Text is parsed with Python's :mod:`ast` and walked node by node against a whitelist of
+operators, functions and symbol names; nothing is ever evaluated with ``eval``, ``sympify`` or
+``parse_expr`` (which run Python). The checked tree is then built in one of two backends:
+SymPy (at model generation) or CasADi (at run time, without importing SymPy).
+
+Grammar: numbers, whitelisted names, ``+ - * / **``, unary ``-``/``+``, and calls of
+
+    sin cos tan exp log sqrt sinh cosh tanh asin acos atan atan2 abs sign heaviside min max
+
+``heaviside(x)`` is 0 for x < 0, 1/2 at x = 0 and 1 for x > 0. ``pi`` is the constant.
+"""
+
+from __future__ import annotations
+
+import ast
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
+
+from ..errors import ExpressionError
+
+__all__ = ["FUNCTIONS", "parse", "free_names", "build_sympy", "build_casadi", "heaviside"]
+
+MAX_LENGTH = 2000
+MAX_DEPTH = 60
+
+#: function name -> number of arguments
+FUNCTIONS: dict[str, int] = {
+    "sin": 1,
+    "cos": 1,
+    "tan": 1,
+    "exp": 1,
+    "log": 1,
+    "sqrt": 1,
+    "sinh": 1,
+    "cosh": 1,
+    "tanh": 1,
+    "asin": 1,
+    "acos": 1,
+    "atan": 1,
+    "atan2": 2,
+    "abs": 1,
+    "sign": 1,
+    "heaviside": 1,
+    "min": 2,
+    "max": 2,
+}
+CONSTANTS = {"pi"}
+_BINOPS = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "**"}
+
+
+def parse(text: str, allowed: Iterable[str], what: str = "expression") -> ast.expr:
+    """Parse ``text`` and check it against the whitelist; return the checked AST.
+
+    ``allowed`` are the symbol names the expression may use. Raises :class:`ExpressionError`
+    naming the first offending part.
+    """
+    if not isinstance(text, str):
+        if isinstance(text, (int, float)) and not isinstance(text, bool):
+            text = repr(float(text))
+        else:
+            raise ExpressionError(f"{what}: expected a formula as text or a number, got {text!r}")
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(f"{what}: longer than {MAX_LENGTH} characters")
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except SyntaxError as exc:
+        raise ExpressionError(f"{what}: cannot parse {text!r}: {exc.msg}") from None
+    allowed = set(allowed)
+    _check(tree.body, allowed, what, 0)
+    return tree.body
+
+
+def _check(node: ast.AST, allowed: set[str], what: str, depth: int) -> None:
+    if depth > MAX_DEPTH:
+        raise ExpressionError(f"{what}: nested deeper than {MAX_DEPTH} levels")
+    if isinstance(node, ast.Constant):
+        if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
+            raise ExpressionError(f"{what}: only numbers are allowed as constants, got {node.value!r}")
+    elif isinstance(node, ast.Name):
+        if node.id not in allowed and node.id not in CONSTANTS:
+            raise ExpressionError(
+                f"{what}: unknown name {node.id!r}; allowed symbols are {', '.join(sorted(allowed | CONSTANTS))}"
+            )
+    elif isinstance(node, ast.BinOp):
+        if type(node.op) not in _BINOPS:
+            raise ExpressionError(f"{what}: operator {type(node.op).__name__} is not allowed")
+        _check(node.left, allowed, what, depth + 1)
+        _check(node.right, allowed, what, depth + 1)
+    elif isinstance(node, ast.UnaryOp):
+        if not isinstance(node.op, (ast.USub, ast.UAdd)):
+            raise ExpressionError(f"{what}: operator {type(node.op).__name__} is not allowed")
+        _check(node.operand, allowed, what, depth + 1)
+    elif isinstance(node, ast.Call):
+        if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS:
+            name = node.func.id if isinstance(node.func, ast.Name) else ast.dump(node.func)[:40]
+            raise ExpressionError(
+                f"{what}: function {name!r} is not allowed; allowed are {', '.join(sorted(FUNCTIONS))}"
+            )
+        if node.keywords or len(node.args) != FUNCTIONS[node.func.id]:
+            raise ExpressionError(f"{what}: {node.func.id}() takes {FUNCTIONS[node.func.id]} positional argument(s)")
+        for a in node.args:
+            _check(a, allowed, what, depth + 1)
+    else:
+        raise ExpressionError(f"{what}: {type(node).__name__} is not allowed in a formula")
+
+
+def free_names(tree: ast.expr) -> set[str]:
+    """The symbol names a checked tree uses (constants excluded)."""
+    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and n.id not in CONSTANTS}
+
+
+def _build(tree: ast.expr, symbols: Mapping[str, Any], funcs: Mapping[str, Callable], pi: Any) -> Any:
+    def rec(node: ast.AST) -> Any:
+        if isinstance(node, ast.Constant):
+            return node.value
+        if isinstance(node, ast.Name):
+            return pi if node.id == "pi" else symbols[node.id]
+        if isinstance(node, ast.UnaryOp):
+            v = rec(node.operand)
+            return -v if isinstance(node.op, ast.USub) else v
+        if isinstance(node, ast.BinOp):
+            a, b = rec(node.left), rec(node.right)
+            op = _BINOPS[type(node.op)]
+            if op == "+":
+                return a + b
+            if op == "-":
+                return a - b
+            if op == "*":
+                return a * b
+            if op == "/":
+                return a / b
+            return a**b
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+            return funcs[node.func.id](*[rec(a) for a in node.args])
+        raise ExpressionError(f"unexpected node {type(node).__name__}")  # pragma: no cover
+
+    return rec(tree)
+
+
+def build_sympy(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
+    """The SymPy expression of a checked tree; ``symbols`` maps names to SymPy objects."""
+    import sympy as sp
+
+    funcs = {
+        "sin": sp.sin,
+        "cos": sp.cos,
+        "tan": sp.tan,
+        "exp": sp.exp,
+        "log": sp.log,
+        "sqrt": sp.sqrt,
+        "sinh": sp.sinh,
+        "cosh": sp.cosh,
+        "tanh": sp.tanh,
+        "asin": sp.asin,
+        "acos": sp.acos,
+        "atan": sp.atan,
+        "atan2": sp.atan2,
+        "abs": sp.Abs,
+        "sign": sp.sign,
+        "heaviside": lambda z: sp.Heaviside(z, sp.S.Half),
+        "min": sp.Min,
+        "max": sp.Max,
+    }
+    out = _build(tree, symbols, funcs, sp.pi)
+    return sp.sympify(out) if isinstance(out, (int, float)) else out
+
+
+def heaviside(z):
+    """H(z) on CasADi expressions: 0 for z < 0, 1/2 at z = 0, 1 for z > 0 (SymPy's Heaviside(z, 1/2))."""
+    import casadi as ca
+
+    return ca.if_else(z > 0, 1.0, ca.if_else(z < 0, 0.0, 0.5))
+
+
+def build_casadi(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
+    """The CasADi expression of a checked tree; ``symbols`` maps names to SX/MX objects."""
+    import math
+
+    import casadi as ca
+
+    funcs = {
+        "sin": ca.sin,
+        "cos": ca.cos,
+        "tan": ca.tan,
+        "exp": ca.exp,
+        "log": ca.log,
+        "sqrt": ca.sqrt,
+        "sinh": ca.sinh,
+        "cosh": ca.cosh,
+        "tanh": ca.tanh,
+        "asin": ca.asin,
+        "acos": ca.acos,
+        "atan": ca.atan,
+        "atan2": ca.atan2,
+        "abs": ca.fabs,
+        "sign": ca.sign,
+        "heaviside": heaviside,
+        "min": ca.fmin,
+        "max": ca.fmax,
+    }
+    out = _build(tree, symbols, funcs, math.pi)
+    return ca.SX(out) if isinstance(out, (int, float)) else out

@@ -1,0 +1,124 @@
+"""Compile a model's C files into a shared library with the system C compiler.
+
+The library's name carries a key over everything that decides its bytes: the digest of the C
+sources, the compiler (its path and ``--version`` line), the flags and the CasADi version
+(``build/libmodel-<key16>.so``), so a library is only ever loaded for the exact source,
+compiler and flags it was built with. Compilation writes to a temporary folder; the library is
+renamed into place.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import os
+import shlex
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+from ..errors import CompilerError, CorruptModelError
+from .hashing import C_FILES, sources_digest
+
+__all__ = ["DEFAULT_FLAGS", "find_compiler", "compiler_identity", "library_key", "library_path", "compile_model"]
+
+DEFAULT_FLAGS = ("-fPIC",)
+
+
+def find_compiler() -> list[str]:
+    """The compiler command: $CC if set, else the first of cc, gcc, clang on PATH."""
+    cc = os.environ.get("CC")
+    if cc:
+        parts = shlex.split(cc)
+        if not parts or shutil.which(parts[0]) is None:
+            raise CompilerError(f"the C compiler CC={cc!r} is not on PATH; install it or unset CC")
+        return parts
+    for name in ("cc", "gcc", "clang"):
+        path = shutil.which(name)
+        if path:
+            return [path]
+    raise CompilerError(
+        "no C compiler found on PATH (looked for $CC, cc, gcc, clang); install one "
+        "(Debian/Ubuntu: apt-get install gcc) or set CC to its path"
+    )
+
+
+@functools.cache
+def _identity(cmd: tuple[str, ...]) -> str:
+    try:
+        out = subprocess.run([*cmd, "--version"], capture_output=True, text=True, timeout=30)
+        first = (out.stdout or out.stderr).strip().splitlines()
+        version = first[0] if first else ""
+    except (OSError, subprocess.SubprocessError):
+        version = ""
+    return f"{shlex.join(cmd)} | {version}"
+
+
+def compiler_identity() -> str:
+    """The compiler command and its ``--version`` line ('' when no compiler is found)."""
+    try:
+        return _identity(tuple(find_compiler()))
+    except CompilerError:
+        return ""
+
+
+def library_key(c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> str:
+    """sha256 over the C digest, the compiler, the flags (per file and common) and the CasADi version."""
+    import casadi as ca
+
+    h = hashlib.sha256()
+    parts = [c_sha256, compiler_identity(), shlex.join(flags), repr(sorted(C_FILES.items())), ca.__version__]
+    for part in parts:
+        h.update(part.encode() + b"\0")
+    return h.hexdigest()
+
+
+def library_path(model_dir: Path, c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path:
+    """Where the library of these sources, this compiler and these flags lives."""
+    return Path(model_dir) / "build" / f"libmodel-{library_key(c_sha256, flags)[:16]}.so"
+
+
+def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path:
+    """Compile the model's C files (in parallel) and link them; return the library path.
+
+    Raises :class:`CompilerError` with the compiler's message; nothing is left in build/ on failure.
+    """
+    model_dir = Path(model_dir)
+    sha = sources_digest(model_dir)
+    if c_sha256 is not None and sha != c_sha256:
+        raise CorruptModelError(
+            f"the C files in {model_dir} do not match the hash in its metadata; "
+            "regenerate the model with `needlegen generate ... --force`"
+        )
+    cc = find_compiler()
+    out = library_path(model_dir, sha, flags)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmpdir = Path(tempfile.mkdtemp(prefix=".tmp-build-", dir=out.parent))
+    try:
+        procs = []
+        objs = []
+        for name, opt in C_FILES.items():
+            obj = tmpdir / (Path(name).stem + ".o")
+            cmd = [*cc, *opt, *flags, "-c", str(model_dir / name), "-o", str(obj)]
+            try:
+                procs.append((cmd, subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)))
+            except OSError as exc:
+                raise CompilerError(f"could not run the C compiler {cc[0]}: {exc}") from exc
+            objs.append(str(obj))
+        failed = []
+        for cmd, proc in procs:
+            _, err = proc.communicate()
+            if proc.returncode != 0:
+                failed.append(f"compiling failed ({shlex.join(cmd)}):\n{err[-4000:]}")
+        if failed:
+            raise CompilerError("\n".join(failed))
+        tmp = tmpdir / "lib.so"
+        cmd = [*cc, "-shared", *flags, *objs, "-o", str(tmp), "-lm"]
+        link = subprocess.run(cmd, capture_output=True, text=True)
+        if link.returncode != 0:
+            raise CompilerError(f"linking failed ({shlex.join(cmd)}):\n{link.stderr[-4000:]}")
+        os.replace(tmp, out)
+    finally:
+        shutil.rmtree(tmpdir, ignore_errors=True)
+    return out

@@ -1,0 +1,36 @@
+"""The interface a shaft's symbolic basis gives the derivation.
+
+A basis describes the elastic displacement field u_e(x) = Phi(x) q_f of the shaft in the floating
+frame and, where it has them, the elastic section rotations theta_e(x) = Theta(x) q_f: its shape
+symbols, Phi and Theta in those symbols, Phi at the tip and at load quadrature points, the
+integrals of rho A (rho I, rho J) times monomials in x and the shape symbols (the inertia shape
+invariants), and the stiffness matrix; ``bind`` attaches the runtime parameters (length,
+sections, materials). :func:`needlegen.symbolic.virtual_work.derive` uses nothing else. A shaft
+plugin (:class:`needlegen.shafts.base.Shaft`) makes its basis with ``shaft.basis()``.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import sympy as sp
+
+__all__ = ["ShaftBasis"]
+
+
+class ShaftBasis(Protocol):
+    n: int
+    nf: int
+    x: sp.Symbol
+    symbol_values: dict
+    length: sp.Expr  # free length L [m] (after bind)
+    section: dict  # section properties of a uniform shaft, for display (after bind)
+    rotary_inertia: bool
+
+    def bind(self, p: dict[str, sp.Symbol]) -> None: ...
+    def Phi(self) -> sp.Matrix: ...  # (3, nf) in the shape symbols
+    def Theta(self) -> sp.Matrix | None: ...  # (3, nf) section rotations, or None
+    def Phi_tip(self) -> sp.Matrix: ...  # (3, nf) numeric
+    def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]: ...  # (x, weight, Phi)
+    def integrate(self, expr: sp.Expr, density: str = "rhoA") -> sp.Expr: ...
+    def stiffness(self) -> sp.Matrix: ...
