@@ -15,7 +15,7 @@ import numpy as np
 import sympy as sp
 
 import needlegen as ng
-from needlegen.modal import classify_modes, closed_form_hz
+from needlegen.runtime.modal import classify_modes, closed_form_hz
 from needlegen.symbolic.fem import FemBasis
 
 
