@@ -20,7 +20,7 @@ MOVED: dict[str, str] = {
     "needlegen.params": "needlegen.spec.parameters",
     "needlegen.expressions": "needlegen.spec.expressions",
     "needlegen.needles": "needlegen.spec.needles",
-    "needlegen.bases": "needlegen.shafts",
+    "needlegen.bases": "needlegen.shafts.cantilever",
     "needlegen.bases.ritz": "needlegen.shafts.cantilever",
     "needlegen.symbolic.bases": "needlegen.symbolic.basis",
     "needlegen.equations": "needlegen.symbolic.equations",
@@ -46,7 +46,7 @@ class _MovedFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     def find_spec(self, fullname, path=None, target=None):  # noqa: ANN001 - importlib protocol
         if fullname not in MOVED:
             return None
-        return importlib.machinery.ModuleSpec(fullname, self, is_package=fullname == "needlegen.bases")
+        return importlib.machinery.ModuleSpec(fullname, self)
 
     def create_module(self, spec) -> ModuleType:  # noqa: ANN001
         new = MOVED[spec.name]

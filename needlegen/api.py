@@ -6,6 +6,7 @@ One rule for defaults: every option's default is its shaft's (``ng.load(basis="f
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -56,8 +57,7 @@ def load(
     Generated and compiled on first use (needs SymPy and a C compiler); a stale or corrupt model
     is refused naming the fix unless ``rebuild=True`` (``regenerate`` is its deprecated name).
     """
-    rebuild = bool(rebuild or regenerate)
-    return load_spec(_spec_of(spec, dict(options)), root=root, rebuild=rebuild)
+    return load_spec(_spec_of(spec, dict(options)), root=root, rebuild=_rebuild(rebuild, regenerate))
 
 
 def load_for_case(
@@ -70,5 +70,10 @@ def load_for_case(
     **options: Any,
 ) -> Model:
     """The model a case needs: the standard one, or one with the case's compiled-in loads."""
-    rebuild = bool(rebuild or regenerate)
-    return load_spec(_spec_of(spec, dict(options), case=case), root=root, rebuild=rebuild)
+    return load_spec(_spec_of(spec, dict(options), case=case), root=root, rebuild=_rebuild(rebuild, regenerate))
+
+
+def _rebuild(rebuild: bool, regenerate: bool | None) -> bool:
+    if regenerate is not None:
+        warnings.warn("regenerate= is deprecated; use rebuild=", DeprecationWarning, stacklevel=3)
+    return bool(rebuild or regenerate)

@@ -62,10 +62,10 @@ def time_batch_step(model, batches: int = 20) -> float:
     p = model.parameters()
     nb = int(model.layout["batch_steps"])
     f = model.new_cfunction("batch")
-    f.inputs[1][:] = np.arange(1, nb + 1) * 1e-4
-    f.inputs[2][:] = (1e-4, 0.9)
-    f.inputs[3][:] = np.tile(identity_base(), nb)
-    f.inputs[4][:] = p
+    f.set("t1", np.arange(1, nb + 1) * 1e-4)
+    f.set("integ", (1e-4, 0.9))
+    f.set("b1", np.tile(identity_base(), nb))
+    f.set("p", p)
 
     def run():
         for _ in range(batches):

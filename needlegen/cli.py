@@ -309,7 +309,7 @@ def build_parser() -> argparse.ArgumentParser:
             if o.kind is bool:
                 p.add_argument(o.flag, dest=name, action="store_true", default=None, help=helps)
             else:
-                nargs = "+" if (many and o.size) else None
+                nargs = "+" if ((many and o.size) or o.kind is tuple) else None
                 p.add_argument(o.flag, dest=name, type=int, nargs=nargs, default=None, help=helps)
 
     def common(p, json_flag=True, root=True):

@@ -49,3 +49,46 @@ class MaxwellTip(Load):
 
     def outputs(self, ctx):
         return [-ctx.s.p["k_m"] * self._stretch(ctx), ctx.memory["peak"]]
+
+
+@dataclass(frozen=True)
+class MaxwellTipState(MaxwellTip):
+    """The same element without the memory (it has a continuous counterpart: the reference integrator)."""
+
+    kind = "maxwell-tip-state"
+    memory_names = ()
+    output_names = ("maxwell_force",)
+
+    def outputs(self, ctx):
+        return [-ctx.s.p["k_m"] * self._stretch(ctx)]
+
+
+@dataclass(frozen=True)
+class CubicMaxwellTip(MaxwellTip):
+    """A nonlinear element: spring force k_m d + k3_m d^3 (d = w_B - s) in series with the dashpot."""
+
+    kind = "cubic-maxwell-tip"
+    memory_names = ()
+    output_names = ("cubic_force",)
+
+    def parameters(self):
+        return (
+            Parameter("k_m", "N/m", 5.0, "linear spring stiffness"),
+            Parameter("k3_m", "N/m^3", 5.0e4, "cubic spring stiffness"),
+            Parameter("c_m", "N s/m", 0.5, "dashpot coefficient"),
+        )
+
+    def _force(self, ctx):
+        d = self._stretch(ctx)
+        return ctx.s.p["k_m"] * d + ctx.s.p["k3_m"] * d**3
+
+    def generalized_force(self, ctx):
+        import sympy as sp
+
+        return ctx.force(ctx.tip, sp.Matrix([0, 0, -self._force(ctx)]))
+
+    def state_rates(self, ctx):
+        return [self._force(ctx) / ctx.s.p["c_m"]]
+
+    def outputs(self, ctx):
+        return [-self._force(ctx)]

@@ -153,6 +153,22 @@ def test_missing_compiler_gives_a_clear_error_and_no_library(model_copy, monkeyp
     assert not (model_copy / "build").exists() or not any((model_copy / "build").iterdir())
 
 
+@pytest.mark.parametrize("model_copy", ["ritz-n01"], indirect=True)
+def test_a_built_library_loads_on_a_machine_without_a_compiler(model_copy, monkeypatch):
+    """A deployed model: built where a compiler is, loaded where none is (the library's record says
+    which C sources, flags and CasADi version it was built from)."""
+    built = ng.Model(model_copy).library
+    assert json.loads(built.with_suffix(".json").read_text())["c_sha256"] == _meta(model_copy)["c_sha256"]
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setenv("PATH", str(model_copy))  # no compiler here
+    m = ng.Model(model_copy)
+    assert m.library == built and m.natural_frequencies()[0] > 0
+
+
+def _meta(model_dir: Path) -> dict:
+    return json.loads((model_dir / "metadata.json").read_text())
+
+
 @pytest.mark.slow
 def test_failing_compiler_carries_its_message(model_copy, monkeypatch):
     (model_copy / "model.c").write_text("this is not C;\n")

@@ -55,7 +55,7 @@ def test_element_matrices_are_the_textbook_ones():
     np.testing.assert_allclose(Md, Mb, rtol=1e-14)
 
 
-@pytest.mark.parametrize("n", [4, 8, 16])
+@pytest.mark.parametrize("n", [4, 8, pytest.param(16, marks=pytest.mark.slow)])
 def test_compiled_elastic_matrices_equal_the_element_assembly(fem_models, n):
     m = fem_models(n)
     M, _, K = m.elastic_matrices()
@@ -64,7 +64,7 @@ def test_compiled_elastic_matrices_equal_the_element_assembly(fem_models, n):
     np.testing.assert_allclose(K, Kb, rtol=1e-12, atol=1e-14 * np.abs(Kb).max())
 
 
-@pytest.mark.parametrize("n", [4, 8, 16])
+@pytest.mark.parametrize("n", [4, 8, pytest.param(16, marks=pytest.mark.slow)])
 def test_static_tip_load_is_nodally_exact(fem_models, n):
     """Cubic Hermite elements reproduce the cantilever's cubic: tip deflection F L^3 / (3 E I) exactly."""
     m = fem_models(n)
@@ -114,6 +114,7 @@ def test_bending_frequencies_converge_at_the_element_order():
     np.testing.assert_array_equal(_errors(16, "bending-z", 3), e16)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("family", ["axial", "torsion"])
 def test_axial_and_torsion_frequencies_converge_at_second_order(fem_models, family):
     m = fem_models(16)
@@ -224,6 +225,7 @@ def test_stepped_needle_first_frequency_against_the_piecewise_beam_equation(step
     assert abs(fm / f_exact - 1) < 1e-4, (fm, f_exact)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", ["paper-fixed", "paper-moving"])
 def test_ritz_and_fem_agree_on_the_paper_cases(models, fem_models, case):
     """ritz n = 8 and fem N = 16, F_B = 0.05 N: Fz within 0.5 % of the peak |Fz| (RMS over [1.01, 3] s)."""

@@ -116,6 +116,46 @@ def test_no_import_cycles():
     assert cycles(import_graph()) == []
 
 
+#: The stages in pipeline order; a module may import its own stage and earlier ones.
+STAGES = (
+    ("needlegen.errors", "needlegen._compat"),
+    ("needlegen.spec.parameters", "needlegen.spec.expressions", "needlegen.spec.needles"),
+    ("needlegen.shafts", "needlegen.loads"),
+    ("needlegen.spec",),  # the model spec: a shaft plugin and load plugins
+    ("needlegen.symbolic",),
+    ("needlegen.store",),
+    ("needlegen.codegen",),
+    ("needlegen.runtime",),
+    ("needlegen.results",),  # what a run returns: the data types the simulation stage fills
+    ("needlegen.simulation",),
+    ("needlegen.api", "needlegen.bench", "needlegen.cli", "needlegen"),
+)
+#: Imports against the stage order, each lazy (inside a function) and made on purpose:
+BACKWARD = {
+    # a shaft plugin makes its SymPy basis on demand (the runtime never calls it)
+    ("needlegen.shafts.ritz", "needlegen.symbolic.ritz"),
+    ("needlegen.shafts.fem", "needlegen.symbolic.fem"),
+    # Model's convenience methods (model.simulate, ...) delegate to the simulation stage
+    ("needlegen.runtime.model", "needlegen.simulation.simulate"),
+    ("needlegen.runtime.model", "needlegen.simulation.sensitivity"),
+}
+
+
+def _stage(mod: str) -> int:
+    best, rank = -1, -1
+    for i, prefixes in enumerate(STAGES):
+        for pre in prefixes:
+            if (mod == pre or mod.startswith(pre + ".")) and len(pre) > best:
+                best, rank = len(pre), i
+    assert rank >= 0, f"{mod} belongs to no stage: add it to STAGES"
+    return rank
+
+
+def test_imports_follow_the_stage_order():
+    back = {(mod, dep) for mod, deps in import_graph().items() for dep in deps if _stage(dep) > _stage(mod)}
+    assert back == BACKWARD, f"imports against the pipeline order: {sorted(back ^ BACKWARD)}"
+
+
 def test_generating_stages_import_only_generating_stages():
     """What the generator hash covers (needlegen.store.hashing.GENERATING_PACKAGES) depends on nothing
     else in needlegen, so no other source can change a generated model."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pytest
@@ -10,7 +10,7 @@ import pytest
 import needlegen as ng
 from needlegen.loads import LOADS
 
-from .maxwell_load import MaxwellTip
+from .maxwell_load import CubicMaxwellTip, MaxwellTip, MaxwellTipState
 
 #: the paper's step on a needle whose tip is also held by the Maxwell element (a case with a plugin load)
 CASE = replace(ng.cases.paper_fixed(F_B=0.05).with_time(t_end=2.0), loads=(MaxwellTip(),))
@@ -140,3 +140,88 @@ def test_loads_registry_and_spec_round_trip(maxwell):
     spec = ng.ModelSpec.from_json(model.meta["spec"])
     assert spec == model.spec and isinstance(spec.loads[0], MaxwellTip)
     assert {"k_m", "c_m"} <= set(model.param_names)
+
+
+def test_reference_integrates_internal_states_and_refuses_memory(maxwell, tmp_path):
+    model, _ = maxwell
+    with pytest.raises(ng.CaseError, match="no discrete memory"):
+        model.simulate_reference(CASE)
+    ng.register_load(MaxwellTipState)
+    try:
+        case = replace(CASE, loads=(MaxwellTipState(),))
+        m = ng.load_for_case(case, "ritz", modes=2, root=tmp_path)
+        ref = m.simulate_reference(case, rtol=1e-10)
+        tip, force, _ = _reference(m, ref.t)
+        assert np.abs(ref.outputs["maxwell_force"] - force).max() < 1e-6 * np.abs(force).max()
+        assert np.abs(ref.tip[:, 2] - tip).max() < 1e-6 * np.abs(tip).max()
+        fixed = m.simulate(case, dt=1e-4)  # and the fixed step agrees with both
+        assert np.sqrt(np.mean((fixed.outputs["maxwell_force"] - force) ** 2)) < 2e-3 * np.abs(force).max()
+    finally:
+        LOADS.pop("maxwell-tip-state", None)
+
+
+def test_loads_see_the_tip_tangent_and_curvature():
+    """The tip's tangent and curvature in a load's context: exact for a quadratic deflection v = x^2 [m]."""
+    import sympy as sp
+
+    from needlegen.symbolic.loading import LoadContext
+    from needlegen.symbolic.virtual_work import _symbols
+
+    spec = ng.ModelSpec(basis="fem", elements=3)
+    s = _symbols(spec)
+    basis = spec.shaft.basis()
+    basis.bind(s.p)
+    tip = LoadContext(s=s, basis=basis, allowed=spec.load_symbols()).tip
+    L = 0.3
+    q = {}
+    for j, x in enumerate((0.1, 0.2, 0.3), start=1):
+        q[s.q[6 * (j - 1) + 1]] = x**2  # v
+        q[s.q[6 * (j - 1) + 4]] = 2 * x  # v'
+    sub = {**q, **{sym: 0 for sym in s.q if sym not in q}, s.p["L"]: L}
+    tangent = np.array(sp.Matrix(tip.tangent).xreplace(sub).evalf(), dtype=float).ravel()
+    curvature = np.array(sp.Matrix(tip.curvature).xreplace(sub).evalf(), dtype=float).ravel()
+    assert np.allclose(tangent, [1, 2 * L, 0], atol=1e-14) and np.allclose(curvature, [0, 2, 0], atol=1e-12)
+
+
+@pytest.mark.slow
+def test_nonlinear_state_settles_without_a_false_divergence_and_its_sensitivity_is_exact(tmp_path):
+    """A nonlinear state: Newton converges to round-off, which the residual check must not take for a
+    failure once the state has settled; the sensitivities are those of the converged step."""
+    ng.register_load(CubicMaxwellTip)
+    try:
+        case = replace(ng.cases.paper_fixed(F_B=0.05), loads=(CubicMaxwellTip(),))
+        m = ng.load_for_case(case, "ritz", modes=1, root=tmp_path)
+        assert not m.layout["linear"]
+        res = m.simulate(case)
+        assert res.info["max_residual"] < 1e-10
+        assert abs(res.outputs["cubic_force"][-1]) < 1e-4 * 0.05  # the dashpot has relaxed
+        short = case.with_time(t_end=1.1)
+        sens = m.simulate(short, sensitivities=["k3_m", "c_m"])
+        p = m.params.defaults()
+        for name in ("k3_m", "c_m"):
+            h = 1e-4 * p[name]
+            hi, lo = (m.simulate(short.with_params(**{name: p[name] + s * h})).F[:, 2] for s in (1, -1))
+            fd = (hi - lo) / (2 * h)
+            assert np.abs(sens.sens["Fz"][name] - fd).max() < 1e-5 * np.abs(fd).max(), name
+    finally:
+        LOADS.pop("cubic-maxwell-tip", None)
+
+
+def test_load_output_names_must_be_free():
+    @dataclass(frozen=True)
+    class Clash(MaxwellTipState):
+        kind = "clash"
+        output_names = ("Fz",)
+
+    with pytest.raises(ng.SpecError, match="output column 'Fz'"):
+        ng.ModelSpec(loads=(Clash(),))
+
+    @dataclass(frozen=True)
+    class Twin(MaxwellTipState):
+        kind = "twin"
+
+        def parameters(self):
+            return (ng.Parameter("k_t", "N/m", 1.0, ""), ng.Parameter("c_t", "N s/m", 1.0, ""))
+
+    with pytest.raises(ng.SpecError, match="two loads add the output column 'maxwell_force'"):
+        ng.ModelSpec(loads=(MaxwellTipState(), Twin()))

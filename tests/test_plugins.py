@@ -89,3 +89,25 @@ def test_third_basis_in_the_benchmark_without_editing_it(poly):
     rows, text = run_shaft_benchmark(shafts=[Polynomial(terms=2)], steps=200)
     assert rows[0]["model"] == "poly-t02" and "poly-t02" in text
     assert 0 < rows[0]["f1_bending_rel_err"] < 5e-3
+
+
+def test_spec_replace_copy_and_pickle():
+    import copy
+    import pickle
+
+    a, b = ng.PointLoad(("0", "0", "1")), ng.PointLoad(("0", "1", "0"))
+    spec = ng.ModelSpec(basis="fem", elements=6, segments=(2, 4), tip_loads=(a,))
+    assert spec.replace(tip_loads=(b,)).tip_loads == (b,)  # replaces, does not add
+    assert spec.replace(tip_loads=()).model_id == ng.ModelSpec(basis="fem", elements=6, segments=(2, 4)).model_id
+    assert spec.replace(elements=4, segments=()).shaft == ng.BeamElements(elements=4)
+    assert pickle.loads(pickle.dumps(spec)) == spec and copy.deepcopy(spec) == spec
+    assert pickle.loads(pickle.dumps(spec.shaft)) == spec.shaft
+
+
+def test_matrix_inputs_of_the_wrong_orientation_are_refused(models_root):
+    m = ng.load(modes=1)
+    f = m.new_cfunction("batch")
+    n = f.shapes_in[f.in_names.index("b1")][1]
+    with pytest.raises(ValueError, match="24 x"):
+        f.set_matrix("b1", np.tile(ng.identity_base(), (n, 1)))  # (n, 24) where (24, n) is expected
+    f.set("b1", np.tile(ng.identity_base(), (n, 1)))  # one row per step: the per-step form

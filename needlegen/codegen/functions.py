@@ -500,6 +500,12 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
     mn = x[o + 3 * nzs + nm : o + 3 * nzs + 2 * nm]  # the memory after the previous step
     sym = [t, q, qd, qdd, b, pp, u, zs, ms]
     fun = ca.Function("general", sym, [out["r"], out["zr"], out["mm"], out["F"], out["M"], out["tip"]])
+    # the linear parts of the elastic and state equations, which size their residuals
+    parts = ca.Function(
+        "general_parts",
+        sym,
+        [ca.jacobian(out[e], v) for e in ("r", "zr") for v in (q, qd, qdd, zs)],
+    )
     fun_y = ca.Function("general_y", sym, [out["yx"]])
 
     def complete(wv):
@@ -511,16 +517,20 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
         y1 = fun_y(t1, q1, v1, qs, b1, p, u1, z1, m1)  # the loads' outputs see the updated memory
         R = ca.vertcat(r1, zds - g1)
         x1 = ca.vertcat(q1, v1, qs, a1, z1, zds, w1, mn, m1)
-        return x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1)
+        return x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1)
 
     wv = SX.sym("w1", nf + nzs)
-    x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1) = complete(wv)
+    x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1) = complete(wv)
     S = ca.jacobian(R, wv)
     newton = ca.Function("newton", [x, t1, integ, b1, p, u1, wv], [S, R])
-    # relative residual of the elastic equations (as for the shaft alone) and of the state equations
+    # relative residuals, each against the sizes of its equations' linear parts (as for the shaft
+    # alone), so that round-off of a settled state is not taken for a failed solve
+    J = parts(t1, q1, v1, wv[:nf], b1, p, u1, z1, mn)
     L = p[list(s.p).index("L")]
-    scale_r = ca.norm_1(S[:nf, :nf] @ wv[:nf]) + 1e-12 * ca.norm_inf(S[:nf, :nf]) * L * h**-2 + 1e-300
-    scale_z = ca.norm_1(zds) + ca.norm_1(g1) + 1e-12 * ca.norm_1(z1) / h + 1e-300
+    sizes_r = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J[:4], (q1, v1, wv[:nf], z1))]
+    sizes_z = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J[4:], (q1, v1, wv[:nf], z1))]
+    scale_r = sum(sizes_r) + 1e-12 * ca.norm_inf(J[0]) * L + 1e-300
+    scale_z = ca.norm_1(zds) + sum(sizes_z) + 1e-300
     rel = 0 if linear else ca.norm_1(r1) / scale_r + ca.norm_1(R[nf:]) / scale_z
     health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1, y1)))
     y = ca.vertcat(F1, M1, tip1, health, y1)

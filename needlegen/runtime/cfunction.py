@@ -80,8 +80,15 @@ class CFunction:
         self._fill(name, np.asarray(value, dtype=float).ravel())
 
     def set_matrix(self, name: str, value: Any) -> None:
-        """Copy the matrix ``value`` (the input's own shape) into input ``name``, column-major."""
-        self._fill(name, np.asarray(value, dtype=float).ravel(order="F"))
+        """Copy the matrix ``value`` (the input's own shape; a vector or a scalar for one column) into
+        input ``name``, column-major. A matrix of another shape (a transposed one) is refused."""
+        a = np.asarray(value, dtype=float)
+        shape = self.shapes_in[self.in_names.index(name)] if name in self.in_names else None
+        if a.ndim == 2 and shape is not None and a.shape != shape and not (1 in a.shape and 1 in shape):
+            raise ValueError(
+                f"{self.name}: input {name!r} is {shape[0]} x {shape[1]}, got a {a.shape[0]} x {a.shape[1]} array"
+            )
+        self._fill(name, a.ravel(order="F"))
 
     def _fill(self, name: str, a: np.ndarray) -> None:
         buf = self.input(name)

@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import CorruptModelError, ModelNotFoundError, ParameterError, StaleModelError
 from ..spec.model import ModelSpec
 from ..spec.parameters import ParameterTable
-from ..store.build import compile_model, library_path
+from ..store.build import compile_model, find_library, library_path
 from ..store.files import CASADI_FILE
 from ..store.folders import model_status, models_root, read_metadata
 from ..store.hashing import generator_hash, sources_digest
@@ -88,8 +88,9 @@ class Model:
         #: deprecated: modes per bending plane (ritz) or 0; elements (fem) or 0 (use ``model.shaft``)
         self.modes = int(self.layout.get("modes", 0))
         self.elements = int(self.layout.get("elements", 0))
-        lib = library_path(self.path, sha)
-        if not lib.exists():
+        found = find_library(self.path, sha)
+        lib = found if found is not None else library_path(self.path, sha)
+        if found is None:
             if not build:
                 raise CorruptModelError(f"{lib} is not built; call with build=True or run `needlegen generate`")
             log.info("compiling %s (first use; %d kB of C)", self.meta["model_id"], src.stat().st_size // 1024)
@@ -416,7 +417,9 @@ def load_spec(
     :class:`~needlegen.errors.CorruptModelError` naming the fix, unless ``rebuild=True``, which
     regenerates it (a current, intact model is reused even then); ``regenerate`` is its deprecated name.
     """
-    rebuild = bool(rebuild or regenerate)
+    if regenerate is not None:
+        warnings.warn("regenerate= is deprecated; use rebuild=", DeprecationWarning, stacklevel=2)
+        rebuild = bool(rebuild or regenerate)
     root = Path(root) if root else models_root()
     path = root / spec.model_id
     if path.exists() and not rebuild:

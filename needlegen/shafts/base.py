@@ -128,6 +128,9 @@ class Shaft:
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Shaft) and type(other) is type(self) and other.values == self.values
 
+    def __reduce__(self):  # copy and pickle by the option values
+        return (_rebuild, (type(self), self.values))
+
     def __hash__(self) -> int:
         return hash((self.name, tuple(self._values.items())))
 
@@ -231,3 +234,7 @@ class Shaft:
     def equations_notes(self, symbol_values: Mapping[Any, float]) -> list[str]:
         """Comment lines for ``needlegen equations`` explaining the coordinates (override)."""
         return [f"# q0..q{self.n_elastic - 1}: " + ", ".join(self.coordinate_names())]
+
+
+def _rebuild(cls: type[Shaft], values: dict[str, Any]) -> Shaft:
+    return cls(**values)

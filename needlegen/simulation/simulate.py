@@ -100,22 +100,32 @@ def simulate_reference(
 ) -> SimulationResult:
     """The case integrated by SciPy (DOP853 or Radau) at tolerance ``rtol`` with the compiled ODE.
 
-    Restarts at the case's breakpoints (default: the standard step time t_B).
+    y = [q, qd] and, for loads with internal states, their states z (rates from the compiled
+    ``state_rate``; Radau then estimates the Jacobian by differences). Loads with discrete memory
+    have no continuous counterpart and are refused. Restarts at the case's breakpoints (default:
+    the standard step time t_B).
     """
+    from ..errors import CaseError
     from .reference import integrate_reference
 
     case, p, _, _, _, _ = check_case(model, case, params, None, output_dt, t_end)  # checks case, params, times
+    if model.memory_names:
+        raise CaseError(
+            f"the reference integrator is continuous and has no discrete memory; the loads of {model.model_id} "
+            f"carry memory ({', '.join(model.memory_names)}): use the fixed-step simulate"
+        )
     output_dt = float(output_dt or case.output_dt)
     t_end = float(t_end or case.t_end)
     n_out = int(round(t_end / output_dt))
     t_out = np.arange(n_out + 1) * output_dt
-    nf = model.nf
+    nf, nz = model.nf, len(model.state_names)
     traj = trajectory or case.trajectory()
-    ode = model.cfunction("ode")
-    ode_jac = model.cfunction("ode_jac")
-    for f in (ode, ode_jac):
-        f.inputs[4][:] = p
-        f.inputs[5][:] = 0.0
+    fns = [model.cfunction("ode"), model.cfunction("ode_jac")]
+    rate = model.cfunction("state_rate") if nz else None
+    for f in (*fns, *([rate] if rate else [])):
+        f.set("p", p)
+        f.set("u", np.zeros(3))
+    ode, ode_jac = fns
     u = np.zeros(3)
     J = np.zeros((2 * nf, 2 * nf))
     J[:nf, nf:] = np.eye(nf)
@@ -123,41 +133,60 @@ def simulate_reference(
 
     def rhs(t, y):
         counter["rhs"] += 1
-        ode.inputs[0][0] = t
-        ode.inputs[1][:] = y[:nf]
-        ode.inputs[2][:] = y[nf:]
-        ode.inputs[3][:] = traj.at(t)
-        ode()
-        return np.concatenate([y[nf:], ode.outputs[0]])
+        b = traj.at(t)
+        for f in (ode, *([rate] if rate else [])):
+            f.input("t")[0] = t
+            f.set("q", y[:nf])
+            f.set("qd", y[nf : 2 * nf])
+            f.set("b", b)
+            if nz:
+                f.set("z", y[2 * nf :])
+            f()
+        zd = rate.output("zd") if rate else np.zeros(0)
+        return np.concatenate([y[nf : 2 * nf], ode.output("qdd"), zd])
 
     def jac(t, y):
         counter["jac"] += 1
         f = ode_jac
-        f.inputs[0][0] = t
-        f.inputs[1][:] = y[:nf]
-        f.inputs[2][:] = y[nf:]
-        f.inputs[3][:] = traj.at(t)
+        f.input("t")[0] = t
+        f.set("q", y[:nf])
+        f.set("qd", y[nf:])
+        f.set("b", traj.at(t))
         f()
-        J[nf:, :nf] = f.outputs[0].reshape(nf, nf, order="F")
-        J[nf:, nf:] = f.outputs[1].reshape(nf, nf, order="F")
+        J[nf:, :nf] = f.output("dqdd_dq").reshape(nf, nf, order="F")
+        J[nf:, nf:] = f.output("dqdd_dqd").reshape(nf, nf, order="F")
         return J.copy()
 
     q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
     qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+    b0 = traj.at(t_out[0])
+    z0 = model.split_state(model.initial_state(t_out[0], q0, qd0, b0, p, u))["z"] if nz else np.zeros(0)
     bp = case.breakpoints if case.breakpoints is not None else (float(p[model.params.index["t_B"]]),)
     L = float(p[model.params.index["L"]])
     Y = integrate_reference(
-        rhs, jac, np.concatenate([q0, qd0]), t_out, bp, rtol=rtol, atol=rtol * 1e-3 * L, method=method
+        rhs,
+        None if nz else jac,
+        np.concatenate([q0, qd0, z0]),
+        t_out,
+        bp,
+        rtol=rtol,
+        atol=rtol * 1e-3 * L,
+        method=method,
     )
     F = np.empty((t_out.size, 3))
     M = np.empty((t_out.size, 3))
     tip = np.empty((t_out.size, 3))
+    extra = np.empty((t_out.size, len(model.output_names)))
     for i, t in enumerate(t_out):
         b = traj.at(t)
-        qq, vv = Y[i, :nf], Y[i, nf:]
-        acc = model.acceleration(t, qq, vv, b, p, u)
-        F[i], M[i] = model.reaction(t, qq, vv, acc, b, p, u)
+        qq, vv = Y[i, :nf], Y[i, nf : 2 * nf]
+        zm = {"z": Y[i, 2 * nf :], "m": np.zeros(0)} if model.stateful else {}
+        acc = model.acceleration(t, qq, vv, b, p, u, **zm)
+        F[i], M[i] = model.reaction(t, qq, vv, acc, b, p, u, **zm)
         tip[i] = model.tip(qq, b)
+        if model.stateful:
+            y = model.evaluate("outputs", t=t, q=qq, qd=vv, qdd=acc, b=b, p=p, u=u, **zm)["y"].ravel()
+            extra[i] = y[9:]
     return SimulationResult(
         case=case.name,
         model_id=model.model_id,
@@ -166,11 +195,12 @@ def simulate_reference(
         M=M,
         tip=tip,
         q=Y[:, :nf],
-        qd=Y[:, nf:],
+        qd=Y[:, nf : 2 * nf],
         info={
             "method": method,
             "rtol": rtol,
             "rhs_evaluations": counter["rhs"],
             "jacobian_evaluations": counter["jac"],
         },
+        outputs={name: extra[:, j] for j, name in enumerate(model.output_names)},
     )

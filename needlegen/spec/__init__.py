@@ -10,10 +10,13 @@ from __future__ import annotations
 from typing import Any
 
 __all__ = ["BASE_PARAMETERS", "DistributedLoad", "ModelSpec", "Parameter", "ParameterTable", "PointLoad"]
+#: names resolved from the model module (the last five as in needlegen 0.1's needlegen.spec)
+_MODEL: tuple[str, ...] = ("BASE_PARAMETERS", "ModelSpec", "DistributedLoad", "PointLoad", "BASES", "MAX_MODES")
+_MODEL += ("MAX_ELEMENTS", "LOAD_SYMBOLS")
 
 
 def __getattr__(name: str) -> Any:
-    if name in ("BASE_PARAMETERS", "ModelSpec", "DistributedLoad", "PointLoad"):
+    if name in _MODEL:
         from . import model
 
         return getattr(model, name)

@@ -37,6 +37,8 @@ _RESERVED = re.compile(r"^(t|x|pi|A_s|I_s|(q|qd|qdd|R|Rd|Rdd|w|al|u|z|m|psi|a|b|
 _SEGMENT = re.compile(r"^(len|Do|Di|E|nu|rho)_\d+$")
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _SOLVERS = ("auto", "symbolic", "lu", "qr")
+#: the standard result columns (results.CSV_COLUMNS): not for load outputs
+_COLUMNS = ("t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z")
 #: the JSON keys of the formula loads (kept apart, as in needlegen 0.1, so model ids do not change)
 _FORMULA_KEYS = {PointLoad: "tip_loads", DistributedLoad: "distributed_loads"}
 
@@ -135,14 +137,29 @@ class ModelSpec:
     def __repr__(self) -> str:
         return f"ModelSpec({self.model_id}: {self.canonical()})"
 
+    def __reduce__(self):  # copy and pickle through the canonical JSON (the plugins must be registered)
+        return (ModelSpec.from_json, (self.to_json(),))
+
     def replace(self, **changes: Any) -> ModelSpec:
-        """A copy with some fields changed (shaft options included: ``spec.replace(modes=8)``)."""
-        kw: dict[str, Any] = {k: getattr(self, k) for k in self.__slots__}
+        """A copy with some fields changed (shaft options included: ``spec.replace(modes=8)``).
+
+        ``tip_loads`` and ``distributed_loads`` replace the formula loads of their kind; ``loads``
+        replaces the other load plugins (or, given with formula loads in it, all loads).
+        """
+        kw: dict[str, Any] = {k: getattr(self, k) for k in self.__slots__ if k != "loads"}
         shaft_opts = {k: changes.pop(k) for k in list(changes) if k in self.shaft.values}
         if shaft_opts:
             kw["shaft"] = self.shaft.replace(**shaft_opts)
-        kw.update(changes)
-        return ModelSpec(**kw)
+        loads: dict[str, tuple[Any, ...]] = {
+            "tip_loads": self.tip_loads,
+            "distributed_loads": self.distributed_loads,
+            "loads": tuple(ld for ld in self.loads if type(ld) not in _FORMULA_KEYS),
+        }
+        if "loads" in changes and any(type(ld) in _FORMULA_KEYS for ld in changes["loads"]):
+            loads = {"tip_loads": (), "distributed_loads": (), "loads": ()}
+        loads.update({k: tuple(changes.pop(k)) for k in list(changes) if k in loads})
+        args: dict[str, Any] = {**kw, **loads, **changes}
+        return ModelSpec(**args)
 
     # ------------------------------------------------------------------ validation
     def validate(self) -> None:
@@ -171,6 +188,12 @@ class ModelSpec:
         symbols = self.load_symbols()
         for ld in self.loads:
             ld.validate(symbols)
+        outputs = [n for ld in self.all_loads for n in ld.output_names]
+        for n in outputs:
+            if outputs.count(n) > 1:
+                raise SpecError(f"two loads add the output column {n!r}; output names must be unique")
+            if not _NAME.match(n) or n in _COLUMNS or re.fullmatch(r"q\d+|res", n):
+                raise SpecError(f"output column {n!r} is not a free column name (taken, or not an identifier)")
 
     def load_symbols(self) -> set[str]:
         return set(LOAD_SYMBOLS) | set(self.parameter_table().names)

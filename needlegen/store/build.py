@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import os
 import shlex
 import shutil
@@ -21,7 +22,15 @@ from pathlib import Path
 from ..errors import CompilerError, CorruptModelError
 from .hashing import C_FILES, sources_digest
 
-__all__ = ["DEFAULT_FLAGS", "find_compiler", "compiler_identity", "library_key", "library_path", "compile_model"]
+__all__ = [
+    "DEFAULT_FLAGS",
+    "find_compiler",
+    "compiler_identity",
+    "library_key",
+    "library_path",
+    "find_library",
+    "compile_model",
+]
 
 DEFAULT_FLAGS = ("-fPIC",)
 
@@ -79,6 +88,27 @@ def library_path(model_dir: Path, c_sha256: str, flags: tuple[str, ...] = DEFAUL
     return Path(model_dir) / "build" / f"libmodel-{library_key(c_sha256, flags)[:16]}.so"
 
 
+def find_library(model_dir: Path, c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path | None:
+    """The library to load for these sources: the one of this compiler and flags; on a machine
+    without a compiler (a deployed model), one built elsewhere from the same C sources with the
+    same flags and CasADi version (its record, ``libmodel-<key>.json``, says so); else None."""
+    import casadi as ca
+
+    exact = library_path(model_dir, c_sha256, flags)
+    if exact.exists() or compiler_identity():
+        return exact if exact.exists() else None
+    for rec in sorted((Path(model_dir) / "build").glob("libmodel-*.json")):
+        try:
+            info = json.loads(rec.read_text())
+        except (OSError, ValueError):
+            continue
+        lib = rec.with_suffix(".so")
+        same = (info.get("c_sha256"), info.get("flags"), info.get("casadi")) == (c_sha256, list(flags), ca.__version__)
+        if same and lib.exists():
+            return lib
+    return None
+
+
 def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path:
     """Compile the model's C files (in parallel) and link them; return the library path.
 
@@ -118,6 +148,11 @@ def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str
         link = subprocess.run(cmd, capture_output=True, text=True)
         if link.returncode != 0:
             raise CompilerError(f"linking failed ({shlex.join(cmd)}):\n{link.stderr[-4000:]}")
+        import casadi as ca
+
+        record = {"c_sha256": sha, "compiler": compiler_identity(), "flags": list(flags), "casadi": ca.__version__}
+        (tmpdir / "lib.json").write_text(json.dumps(record, indent=1, sort_keys=True) + "\n")
+        os.replace(tmpdir / "lib.json", out.with_suffix(".json"))
         os.replace(tmp, out)
     finally:
         shutil.rmtree(tmpdir, ignore_errors=True)

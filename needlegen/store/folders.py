@@ -69,7 +69,7 @@ class ModelStatus:
 def model_status(model_dir: Path) -> ModelStatus:
     from ..errors import SpecError
     from ..spec.model import ModelSpec
-    from .build import library_path
+    from .build import find_library
     from .hashing import generator_hash, sources_digest
 
     model_dir = Path(model_dir)
@@ -90,7 +90,7 @@ def model_status(model_dir: Path) -> ModelStatus:
     except SpecError as exc:
         return ModelStatus(meta["model_id"], model_dir, False, False, False, str(exc))
     stale = meta["generator_hash"] != generator_hash(spec.plugin_sources())
-    built = library_path(model_dir, sha).exists()
+    built = find_library(model_dir, sha) is not None
     return ModelStatus(meta["model_id"], model_dir, True, stale, built, "stale: generator changed" if stale else "")
 
 

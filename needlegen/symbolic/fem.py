@@ -194,6 +194,19 @@ class FemBasis:
         P[2, self.idx(self.N, "dw")] = sp.S.One
         return P
 
+    def Phi_tip_curvature(self) -> sp.Matrix:
+        """d^2 Phi/dx^2 at the tip (3 x nf): the Hermite functions' second derivatives at the last element's end."""
+        P = sp.zeros(3, self.nf)
+        le = self.elem[-1][0]
+        for j, side in ((self.N - 1, 1), (self.N, 0)):  # left node: right-side functions, right node: left-side
+            if j == 0:
+                continue
+            for row, (dof, slope) in ((1, ("v", "dv")), (2, ("w", "dw"))):
+                for d, kd in ((dof, "Hv"), (slope, "Hs")):
+                    f, pw = LOCAL["dd" + KINDS[kd][side]]
+                    P[row, self.idx(j, d)] = f.subs(_xi, 1) * le**pw
+        return P
+
     def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]:
         """Gauss-Legendre points per element: (x, weight, Phi(x)) with symbolic element lengths.
 

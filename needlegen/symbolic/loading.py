@@ -11,7 +11,8 @@ For a material point at arc coordinate x with shape matrix Phi(x) (3 x nf), in t
 so a force F_f (components in f) at the point does the virtual work delta W = F_f . L delta z: its
 generalised force is Q = L^T F_f (:meth:`LoadContext.force`; Shabana, *Dynamics of Multibody
 Systems*, 3rd ed., sec. 5.6). At the tip the context also gives the tangent du/dx = [1, 0, 0] +
-Phi'(L) q_f (unnormalised, in f) where the shaft's basis provides Phi'.
+Phi'(L) q_f (unnormalised, in f) and the curvature vector d^2u/dx^2 = Phi''(L) q_f, where the
+shaft's basis provides Phi' and Phi'' (a follower or bevel-tip force needs the tangent).
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ class Point:
     L: sp.Matrix  #: virtual-displacement map [I, -u~, Phi] (3, 6 + nf)
     weight: Any = 1  #: quadrature weight [m] (distributed loads)
     tangent: sp.Matrix | None = None  #: du/dx in f [-] (tip only, where the basis gives Phi')
+    curvature: sp.Matrix | None = None  #: d^2u/dx^2 in f [1/m] (tip only, where the basis gives Phi'')
 
 
 @dataclass
@@ -93,7 +95,9 @@ class LoadContext:
         """int_0^L w expr dx (w = rho A, rho I, rho J) of a polynomial in x and the shape symbols, exactly."""
         return self.basis.integrate(expr, density)
 
-    def point(self, x, Phi: sp.Matrix, weight: Any = 1, dPhi: sp.Matrix | None = None) -> Point:
+    def point(
+        self, x, Phi: sp.Matrix, weight: Any = 1, dPhi: sp.Matrix | None = None, ddPhi: sp.Matrix | None = None
+    ) -> Point:
         s = self.s
         u = sp.Matrix([x, 0, 0]) + Phi * s.q
         du = Phi * s.qd
@@ -101,14 +105,18 @@ class LoadContext:
         v = s.Rd + s.A * (skew(s.w) * u + du)
         L = sp.Matrix.hstack(sp.eye(3), -skew(u), Phi)
         tangent = None if dPhi is None else sp.Matrix([1, 0, 0]) + dPhi * s.q
-        return Point(x, Phi, u, du, r, v, L, weight, tangent)
+        curvature = None if ddPhi is None else ddPhi * s.q
+        return Point(x, Phi, u, du, r, v, L, weight, tangent, curvature)
 
     @property
     def tip(self) -> Point:
         """The tip B (x = L)."""
         if "tip" not in self.cache:
             slope = getattr(self.basis, "Phi_tip_slope", None)
-            self.cache["tip"] = self.point(self.length, self.basis.Phi_tip(), dPhi=slope() if slope else None)
+            curv = getattr(self.basis, "Phi_tip_curvature", None)
+            self.cache["tip"] = self.point(
+                self.length, self.basis.Phi_tip(), dPhi=slope() if slope else None, ddPhi=curv() if curv else None
+            )
         return self.cache["tip"]
 
     def points(self) -> list[Point]:

@@ -129,6 +129,15 @@ class RitzBasis:
             P[2, n + k] = sp.Float(self.numeric["tip_slope"][k]) / self._L
         return P
 
+    def Phi_tip_curvature(self) -> sp.Matrix:
+        """d^2 Phi/dx^2 at the tip (3 x nf): phi_k''(1) / L^2, which vanishes for cantilever modes (free end)."""
+        n = self.n
+        P = sp.zeros(3, self.nf)
+        for k, v in enumerate(self.modes.eval_exact(1.0, 2)):
+            if abs(v) > 1e-9 * float(self.modes.b[k]) ** 2:  # pragma: no cover - zero by the boundary condition
+                P[1, k] = P[2, n + k] = sp.Float(v) / self._L**2
+        return P
+
     def Phi_at(self, xi: Sequence[float] | np.ndarray) -> list[sp.Matrix]:
         """Phi at nondimensional points xi (numeric 3 x nf matrices)."""
         out = []
