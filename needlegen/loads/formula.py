@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..errors import CaseError, SpecError
-from ..spec.expressions import parse
+from ..spec.expressions import parse, three_formulas
 from .base import Load
 
 __all__ = ["LOAD_SYMBOLS", "FRAMES", "PointLoad", "DistributedLoad"]
@@ -38,17 +38,6 @@ LOAD_SYMBOLS: dict[str, str] = {
     "duz": "the same, z [m/s]",
 }
 _CASE_KEYS = {"frame", "force"}
-
-
-def _formulas(v: Any, where: str) -> tuple[str, str, str]:
-    if not isinstance(v, (list, tuple)) or len(v) != 3:
-        raise CaseError(f"{where} must be a list of three formulas, got {v!r}")
-    out = []
-    for x in v:
-        if isinstance(x, bool) or not isinstance(x, (str, int, float)):
-            raise CaseError(f"{where}: each entry must be a formula (text) or a number, got {x!r}")
-        out.append(x if isinstance(x, str) else repr(float(x)))
-    return (out[0], out[1], out[2])
 
 
 @dataclass(frozen=True)
@@ -79,7 +68,7 @@ class _FormulaLoad(Load):
             raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(_CASE_KEYS))}")
         if "force" not in table:
             raise CaseError(f"{where}: missing value: 'force'")
-        return cls(_formulas(table["force"], f"{where} force"), str(table.get("frame", "f")))
+        return cls(three_formulas(table["force"], f"{where} force"), str(table.get("frame", "f")))
 
     def to_case(self) -> dict[str, Any]:
         return {"frame": self.frame, "force": list(self.force)}

@@ -26,6 +26,7 @@ from pathlib import Path
 from ..errors import CaseError, NeedlegenError
 from ..loads import LOADS, DistributedLoad, Load, PointLoad
 from ..shafts.base import Shaft
+from ..spec.expressions import three_formulas
 from ..spec.model import BASE_PARAMETERS, ModelSpec
 from ..spec.parameters import Parameter
 from .trajectory import Trajectory
@@ -139,17 +140,6 @@ def _num(v, where: str) -> float:
     return float(v)
 
 
-def _formulas(v, where: str) -> tuple[str, str, str]:
-    if not isinstance(v, list) or len(v) != 3:
-        raise CaseError(f"{where} must be a list of three formulas, got {v!r}")
-    out = []
-    for x in v:
-        if isinstance(x, bool) or not isinstance(x, (str, int, float)):
-            raise CaseError(f"{where}: each entry must be a formula (text) or a number, got {x!r}")
-        out.append(x if isinstance(x, str) else repr(float(x)))
-    return tuple(out)  # type: ignore[return-value]
-
-
 def parse_case(d: dict, source: str = "case") -> Case:
     """Build a :class:`Case` from a TOML table, checking every key and value."""
     _unknown(d, _TOP, source)
@@ -205,7 +195,7 @@ def parse_case(d: dict, source: str = "case") -> Case:
     _unknown(base, _BASE, f"{source} [base]")
     for k in _BASE:
         if k in base:
-            kw[k] = _formulas(base[k], f"{source} [base] {k}")
+            kw[k] = three_formulas(base[k], f"{source} [base] {k}")
     params = d.get("params", {})
     if not isinstance(params, dict):
         raise CaseError(f"{source}: [params] must be a table")

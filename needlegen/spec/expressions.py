@@ -18,9 +18,9 @@ import ast
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
-from ..errors import ExpressionError
+from ..errors import CaseError, ExpressionError
 
-__all__ = ["FUNCTIONS", "parse", "free_names", "build_sympy", "build_casadi", "heaviside"]
+__all__ = ["FUNCTIONS", "parse", "free_names", "build_sympy", "build_casadi", "heaviside", "three_formulas"]
 
 MAX_LENGTH = 2000
 MAX_DEPTH = 60
@@ -202,3 +202,15 @@ def build_casadi(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
     }
     out = _build(tree, symbols, funcs, math.pi)
     return ca.SX(out) if isinstance(out, (int, float)) else out
+
+
+def three_formulas(v: Any, where: str) -> tuple[str, str, str]:
+    """A case file's list of three formulas (text, or numbers taken as text); :class:`CaseError` naming ``where``."""
+    if not isinstance(v, (list, tuple)) or len(v) != 3:
+        raise CaseError(f"{where} must be a list of three formulas, got {v!r}")
+    out = []
+    for x in v:
+        if isinstance(x, bool) or not isinstance(x, (str, int, float)):
+            raise CaseError(f"{where}: each entry must be a formula (text) or a number, got {x!r}")
+        out.append(x if isinstance(x, str) else repr(float(x)))
+    return (out[0], out[1], out[2])
