@@ -290,6 +290,9 @@ def build_parser() -> argparse.ArgumentParser:
         description="Real-time dynamic models of surgical needles (FFR; Rayleigh-Ritz modes or beam elements).",
     )
     ap.add_argument("-v", "--verbose", action="store_true", help="log progress")
+    from . import __version__
+
+    ap.add_argument("--version", action="version", version=f"needlegen {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
 
     def shaft(p, many=False):

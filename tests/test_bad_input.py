@@ -124,3 +124,36 @@ def test_load_parameter_names_may_not_shadow_needlegen_symbols(tmp_path, name):
 def test_unknown_linear_solver():
     with pytest.raises(ng.SpecError, match="linear_solver"):
         ng.ModelSpec(modes=4, linear_solver="cholesky")
+
+
+@pytest.mark.parametrize("name", ["/tmp/evil", "../../escape", "a/b", ".hidden", "", "x" * 200])
+def test_a_case_name_cannot_place_files_outside_the_output_folder(tmp_path, capsys, name):
+    case = tmp_path / "c.toml"
+    case.write_text(f'name = "{name}"\n')
+    out = tmp_path / "out"
+    assert main(["simulate", str(case), "--modes", "1", "--out", str(out), "--no-plot"]) == 2
+    err = capsys.readouterr().err
+    assert ("not a plain file name" in err or "missing value: 'name'" in err) and "Traceback" not in err
+    assert not out.exists()
+    with pytest.raises(ng.CaseError, match="plain file name"):
+        ng.Case(name=name)
+
+
+def test_result_files_get_ordinary_permissions(tmp_path, capsys):
+    import os
+    import stat
+
+    mask = os.umask(0o022)
+    try:
+        assert main(["simulate", "paper-fixed", "--modes", "1", "--t-end", "1.1", "--out", str(tmp_path)]) == 0
+    finally:
+        os.umask(mask)
+    for f in ("paper-fixed.csv", "paper-fixed.png"):
+        assert stat.S_IMODE((tmp_path / f).stat().st_mode) == 0o644, f
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".tmp-")]
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    assert exc.value.code == 0 and capsys.readouterr().out.strip() == f"needlegen {ng.__version__}"

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .files import atomic_write
+
 __all__ = ["SimulationResult", "CSV_COLUMNS"]
 
 CSV_COLUMNS = ("t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z")
@@ -59,19 +61,7 @@ class SimulationResult:
 
     def to_csv(self, path: Path) -> Path:
         """Write the CSV (header t,Fx,Fy,Fz,Mx,My,Mz,tip_x,tip_y,tip_z,q0..) atomically."""
-        import os
-        import tempfile
-
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".csv", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w") as fh:
-                np.savetxt(fh, self.table(), delimiter=",", header=",".join(self.columns()), comments="", fmt="%.10e")
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        return _write_csv(path, list(self.columns()), self.table())
         return path
 
     def sensitivity_table(self, rel_floor: float = 1e-6) -> tuple[list[str], np.ndarray]:
@@ -98,24 +88,18 @@ class SimulationResult:
 
     def sensitivities_to_csv(self, path: Path) -> Path:
         """Write the sensitivity CSV (:meth:`sensitivity_table`) atomically."""
-        import os
-        import tempfile
-
         heads, table = self.sensitivity_table()
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".csv", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w") as fh:
-                np.savetxt(fh, table, delimiter=",", header=",".join(heads), comments="", fmt="%.10e")
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return path
+        return _write_csv(path, heads, table)
 
     def plot(self, path: Path) -> Path:
         """Reaction force at the handle in z against time (the seed paper's Fig. 2), and tip_z."""
         from .plotting import plot_result
 
         return plot_result(self, Path(path))
+
+
+def _write_csv(path: Path, heads: list[str], table: np.ndarray) -> Path:
+    def write(tmp: str) -> None:
+        np.savetxt(tmp, table, delimiter=",", header=",".join(heads), comments="", fmt="%.10e")
+
+    return atomic_write(Path(path), write)

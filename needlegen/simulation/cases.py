@@ -19,6 +19,7 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -30,6 +31,9 @@ from ..spec.expressions import three_formulas
 from ..spec.model import BASE_PARAMETERS, ModelSpec
 from ..spec.parameters import Parameter
 from .trajectory import Trajectory
+
+#: what a case name may be: it names the output files (no folders, no leading dot)
+_CASE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
 __all__ = ["Case", "paper_fixed", "paper_moving", "BUILTIN", "builtin", "load_case", "case_to_toml"]
 
@@ -54,6 +58,12 @@ class Case:
     loads: tuple[Load, ...] = ()  #: load plugins other than the formula loads
 
     def __post_init__(self) -> None:
+        # the name becomes the output file name (<out>/<name>.csv): a plain file name only
+        if not isinstance(self.name, str) or not _CASE_NAME.fullmatch(self.name) or ".." in self.name:
+            raise CaseError(
+                f"case name {self.name!r} is not a plain file name: use letters, digits, '-', '_' and '.' "
+                "(it names the output files inside --out)"
+            )
         for k in ("t_end", "dt", "output_dt"):
             v = getattr(self, k)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
