@@ -67,22 +67,17 @@ def simulate(
 def _initial_outputs(model: Model, t0: float, x0: np.ndarray, b0, p, u0) -> tuple[np.ndarray, np.ndarray]:
     """([F, M, tip] (9,), the loads' outputs) at the initial state x0."""
     parts = model.split_state(x0)
+    z, m = (parts["z"], parts["m"]) if model.stateful else (None, None)
+    return _outputs_at(model, t0, parts["q"], parts["qd"], parts["qdd"], b0, p, u0, z, m)
+
+
+def _outputs_at(model: Model, t, q, qd, qdd, b, p, u, z=None, m=None) -> tuple[np.ndarray, np.ndarray]:
+    """([F, M, tip] (9,), the loads' outputs) at a state (the compiled ``outputs`` of a stateful model)."""
     if model.stateful:
-        y = model.evaluate(
-            "outputs",
-            t=t0,
-            q=parts["q"],
-            qd=parts["qd"],
-            qdd=parts["qdd"],
-            b=b0,
-            p=p,
-            u=u0,
-            z=parts["z"],
-            m=parts["m"],
-        )["y"].ravel()
+        y = model.evaluate("outputs", t=t, q=q, qd=qd, qdd=qdd, b=b, p=p, u=u, z=z, m=m)["y"].ravel()
         return y[:9], y[9:]
-    F0, M0 = model.reaction(t0, parts["q"], parts["qd"], parts["qdd"], b0, p, u0)
-    return np.concatenate([F0, M0, model.tip(parts["q"], b0)]), np.zeros(0)
+    F, M = model.reaction(t, q, qd, qdd, b, p, u)
+    return np.concatenate([F, M, model.tip(q, b)]), np.zeros(0)
 
 
 def simulate_reference(
@@ -173,20 +168,15 @@ def simulate_reference(
         atol=rtol * 1e-3 * L,
         method=method,
     )
-    F = np.empty((t_out.size, 3))
-    M = np.empty((t_out.size, 3))
-    tip = np.empty((t_out.size, 3))
+    Y9 = np.empty((t_out.size, 9))
     extra = np.empty((t_out.size, len(model.output_names)))
     for i, t in enumerate(t_out):
         b = traj.at(t)
         qq, vv = Y[i, :nf], Y[i, nf : 2 * nf]
         zm = {"z": Y[i, 2 * nf :], "m": np.zeros(0)} if model.stateful else {}
         acc = model.acceleration(t, qq, vv, b, p, u, **zm)
-        F[i], M[i] = model.reaction(t, qq, vv, acc, b, p, u, **zm)
-        tip[i] = model.tip(qq, b)
-        if model.stateful:
-            y = model.evaluate("outputs", t=t, q=qq, qd=vv, qdd=acc, b=b, p=p, u=u, **zm)["y"].ravel()
-            extra[i] = y[9:]
+        Y9[i], extra[i] = _outputs_at(model, t, qq, vv, acc, b, p, u, **zm)
+    F, M, tip = Y9[:, :3], Y9[:, 3:6], Y9[:, 6:9]
     return SimulationResult(
         case=case.name,
         model_id=model.model_id,
