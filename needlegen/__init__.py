@@ -14,6 +14,7 @@ from .api import load, load_for_case, load_spec
 from .errors import (
     CaseError,
     CompilerError,
+    ConcurrentUseError,
     CorruptModelError,
     DivergenceError,
     ExpressionError,
@@ -48,6 +49,7 @@ __all__ = [
     "Case",
     "CaseError",
     "CompilerError",
+    "ConcurrentUseError",
     "CorruptModelError",
     "DistributedLoad",
     "DivergenceError",

@@ -45,3 +45,7 @@ class CompilerError(NeedlegenError, RuntimeError):
 
 class DivergenceError(NeedlegenError, FloatingPointError):
     """A time step produced NaN, infinity, an unconverged Newton solve or a runaway state."""
+
+
+class ConcurrentUseError(NeedlegenError, RuntimeError):
+    """An object that holds one computation's state (a Stepper) was used from two threads at once."""

@@ -15,6 +15,8 @@ from needlegen.codegen.pipeline import casadi_stage, derive_stage, render_stage
 from needlegen.store.build import compile_model, find_compiler
 from needlegen.store.files import write_model
 
+from .model_files import restamp
+
 REPO = Path(__file__).resolve().parents[1]
 # the committed models: the ones .gitignore lets through (every other model, larger element counts,
 # custom loads, sensitivity companions, is generated into generated/ on first use and not committed)
@@ -93,9 +95,7 @@ def _spec(model_dir: Path) -> ng.ModelSpec:
 @pytest.mark.slow
 def test_stale_model_is_detected_and_regenerated_on_request(model_copy):
     spec = _spec(model_copy)
-    meta = json.loads((model_copy / "metadata.json").read_text())
-    meta["generator_hash"] = "0" * 64
-    (model_copy / "metadata.json").write_text(json.dumps(meta))
+    restamp(model_copy, lambda meta: meta.update(generator_hash="0" * 64))  # made by another generator
     with pytest.raises(ng.StaleModelError, match="--force"):
         ng.Model(model_copy)
     st = ng.list_models(model_copy.parent)

@@ -130,3 +130,30 @@ def test_generated_qr_solver_equals_the_symbolic_solve(tissue, tmp_path):
     b = m_qr.simulate(case, params=params, t_end=0.3)
     np.testing.assert_allclose(b.F, a.F, rtol=0, atol=1e-12 * np.abs(a.F).max())
     np.testing.assert_allclose(b.q, a.q, rtol=0, atol=1e-12 * np.abs(a.q).max())
+
+
+def test_values_and_docs_of_load_parameters_do_not_change_the_model(tissue, tmp_path):
+    case, m = tissue
+    edited = CASE.replace(
+        'value = 0.0\nunit = "N/m"\ndoc = "tissue stiffness at the tip"', 'value = 5.0\nunit = "N/m"\ndoc = "stiffer"'
+    )
+    assert edited != CASE
+    path = tmp_path / "tissue.toml"
+    path.write_text(edited)
+    case2 = ng.load_case(path)
+    spec, spec2 = case.model_spec("ritz", modes=4), case2.model_spec("ritz", modes=4)
+    assert spec2.model_id == spec.model_id == m.model_id and spec2 == spec
+    assert "5.0" not in (m.path / "metadata.json").read_text().split('"k_t"')[1][:80]
+    m2 = ng.load_for_case(case2, modes=4, root=m.path.parent)
+    assert m2.path == m.path  # reused, not regenerated
+    assert m2.parameters()[m2.params.index["k_t"]] == 5.0 and m2.params.params[m2.params.index["k_t"]].doc == "stiffer"
+    # the run uses the values its case declares, whichever case generated the model
+    short = dict(t_end=0.2, output_dt=1e-3)
+    r1, r2 = m.simulate(case, **short), m.simulate(case2, **short)
+    r2b = m.simulate(case, params={"k_t": 5.0}, **short)
+    assert not np.allclose(r1.column("tip_z"), r2.column("tip_z"))
+    np.testing.assert_array_equal(r2.column("tip_z"), r2b.column("tip_z"))
+    # a model whose declared parameter has no value asks for one
+    bare = ng.Model(m.path)
+    with pytest.raises(ng.ParameterError, match="k_t.*no value"):
+        bare.parameters()

@@ -7547,3 +7547,6 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 
+
+/* needlegen: which model and metadata this library was built for (checked on load) */
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"85ca5f563afac9262b73eb340d402104e12a68c4d0df8b820d681d4de550073a\",\"model_id\":\"ritz-n12\"}"; }

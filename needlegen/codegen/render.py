@@ -18,7 +18,7 @@ import casadi as ca
 
 from ..errors import SpecError
 from ..spec.model import ModelSpec
-from ..store.hashing import C_FILES, digest_of_texts, generator_hash
+from ..store.hashing import C_FILES, IDENTITY_SYMBOL, c_string_literal, digest_of_texts, generator_hash, identity_text
 
 __all__ = ["RenderedModel", "render", "signatures", "tool_versions", "FORMAT_VERSION", "HOT_FUNCTIONS"]
 
@@ -89,18 +89,31 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     by_name = {f.name(): f for f in functions}
     serialized = {nm: by_name[nm].serialize() for nm in SERIALIZED_FUNCTIONS if nm in by_name}
     casadi_text = json.dumps(serialized, indent=0, sort_keys=True) + "\n"
+    # the structure only: values and docs of the loads' declared parameters are runtime inputs
+    structure = spec.structure()
     meta = {
         "model_id": spec.model_id,
-        "spec": spec.to_json(),
+        "spec": structure.to_json(),
         "spec_hash": spec.spec_hash(),
         "generator_hash": generator_hash(spec.plugin_sources()),
-        "c_sha256": digest_of_texts(sources),
-        "c_files": {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()},
-        "c_bytes": sum(len(t.encode()) for t in sources.values()),
         "casadi_sha256": hashlib.sha256(casadi_text.encode()).hexdigest(),
         "tools": tool_versions(),
-        "parameters": spec.parameter_table().to_json(),
+        "parameters": structure.parameter_table().to_json(),
         "functions": signatures(functions),
         **extra,
     }
+    # the identity goes into the C text (so into the library) after everything it covers is known
+    sources[main] += identity_function(identity_text(spec.model_id, meta))
+    meta["c_sha256"] = digest_of_texts(sources)
+    meta["c_files"] = {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()}
+    meta["c_bytes"] = sum(len(t.encode()) for t in sources.values())
     return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta, casadi_text=casadi_text)
+
+
+def identity_function(identity: str) -> str:
+    """C text of the exported function that returns the model's identity (a JSON string)."""
+    literal = c_string_literal(identity)
+    return (
+        "\n/* needlegen: which model and metadata this library was built for (checked on load) */\n"
+        f'CASADI_SYMBOL_EXPORT const char* {IDENTITY_SYMBOL}(void) {{ return "{literal}"; }}\n'
+    )

@@ -34,6 +34,7 @@ class CFunction:
         self.shapes_out = [tuple(int(n) for n in a["shape"]) for a in outs]
         self.fn = getattr(lib, name)
         self.fn.restype = ctypes.c_int
+        _check_signature(lib, name, self.shapes_in, self.shapes_out)
         work = getattr(lib, name + "_work")
         sz = [ctypes.c_longlong() for _ in range(4)]
         work(*[ctypes.byref(s) for s in sz])
@@ -99,3 +100,22 @@ class CFunction:
     def __call__(self) -> None:
         if self.fn(*self._args):
             raise DivergenceError(f"the compiled function {self.name} reported an error")
+
+
+def _check_signature(lib: ctypes.CDLL, name: str, ins: Sequence[tuple], outs: Sequence[tuple]) -> None:
+    """Refuse a library whose function ``name`` has other inputs or outputs than the metadata says
+    (CasADi's generated ``<name>_n_in``, ``<name>_sparsity_in`` ...): the buffers would not fit."""
+    from ..errors import CorruptModelError
+
+    for kind, shapes in (("in", ins), ("out", outs)):
+        count = getattr(lib, f"{name}_n_{kind}")
+        count.restype = ctypes.c_longlong
+        sparsity = getattr(lib, f"{name}_sparsity_{kind}")
+        sparsity.restype = ctypes.POINTER(ctypes.c_longlong)
+        sparsity.argtypes = [ctypes.c_longlong]
+        got = [(int(sp[0]), int(sp[1])) for sp in (sparsity(i) for i in range(int(count())))]
+        if got != [tuple(s) for s in shapes]:
+            raise CorruptModelError(
+                f"the compiled function {name} has {kind}puts {got}, its metadata says {[tuple(s) for s in shapes]}: "
+                "the library does not belong to this model; delete its build/ folder (it is rebuilt on next use)"
+            )

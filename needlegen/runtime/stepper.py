@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import ctypes
 import math
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import DivergenceError, ParameterError
+from ..errors import ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS
 
 if TYPE_CHECKING:
@@ -31,7 +32,9 @@ class Stepper:
     at the new time, and returns y: [F (3), M (3), tip (3), res, load outputs...] (a view,
     overwritten by the next step; copy it to keep it). Writing into :attr:`b` and :attr:`u` and
     calling ``step()`` without arguments avoids even that copy. The state is :attr:`x`
-    (``model.layout["x"]``). A Stepper owns its buffers: use one per thread.
+    (``model.layout["x"]``). A Stepper is one trajectory and owns its buffers: use one per thread;
+    a step called while another thread's step on the same Stepper runs raises
+    :class:`~needlegen.errors.ConcurrentUseError`.
     """
 
     def __init__(self, model: Model, p, dt, rho_inf, t0, q0, qd0, b0, u0):
@@ -72,6 +75,7 @@ class Stepper:
         )
         self._fn = f.fn
         self._runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])
+        self._busy = threading.Lock()
 
     @property
     def x(self) -> np.ndarray:
@@ -79,6 +83,17 @@ class Stepper:
         return self._xbuf[self._k & 1]
 
     def step(self, b1=None, u1=None) -> np.ndarray:
+        if not self._busy.acquire(False):
+            raise ConcurrentUseError(
+                "this Stepper is already stepping in another thread (a Stepper is one trajectory); "
+                "make one Stepper per thread with model.stepper(...)"
+            )
+        try:
+            return self._step(b1, u1)
+        finally:
+            self._busy.release()
+
+    def _step(self, b1, u1) -> np.ndarray:
         if b1 is not None:
             self.b[:] = b1
         if u1 is not None:

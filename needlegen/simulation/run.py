@@ -75,7 +75,8 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end):
             f"case {case.name!r} needs a model with its own loads ({need.model_id}); "
             f"this model is {model.model_id}: load it with needlegen.load_for_case(case)"
         )
-    values = {**case.params, **(params or {})}
+    declared = {q.name: q.default for q in case.extra_params if np.isfinite(q.default)}
+    values = {**declared, **case.params, **(params or {})}
     p = model.parameters(values)
     for name, v in (("dt", dt), ("output_dt", output_dt), ("t_end", t_end)):
         if v is not None and not (np.isfinite(v) and v > 0):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import re
 from collections.abc import Iterable, Mapping
 from typing import Any
@@ -281,9 +282,7 @@ class ModelSpec:
             "tip_loads": [ld.to_json() for ld in self.tip_loads],
             "distributed_loads": [ld.to_json() for ld in self.distributed_loads],
             **({"loads": other} if other else {}),
-            "extra_params": [
-                {"name": p.name, "unit": p.unit, "default": p.default, "doc": p.doc} for p in self.extra_params
-            ],
+            "extra_params": [_declared_json(p) for p in self.extra_params],
             "batch_steps": self.batch_steps,
             "newton_iterations": self.newton_iterations,
             "quadrature_points": self.quadrature_points,
@@ -300,9 +299,7 @@ class ModelSpec:
                 tip_loads=tuple(PointLoad.from_json(x) for x in d.get("tip_loads", [])),  # type: ignore[misc]
                 distributed_loads=tuple(DistributedLoad.from_json(x) for x in d.get("distributed_loads", [])),  # type: ignore[misc]
                 loads=tuple(load_from_json(x) for x in d.get("loads", [])),
-                extra_params=tuple(
-                    Parameter(x["name"], x["unit"], float(x["default"]), x["doc"]) for x in d.get("extra_params", [])
-                ),
+                extra_params=tuple(_declared_from_json(x) for x in d.get("extra_params", [])),
                 batch_steps=int(d.get("batch_steps", 1000)),
                 newton_iterations=int(d.get("newton_iterations", 0)),
                 quadrature_points=int(d.get("quadrature_points", 0)),
@@ -312,14 +309,27 @@ class ModelSpec:
         except (KeyError, TypeError, ValueError) as exc:
             raise SpecError(f"malformed model spec: {exc}") from None
 
+    def structure(self) -> ModelSpec:
+        """This spec without the values and docs of its loads' declared parameters (``extra_params``).
+
+        Those are runtime inputs like every parameter: they do not enter the model id, the hash or
+        the generated files, so editing a value in a case file reuses the model. A parameter
+        without a value (NaN) must be given one at run time."""
+        if not any(_declared_json(p) != {"name": p.name, "unit": p.unit} for p in self.extra_params):
+            return self
+        bare = tuple(Parameter(p.name, p.unit, math.nan, "") for p in self.extra_params)
+        return self.replace(extra_params=bare)
+
     def structure_key(self) -> str:
         """What a case must agree with: the shaft and the compiled-in loads (not solver options)."""
-        d = self.to_json()
+        d = self.structure().to_json()
         drop = ("batch_steps", "newton_iterations", "quadrature_points", "linear_solver", "sensitivity_directions")
         return json.dumps({k: v for k, v in d.items() if k not in drop}, sort_keys=True, separators=(",", ":"))
 
     def canonical(self) -> str:
-        return json.dumps(self.to_json(), sort_keys=True, separators=(",", ":"))
+        """Canonical JSON of the structure (:meth:`structure`): equal for specs that differ only in
+        the values of declared parameters."""
+        return json.dumps(self.structure().to_json(), sort_keys=True, separators=(",", ":"))
 
     def spec_hash(self) -> str:
         return hashlib.sha256(self.canonical().encode()).hexdigest()
@@ -332,6 +342,20 @@ class ModelSpec:
         if self.canonical() != ModelSpec(shaft=self.shaft.minimal()).canonical():
             base += "-" + self.spec_hash()[:10]
         return base
+
+
+def _declared_json(p: Parameter) -> dict[str, Any]:
+    """A declared parameter as JSON: name and unit, and its value and doc when it has a value."""
+    if not math.isfinite(p.default):
+        return {"name": p.name, "unit": p.unit}
+    return {"name": p.name, "unit": p.unit, "default": p.default, "doc": p.doc}
+
+
+def _declared_from_json(x: Mapping[str, Any]) -> Parameter:
+    default = x.get("default")
+    return Parameter(
+        str(x["name"]), str(x["unit"]), math.nan if default is None else float(default), str(x.get("doc", ""))
+    )
 
 
 #: The parameter table of the standard model (uniform shaft, standard loads), in ``p`` order.

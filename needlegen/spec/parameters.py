@@ -118,6 +118,13 @@ class ParameterTable:
                     merged[k] = float(v)
                 except (TypeError, ValueError):
                     raise ParameterError(f"parameter {k!r} must be a number, got {v!r}") from None
+        given = set(values or {}) | set(overrides)
+        missing = [p.name for p in self.params if math.isnan(p.default) and p.name not in given]
+        if missing:
+            raise ParameterError(
+                f"parameter(s) {', '.join(missing)} have no value (declared by a load, their values are run-time "
+                "inputs): give them in the case's [params] or [loads.params.NAME] value, or as parameters"
+            )
         validate_physical(merged)
         return np.array([merged[n] for n in self.names], dtype=float)
 
@@ -128,11 +135,30 @@ class ParameterTable:
         return {n: float(v) for n, v in zip(self.names, arr)}
 
     def to_json(self) -> list[dict]:
-        return [{"name": p.name, "unit": p.unit, "default": p.default, "doc": p.doc} for p in self.params]
+        """Rows of name, unit, default (null for a parameter without one) and doc."""
+        return [
+            {"name": p.name, "unit": p.unit, "default": p.default if math.isfinite(p.default) else None, "doc": p.doc}
+            for p in self.params
+        ]
 
     @classmethod
     def from_json(cls, rows: Sequence[Mapping]) -> ParameterTable:
-        return cls([Parameter(r["name"], r["unit"], float(r["default"]), r["doc"]) for r in rows])
+        return cls(
+            [
+                Parameter(r["name"], r["unit"], math.nan if r["default"] is None else float(r["default"]), r["doc"])
+                for r in rows
+            ]
+        )
+
+    def with_values(self, values: Mapping[str, float], doc: Mapping[str, str] | None = None) -> ParameterTable:
+        """The table with new defaults (and docs) for some parameters (the values a spec or case declares)."""
+        doc = doc or {}
+        return ParameterTable(
+            [
+                Parameter(p.name, p.unit, float(values.get(p.name, p.default)), doc.get(p.name, p.doc) or p.doc)
+                for p in self.params
+            ]
+        )
 
 
 def validate_physical(values: Mapping[str, float]) -> None:

@@ -27,22 +27,52 @@ def models_root() -> Path:
     return Path.home() / ".cache" / "needlegen" / "models"
 
 
-def read_metadata(model_dir: Path) -> dict:
-    path = Path(model_dir) / "metadata.json"
+#: The keys every model's metadata.json has.
+_REQUIRED = ("model_id", "spec", "spec_hash", "generator_hash", "c_sha256", "functions", "parameters", "layout")
+
+
+def read_metadata(model_dir: Path, verify: bool = True) -> dict:
+    """A model folder's metadata, checked: valid JSON with every key, and (``verify``) matching the
+    C files, whose digest it records, and whose identity records the digest of the metadata
+    (:func:`~needlegen.store.hashing.identity_text`). Raises :class:`CorruptModelError` naming the fix."""
+    from .hashing import c_string_literal, identity_text, sources_digest
+
+    model_dir = Path(model_dir)
+    path = model_dir / "metadata.json"
+    fix = "regenerate the model with `needlegen generate ... --force`"
     try:
-        meta = json.loads(path.read_text())
+        meta = json.loads(path.read_bytes().decode("utf-8"))
     except FileNotFoundError:
         raise CorruptModelError(
             f"{model_dir} has no metadata.json: the folder is incomplete; delete it or regenerate "
             f"with `needlegen generate ... --force`"
         ) from None
-    except json.JSONDecodeError as exc:
-        raise CorruptModelError(
-            f"{path} is not valid JSON ({exc}); regenerate the model with `needlegen generate ... --force`"
-        ) from None
-    for key in ("model_id", "spec", "spec_hash", "generator_hash", "c_sha256", "functions", "parameters"):
+    except IsADirectoryError:
+        raise CorruptModelError(f"{path} is a folder, not a file; {fix}") from None
+    except (ValueError, RecursionError) as exc:  # JSONDecodeError, UnicodeDecodeError
+        raise CorruptModelError(f"{path} is not valid JSON ({str(exc)[:200]}); {fix}") from None
+    if not isinstance(meta, dict):
+        raise CorruptModelError(f"{path} is not a JSON object; {fix}")
+    for key in _REQUIRED:
         if key not in meta:
-            raise CorruptModelError(f"{path} lacks the key {key!r}; regenerate the model with --force")
+            raise CorruptModelError(f"{path} lacks the key {key!r}; {fix}")
+    if not verify:
+        return meta
+    sha = sources_digest(model_dir)  # raises CorruptModelError naming a missing file
+    if sha != meta["c_sha256"]:
+        raise CorruptModelError(
+            f"the C files in {model_dir} do not match the hash recorded in its metadata (edited or truncated); {fix}"
+        )
+    try:
+        ident = identity_text(str(meta["model_id"]), meta)
+    except (TypeError, ValueError) as exc:
+        raise CorruptModelError(f"{path} holds values that are not plain JSON ({exc}); {fix}") from None
+    literal = f'"{c_string_literal(ident)}"'.encode()
+    if literal not in (model_dir / "model.c").read_bytes():
+        raise CorruptModelError(
+            f"{path} was edited after generation (its content does not match the identity in the model's C "
+            f"files); {fix}"
+        )
     return meta
 
 
@@ -70,21 +100,18 @@ def model_status(model_dir: Path) -> ModelStatus:
     from ..errors import SpecError
     from ..spec.model import ModelSpec
     from .build import find_library
-    from .hashing import generator_hash, sources_digest
+    from .hashing import generator_hash
 
     model_dir = Path(model_dir)
     try:
-        meta = read_metadata(model_dir)
+        meta = read_metadata(model_dir, verify=False)
     except CorruptModelError as exc:
         return ModelStatus(model_dir.name, model_dir, False, False, False, str(exc))
     try:
-        sha = sources_digest(model_dir)
+        read_metadata(model_dir)
     except CorruptModelError as exc:
-        return ModelStatus(meta["model_id"], model_dir, False, False, False, str(exc))
-    if sha != meta["c_sha256"]:
-        return ModelStatus(
-            meta["model_id"], model_dir, False, False, False, "the C files do not match their recorded hash"
-        )
+        return ModelStatus(str(meta["model_id"]), model_dir, False, False, False, str(exc))
+    sha = meta["c_sha256"]
     try:
         spec = ModelSpec.from_json(meta["spec"])
     except SpecError as exc:

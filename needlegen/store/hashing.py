@@ -4,15 +4,35 @@ The generator hash covers every Python source of the generating stages, found by
 packages (:data:`GENERATING_PACKAGES`), not by a hand-kept list, plus the source of any shaft or
 load plugin registered from outside needlegen; a model made by other sources is stale. The C
 digest covers the model's C files (name and content, in :data:`C_FILES` order).
+
+The metadata digest covers everything in ``metadata.json`` that the runtime trusts (all of it
+but the keys derived from the C text, :data:`C_DERIVED_KEYS`). The C text carries it, in the
+model's identity (:func:`identity_text`), returned by the compiled function
+:data:`IDENTITY_SYMBOL`: a library answers which model and which metadata it was built for, so a
+library copied over another model's, or metadata edited after generation, is refused on load.
 """
 
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Iterable
+import json
+from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import Any
 
-__all__ = ["C_FILES", "GENERATING_PACKAGES", "generator_files", "generator_hash", "sources_digest", "digest_of_texts"]
+__all__ = [
+    "C_FILES",
+    "C_DERIVED_KEYS",
+    "GENERATING_PACKAGES",
+    "IDENTITY_SYMBOL",
+    "generator_files",
+    "generator_hash",
+    "sources_digest",
+    "digest_of_texts",
+    "metadata_digest",
+    "identity_text",
+    "c_string_literal",
+]
 
 _PKG = Path(__file__).resolve().parent.parent
 #: Subpackages of needlegen whose sources decide a model folder (every .py file in them): the spec,
@@ -66,3 +86,29 @@ def _digest(data: dict[str, bytes]) -> str:
     for name in C_FILES:
         h.update(name.encode() + b"\0" + data[name] + b"\0")
     return h.hexdigest()
+
+
+#: Keys of metadata.json computed from the C text (so not covered by the digest the C text carries).
+C_DERIVED_KEYS = ("c_sha256", "c_files", "c_bytes")
+#: The exported C function of every model library that returns its identity (a JSON string).
+IDENTITY_SYMBOL = "needlegen_identity"
+#: Version of the identity record.
+IDENTITY_FORMAT = 1
+
+
+def metadata_digest(meta: Mapping[str, Any]) -> str:
+    """sha256 over the canonical JSON of ``meta`` without :data:`C_DERIVED_KEYS`."""
+    trusted = {k: v for k, v in meta.items() if k not in C_DERIVED_KEYS}
+    text = json.dumps(trusted, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def identity_text(model_id: str, meta: Mapping[str, Any]) -> str:
+    """The identity a model's C text and library carry: format, model id and metadata digest (JSON)."""
+    record = {"format": IDENTITY_FORMAT, "metadata_sha256": metadata_digest(meta), "model_id": model_id}
+    return json.dumps(record, sort_keys=True, separators=(",", ":"))
+
+
+def c_string_literal(text: str) -> str:
+    """``text`` as the body of a C string literal (the identity is ASCII JSON: quotes and backslashes escaped)."""
+    return text.replace("\\", "\\\\").replace('"', '\\"')
