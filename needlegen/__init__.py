@@ -24,6 +24,7 @@ from .errors import (
     ParameterError,
     SpecError,
     StaleModelError,
+    StoreError,
 )
 from .loads import Load, register_load
 from .loads.formula import DistributedLoad, PointLoad
@@ -69,6 +70,7 @@ __all__ = [
     "SimulationResult",
     "SpecError",
     "StaleModelError",
+    "StoreError",
     "Stepper",
     "Trajectory",
     "case_to_toml",

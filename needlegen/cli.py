@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import sys
@@ -47,17 +48,23 @@ def cmd_generate(args) -> int:
         bar.set_postfix_str(spec.model_id)
 
         def note(stage: str, model_id: str = spec.model_id) -> None:
-            bar.set_postfix_str(f"{model_id}: {stage}")
+            if bar.disable:  # no terminal (a pipe, a CI log): one line per stage
+                if not args.json:
+                    logging.getLogger("needlegen").info("%s: %s", model_id, stage)
+            else:
+                bar.set_postfix_str(f"{model_id}: {stage}")
 
         rep = generate(spec, root=root, force=args.force, compile=not args.no_compile, progress=note)
         reports.append(rep)
     rows = [r.to_json() for r in reports]
     lines = [f"{'model':<12} {'derive s':>9} {'casadi s':>9} {'C s':>6} {'compile s':>10} {'C size kB':>10}  path"]
+    nan = float("nan")
     for r in reports:
         t = r.timings
         lines.append(
-            f"{r.model_id:<12} {t['derivation']:9.2f} {t['casadi']:9.2f} {t['c_generation']:6.2f} "
-            f"{t.get('compile', float('nan')):10.2f} {r.c_bytes / 1024:10.1f}  {r.path}"
+            f"{r.model_id:<12} {t.get('derivation', nan):9.2f} {t.get('casadi', nan):9.2f} "
+            f"{t.get('c_generation', nan):6.2f} {t.get('compile', nan):10.2f} {r.c_bytes / 1024:10.1f}  {r.path}"
+            + ("  (up to date: reused; --force regenerates)" if r.reused else "")
         )
     _emit(args, rows, "\n".join(lines))
     return 0
@@ -167,6 +174,33 @@ def _case_model(args):
     return case, model, kw
 
 
+@contextlib.contextmanager
+def _run_progress(args, name: str):
+    """A progress callback for long runs: a tqdm bar on a terminal (shown after 1 s), else a log
+    line every 10 s (so that a run in a pipe or a CI log shows it is alive)."""
+    import time
+
+    from tqdm import tqdm
+
+    log = logging.getLogger("needlegen")
+    tty = sys.stderr.isatty() and not getattr(args, "json", False)
+    bar = tqdm(desc=name, unit="step", unit_scale=True, delay=1.0, disable=not tty, leave=False)
+    last = [time.monotonic()]
+
+    def progress(done: int, total: int) -> None:
+        if tty:
+            bar.total = total
+            bar.update(done - bar.n)
+        elif time.monotonic() - last[0] > 10.0:
+            last[0] = time.monotonic()
+            log.info("%s: %d of %d steps (%.0f %%)", name, done, total, 100.0 * done / total)
+
+    try:
+        yield progress
+    finally:
+        bar.close()
+
+
 def cmd_simulate(args) -> int:
     import time
 
@@ -177,7 +211,8 @@ def cmd_simulate(args) -> int:
     else:
         if args.rho_inf is not None:
             kw["rho_inf"] = args.rho_inf
-        res = model.simulate(case, **kw)
+        with _run_progress(args, case.name) as progress:
+            res = model.simulate(case, progress=progress, **kw)
     wall = time.perf_counter() - t0
     out = Path(args.out)
     csv = res.to_csv(out / f"{case.name}.csv")
@@ -412,8 +447,30 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except NeedlegenError as exc:
-        print(f"needlegen: error: {exc}", file=sys.stderr)
-        return 2
+        return _fail(str(exc))
+    except KeyboardInterrupt:
+        print(
+            "needlegen: interrupted (nothing half-written is left: every file is written atomically)", file=sys.stderr
+        )
+        return 130
+    except MemoryError:
+        return _fail("out of memory; shorten the run (--t-end), coarsen the output (--output-dt) or use fewer modes")
+    except OSError as exc:  # a file or folder the user named cannot be read or written
+        where = f" {exc.filename}" if exc.filename else ""
+        return _fail(f"cannot access{where}: {exc.strerror or exc}; check the path and its permissions")
+    except Exception as exc:  # a bug: one line, the traceback with -v
+        if args.verbose:
+            raise
+        return _fail(
+            f"internal error ({type(exc).__name__}: {exc}); please report it with the output of the same "
+            "command run with -v",
+            code=3,
+        )
+
+
+def _fail(message: str, code: int = 2) -> int:
+    print(f"needlegen: error: {message}", file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":  # pragma: no cover

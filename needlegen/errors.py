@@ -49,3 +49,7 @@ class DivergenceError(NeedlegenError, FloatingPointError):
 
 class ConcurrentUseError(NeedlegenError, RuntimeError):
     """An object that holds one computation's state (a Stepper) was used from two threads at once."""
+
+
+class StoreError(NeedlegenError, OSError):
+    """The models root (or a model folder in it) cannot be created or written."""

@@ -1,5 +1,7 @@
 """Bad input: each gets a clear error naming the problem, and nothing is written."""
 
+import re
+
 import pytest
 
 import needlegen as ng
@@ -157,3 +159,105 @@ def test_version(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["--version"])
     assert exc.value.code == 0 and capsys.readouterr().out.strip() == f"needlegen {ng.__version__}"
+
+
+@pytest.mark.parametrize(
+    "formula, match",
+    [
+        ("10**10**10", "overflows"),
+        ("9**9**9*t", "overflows"),
+        ("1/0", "division by zero"),
+        ("1e999", "not finite"),
+        ("log(0)*t", "outside the domain of log"),
+        ("sqrt(-1)", "outside the domain of sqrt"),
+        ("1/(t - t)", "infinite or undefined"),
+        ("9" * 400, "too large|not finite"),
+    ],
+)
+def test_formula_constants_are_bounded_and_name_the_formula(tmp_path, formula, match):
+    import time
+
+    text = f'name = "x"\n[[loads.tip]]\nforce = ["0", "0", "{formula}"]\n'
+    t0 = time.process_time()
+    with pytest.raises(ng.CaseError, match=rf"tip load component z: '.*': .*({match})"):
+        ng.load_case(_write(tmp_path, text))
+    assert time.process_time() - t0 < 5.0  # refused, not computed
+    base = f'name = "x"\n[base]\nposition = ["0", "{formula}", "0"]\n'
+    with pytest.raises(ng.CaseError, match=rf"base position y: '.*': .*({match})"):
+        ng.load_case(_write(tmp_path, base))
+
+
+def test_base_motion_that_is_not_finite_at_some_time_is_refused_naming_it(model4, tmp_path):
+    case = ng.load_case(
+        _write(tmp_path, 'name = "x"\n[time]\nt_end = 2.0\n[base]\nposition = ["0", "0", "1e-3*log(t-1)"]\n')
+    )
+    with pytest.raises(ng.CaseError, match=r"not finite at t = 0 s \(its position R is nan\).*log\(t-1\)"):
+        model4.simulate(case)
+
+
+@pytest.mark.parametrize(
+    "content, match",
+    [
+        (b'name = "x"\ndescription = "caf\xe9"\n', "not UTF-8"),
+        (b"a = " + b"[" * 5000 + b"]" * 5000 + b"\n", "not valid TOML|nested"),
+        (b"x = 1\n" * 200_000, "at most"),
+    ],
+)
+def test_unreadable_case_files_give_one_line(tmp_path, capsys, content, match):
+    path = tmp_path / "case.toml"
+    path.write_bytes(content)
+    assert main(["simulate", str(path), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and re.search(match, err[0]), err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_folder_given_as_the_case_is_refused(tmp_path, capsys):
+    assert main(["simulate", str(tmp_path), "--out", str(tmp_path / "out")]) == 2
+    assert "is a folder, not a case file" in capsys.readouterr().err
+
+
+def test_a_byte_order_mark_is_accepted(tmp_path):
+    path = tmp_path / "case.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + b'name = "bom"\n[time]\nt_end = 0.5\n')
+    assert ng.load_case(path).name == "bom"
+
+
+def test_a_run_that_cannot_fit_in_memory_is_refused_before_it_starts(model4, capsys, tmp_path):
+    with pytest.raises(ng.CaseError, match=r"need about .* GiB of memory, and .* GiB are available"):
+        model4.simulate(ng.cases.paper_fixed(), t_end=1e9)
+    assert main(["simulate", "paper-fixed", "--t-end", "1e9", "--out", str(tmp_path)]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    assert not any(tmp_path.iterdir())
+
+
+def test_an_unwritable_models_root_is_refused_before_any_derivation(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    t0 = __import__("time").perf_counter()
+    assert main(["generate", "--modes", "3", "--out", str(blocker / "models")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot create the models root" in err[0] and "NEEDLEGEN_MODELS" in err[0]
+    assert __import__("time").perf_counter() - t0 < 5.0  # checked first, not after the derivation
+
+
+def test_writability_is_checked_with_the_permissions(tmp_path, monkeypatch):
+    from needlegen.store.locks import check_writable
+
+    monkeypatch.setattr("os.access", lambda *a, **k: False)  # as for a user without write permission
+    with pytest.raises(ng.StoreError, match="is not writable"):
+        check_writable(tmp_path)
+
+
+def test_an_internal_error_is_one_line_and_the_traceback_needs_verbose(monkeypatch, capsys):
+    import needlegen.cli as cli
+
+    def boom(args):
+        raise KeyError("surprise")
+
+    monkeypatch.setattr(cli, "cmd_list", boom)
+    assert main(["list"]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "internal error (KeyError" in err[0] and "-v" in err[0]
+    with pytest.raises(KeyError):
+        main(["-v", "list"])

@@ -75,8 +75,13 @@ def test_generate_reports_stage_timings(tmp_path, capsys):
     rows = json.loads(capsys.readouterr().out)
     assert rows[0]["model_id"] == "ritz-n01" and set(rows[0]["timings_s"]) == {"derivation", "casadi", "c_generation"}
     assert rows[0]["c_bytes"] == sum((tmp_path / "ritz-n01" / f).stat().st_size for f in ("model.c", "model_aux.c"))
+    before = (tmp_path / "ritz-n01" / "metadata.json").stat().st_mtime_ns
+    assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile"]) == 0
+    assert "up to date: reused; --force regenerates" in capsys.readouterr().out
+    assert (tmp_path / "ritz-n01" / "metadata.json").stat().st_mtime_ns == before
+    (tmp_path / "ritz-n01" / "model.c").write_text("/* edited */")  # corrupt: replaced only with --force
     assert main(["generate", "--modes", "1", "--out", str(tmp_path), "--no-compile"]) == 2
-    assert "--force" in capsys.readouterr().err
+    assert "corrupt" in capsys.readouterr().err
 
 
 @pytest.mark.slow

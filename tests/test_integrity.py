@@ -29,7 +29,9 @@ def _copy(model: ng.Model, root: Path) -> Path:
     shutil.copytree(model.path, dst, ignore=shutil.ignore_patterns("build"))
     (dst / "build").mkdir()
     shutil.copy2(model.library, dst / "build" / model.library.name)
-    shutil.copy2(model.library.with_suffix(".json"), dst / "build" / model.library.with_suffix(".json").name)
+    record = model.library.with_suffix(".json")
+    if record.exists():
+        shutil.copy2(record, dst / "build" / record.name)
     return dst
 
 

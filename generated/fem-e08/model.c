@@ -22623,4 +22623,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"64125133e525fc327c800dd99724a26f873a3cf269daed33263562a665500a0e\",\"model_id\":\"fem-e08\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"747042e16e640c9a53f5e3107cf29b5e9dfe81865b94ef92a312ecedd1d71a21\",\"model_id\":\"fem-e08\"}"; }

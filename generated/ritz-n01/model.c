@@ -2213,4 +2213,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d8d16af0b6f02b4d6626c6bd2937741c0e80670f68c500d58f6a7cafb9a16d41\",\"model_id\":\"ritz-n01\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5daf5134521734f49f5dfa849dcc50ab640afaa39dd3a869d69755a605f4259b\",\"model_id\":\"ritz-n01\"}"; }

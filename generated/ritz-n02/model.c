@@ -2670,4 +2670,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c155161eb16e336b76270d3c4a04a64f8668fc94162c4584eb397121bd98906a\",\"model_id\":\"ritz-n02\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d3a1d2aaa4f82276fed18b2d3b24f0eff1ae270d5311c7dab6121f02eaa9f9cf\",\"model_id\":\"ritz-n02\"}"; }

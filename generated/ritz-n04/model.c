@@ -3646,4 +3646,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"01c741238533a0284a5856e6907a61418050d0cfcaef06db32a764ae5b3bd2b4\",\"model_id\":\"ritz-n04\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"291bd0359a540cda66b2cb2546f96e058655ac8d11b10e515fbf4defbf4b7704\",\"model_id\":\"ritz-n04\"}"; }

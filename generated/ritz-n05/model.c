@@ -4131,4 +4131,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"309a39bfc64016b7c64420c24c8e316bd5c1736ceecfaef5376d1561a52d2483\",\"model_id\":\"ritz-n05\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3dd605f48e246b7c8418b24b03e7d1d9f02fc049fcb83d815e2489a87666ea38\",\"model_id\":\"ritz-n05\"}"; }

@@ -5595,4 +5595,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e3c7049a5faee3a47e6bce853a673c2d7daacd4f8477ad3cc687b1d80f6c0cf5\",\"model_id\":\"ritz-n08\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b2a047f2f7219f8678eeed47a7c1e47de6584ecea13e2532c34a9df0472b8f5b\",\"model_id\":\"ritz-n08\"}"; }

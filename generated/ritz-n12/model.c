@@ -7549,4 +7549,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"85ca5f563afac9262b73eb340d402104e12a68c4d0df8b820d681d4de550073a\",\"model_id\":\"ritz-n12\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"eaac305e06a173cd56549050724b6116cd4aa73919f76368ab941cafe42a57c0\",\"model_id\":\"ritz-n12\"}"; }

@@ -12,10 +12,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..errors import ModelExistsError
 from ..spec.model import ModelSpec
-from ..store.build import compile_model
+from ..store.build import compile_model, find_library
 from ..store.files import write_model
-from ..store.folders import models_root
+from ..store.folders import model_status, models_root, read_metadata
+from ..store.locks import model_lock
 from .render import RenderedModel, render
 
 __all__ = ["GenerationReport", "derive_stage", "casadi_stage", "render_stage", "generate"]
@@ -30,6 +32,7 @@ class GenerationReport:
     timings: dict[str, float] = field(default_factory=dict)  #: seconds per stage
     c_bytes: int = 0
     library: Path | None = None
+    reused: bool = False  #: the model existed, intact and current, and was not generated again
 
     def to_json(self) -> dict:
         return {
@@ -38,6 +41,7 @@ class GenerationReport:
             "timings_s": self.timings,
             "c_bytes": self.c_bytes,
             "library": str(self.library) if self.library else None,
+            "reused": self.reused,
         }
 
 
@@ -104,27 +108,53 @@ def generate(
     compile: bool = True,
     progress: Callable[[str], None] | None = None,
 ) -> GenerationReport:
-    """Generate (and compile) the model of ``spec`` under ``root``; return timings and sizes."""
+    """Generate (and compile) the model of ``spec`` under ``root``; return timings and sizes.
+
+    Holds the model's lock (:func:`~needlegen.store.locks.model_lock`): a second process asking
+    for the same model waits and then reuses it. An existing model that is intact and current is
+    reused unless ``force`` (``report.reused``); one that is stale or corrupt is replaced only with
+    ``force`` (else :class:`ModelExistsError`, before any derivation). The root is checked for
+    writability first.
+    """
     root = Path(root) if root else models_root()
     say = progress or (lambda s: log.info("%s: %s", spec.model_id, s))
-    timings: dict[str, float] = {}
-    t0 = time.perf_counter()
-    say("deriving equations (SymPy)")
-    derived = derive_stage(spec)
-    timings["derivation"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    say("building CasADi functions")
-    mf = casadi_stage(derived)
-    timings["casadi"] = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    say("generating C")
-    rendered = render_stage(spec, mf)
-    path = write_model(rendered, root, force=force)
-    timings["c_generation"] = time.perf_counter() - t0
-    report = GenerationReport(spec.model_id, path, timings, rendered.metadata["c_bytes"])
-    if compile:
+    path = root / spec.model_id
+    with model_lock(root, spec.model_id):
+        if path.exists() and not force:
+            st = model_status(path)
+            if not (st.ok and not st.stale):
+                raise ModelExistsError(
+                    f"{path} exists but is {'stale' if st.ok else 'corrupt'} ({st.problem}); "
+                    f"pass force=True (CLI: --force) to regenerate it"
+                )
+            report = GenerationReport(spec.model_id, path, {}, int(read_metadata(path)["c_bytes"]), reused=True)
+            if compile:
+                sha = read_metadata(path)["c_sha256"]
+                report.library = find_library(path, sha) or _compile(path, sha, say, report.timings)
+            return report
+        timings: dict[str, float] = {}
         t0 = time.perf_counter()
-        say("compiling")
-        report.library = compile_model(path, rendered.metadata["c_sha256"])
-        timings["compile"] = time.perf_counter() - t0
-    return report
+        say("deriving equations (SymPy)")
+        derived = derive_stage(spec)
+        timings["derivation"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        say("building CasADi functions")
+        mf = casadi_stage(derived)
+        timings["casadi"] = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        say("generating C")
+        rendered = render_stage(spec, mf)
+        path = write_model(rendered, root, force=force)
+        timings["c_generation"] = time.perf_counter() - t0
+        report = GenerationReport(spec.model_id, path, timings, rendered.metadata["c_bytes"])
+        if compile:
+            report.library = _compile(path, rendered.metadata["c_sha256"], say, timings)
+        return report
+
+
+def _compile(path: Path, sha: str, say: Callable[[str], None], timings: dict[str, float]) -> Path:
+    t0 = time.perf_counter()
+    say("compiling")
+    lib = compile_model(path, sha)
+    timings["compile"] = time.perf_counter() - t0
+    return lib

@@ -50,8 +50,14 @@ class _FormulaLoad(Load):
             raise SpecError(f"load frame must be 'f' (floating) or 'F' (inertial), got {self.frame!r}")
         if len(self.force) != 3:
             raise SpecError("a load needs three force components")
+        import casadi as ca
+
+        from ..spec.expressions import build_casadi
+
+        env = {name: ca.SX.sym(name) for name in symbols}
         for k, text in enumerate(self.force):
-            parse(text, symbols, what=f"load component {'xyz'[k]}")
+            what = f"{self.table} load component {'xyz'[k]}"
+            build_casadi(parse(text, symbols, what=what), env, what)  # refuses 1/(t - t) and the like now
 
     def to_json(self) -> dict[str, Any]:
         return {"force": list(self.force), "frame": self.frame}
@@ -86,7 +92,8 @@ class _FormulaLoad(Load):
             env["u" + name] = point.u[c]
             env["du" + name] = point.du[c]
         comps = [
-            build_sympy(parse(txt, ctx.allowed, what=f"{what}, {'xyz'[c]}"), env) for c, txt in enumerate(self.force)
+            build_sympy(parse(txt, ctx.allowed, what=f"{what}, {'xyz'[c]}"), env, f"{what}, {'xyz'[c]}")
+            for c, txt in enumerate(self.force)
         ]
         Fv = sp.Matrix(comps)
         return ctx.s.A.T * Fv if self.frame == "F" else Fv

@@ -30,6 +30,7 @@ from ..store.build import compile_model, find_library, library_path
 from ..store.files import CASADI_FILE
 from ..store.folders import model_status, models_root, read_metadata
 from ..store.hashing import IDENTITY_SYMBOL, generator_hash, identity_text
+from ..store.locks import model_lock
 from .cfunction import CFunction
 from .stepper import Stepper, identity_base
 
@@ -128,8 +129,14 @@ class Model:
         if found is None:
             if not build:
                 raise CorruptModelError(f"{lib} is not built; call with build=True or run `needlegen generate`")
-            log.info("compiling %s (first use; %d kB of C)", self.meta["model_id"], src.stat().st_size // 1024)
-            lib = compile_model(self.path, sha)
+            with model_lock(self.path.parent, self.meta["model_id"]):  # one compiler per model at a time
+                found = find_library(self.path, sha)
+                if found is None:
+                    kb = src.stat().st_size // 1024
+                    log.info("compiling %s (first use; %d kB of C)", self.meta["model_id"], kb)
+                    lib = compile_model(self.path, sha)
+                else:
+                    lib = found
         self.library = lib
         self._cdll = open_library(lib, self.meta)
         self._ext: dict[str, ca.Function] = {}
@@ -472,19 +479,21 @@ def load_spec(
         rebuild = bool(rebuild or regenerate)
     root = Path(root) if root else models_root()
     path = root / spec.model_id
+    # a model folder appears complete or not at all (atomic rename): reading needs no lock
     if path.exists() and not rebuild:
         return _with_values(Model(path), spec)
-    if path.exists():
-        st = model_status(path)
-        if st.ok and not st.stale:
-            return _with_values(Model(path), spec)
-    elif not generate:
+    if not path.exists() and not generate:
         raise ModelNotFoundError(f"no model {spec.model_id} under {root}; run `needlegen generate {spec.cli_args}`")
-    from ..codegen.pipeline import generate as run_pipeline
+    with model_lock(root, spec.model_id):  # another process generating it: wait, then reuse its result
+        if path.exists():
+            st = model_status(path)
+            if st.ok and not st.stale:
+                return _with_values(Model(path), spec)
+        from ..codegen.pipeline import generate as run_pipeline
 
-    log.info("generating model %s under %s", spec.model_id, root)
-    run_pipeline(spec, root=root, force=path.exists())
-    return _with_values(Model(path), spec)
+        log.info("generating model %s under %s", spec.model_id, root)
+        run_pipeline(spec, root=root, force=path.exists())
+        return _with_values(Model(path), spec)
 
 
 def _with_values(model: Model, spec: ModelSpec) -> Model:

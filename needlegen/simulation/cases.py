@@ -32,10 +32,22 @@ from ..spec.model import BASE_PARAMETERS, ModelSpec
 from ..spec.parameters import Parameter
 from .trajectory import Trajectory
 
+#: the largest case file read (a case is a few hundred bytes; this bounds what a parser is fed)
+MAX_CASE_BYTES = 1_000_000
 #: what a case name may be: it names the output files (no folders, no leading dot)
 _CASE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
-__all__ = ["Case", "paper_fixed", "paper_moving", "BUILTIN", "builtin", "load_case", "case_to_toml"]
+__all__ = [
+    "Case",
+    "paper_fixed",
+    "paper_moving",
+    "BUILTIN",
+    "builtin",
+    "load_case",
+    "parse_case",
+    "parse_case_text",
+    "case_to_toml",
+]
 
 
 @dataclass(frozen=True)
@@ -233,11 +245,35 @@ def load_case(name_or_path: str | Path) -> Case:
     path = Path(s)
     if not path.exists():
         raise CaseError(f"{s!r} is neither a built-in case ({', '.join(BUILTIN)}) nor an existing file")
+    if not path.is_file():
+        raise CaseError(f"{path} is a folder, not a case file; give the path of a .toml file")
     try:
-        data = tomllib.loads(path.read_text())
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise CaseError(f"cannot read {path}: {exc.strerror or exc}; check its permissions") from None
+    if len(raw) > MAX_CASE_BYTES:
+        raise CaseError(f"{path} is {len(raw)} bytes; a case file may have at most {MAX_CASE_BYTES} bytes")
+    try:
+        text = raw.decode("utf-8-sig")  # a byte-order mark (some editors write one) is allowed
+    except UnicodeDecodeError as exc:
+        raise CaseError(
+            f"{path} is not UTF-8 text (byte {exc.start}: {raw[exc.start : exc.start + 1]!r}); save it as UTF-8"
+        ) from None
+    return parse_case_text(text, source=str(path))
+
+
+def parse_case_text(text: str, source: str = "case") -> Case:
+    """A :class:`Case` from the text of a TOML case file: every fault is a :class:`CaseError` naming it."""
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise CaseError(f"{path}: not valid TOML: {exc}") from None
-    return parse_case(data, source=str(path))
+        raise CaseError(f"{source}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise CaseError(f"{source}: not valid TOML: arrays or tables nested too deeply") from None
+    try:
+        return parse_case(data, source=source)
+    except RecursionError:
+        raise CaseError(f"{source}: values nested too deeply") from None
 
 
 def case_to_toml(case: Case) -> str:

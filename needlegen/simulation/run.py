@@ -10,7 +10,8 @@ forward sensitivities and the adjoint's forward sweep all run through it.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+import os
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -64,8 +65,44 @@ class Run:
             k += m
 
 
-def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end):
-    """The case (or a default one), its parameter vector and time grid, checked against ``model``."""
+def available_memory() -> int:
+    """Bytes of memory available to a new allocation (Linux: MemAvailable; else physical memory)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - not a POSIX system
+        return 1 << 34
+
+
+def run_bytes(model: Model, n: int, every: int, step: str = "step", keep: str = "samples") -> int:
+    """An estimate of the memory a run of ``n`` steps needs: the step times and inputs (4 floats a
+    step), and per kept row (every ``every``-th step, or every step with ``keep="all"``) the step
+    function's outputs and the base kinematics, twice (the kept arrays and the result's copies)."""
+    sig = model.meta["functions"].get(step, {"outputs": []})
+    width = sum(int(np.prod(o["shape"])) for o in sig["outputs"]) + 24
+    rows = n // (every if keep == "samples" else 1) + 1
+    return 8 * (4 * (n + 1) + 2 * rows * width)
+
+
+def check_size(model: Model, name: str, n: int, every: int, dt: float, step: str = "step", keep: str = "samples"):
+    """Refuse a run that cannot fit in memory, with the numbers and the fix, before anything is allocated."""
+    need, have = run_bytes(model, n, every, step, keep), available_memory()
+    if need > 0.8 * have:
+        raise CaseError(
+            f"case {name!r}: {n:,} steps of dt = {dt:g} s need about {need / 2**30:.3g} GiB of memory, and "
+            f"{have / 2**30:.3g} GiB are available: shorten t_end, take a larger dt or output_dt, or split the run"
+        )
+
+
+def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, step: str = "step", keep="samples"):
+    """The case (or a default one), its parameter vector and time grid, checked against ``model``
+    (and the run's size against the memory available, for the step function ``step``)."""
     from .cases import Case
 
     case = case or Case(name="custom")
@@ -90,13 +127,29 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end):
         raise CaseError(f"output_dt = {output_dt} s must be a whole multiple of dt = {dt} s")
     if abs(n * dt - t_end) > 1e-6 * t_end:
         raise CaseError(f"t_end = {t_end} s must be a whole multiple of dt = {dt} s")
+    check_size(model, case.name, n, every, dt, step, keep)
     times = np.arange(n + 1) * dt
     return case, p, dt, every, n, times
 
 
-def prepare(model: Model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory) -> Run:
-    """The checks and defaults every fixed-step run shares (simulate, sensitivities, adjoint)."""
-    case, p, dt, every, n, times = check_case(model, case, params, dt, output_dt, t_end)
+def prepare(
+    model: Model,
+    case,
+    params,
+    dt,
+    output_dt,
+    t_end,
+    rho_inf,
+    q0,
+    qd0,
+    inputs,
+    trajectory,
+    step: str = "step",
+    keep: str = "samples",
+) -> Run:
+    """The checks and defaults every fixed-step run shares (simulate, sensitivities, adjoint);
+    ``step`` and ``keep`` are those of its sweep (for the memory estimate)."""
+    case, p, dt, every, n, times = check_case(model, case, params, dt, output_dt, t_end, step, keep)
     rho = case.rho_inf if rho_inf is None else float(rho_inf)
     if not 0.0 <= rho <= 1.0:
         raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
@@ -124,6 +177,7 @@ def sweep(
     fixed: Mapping[str, Any],
     keep: str = "samples",
     what: str = "simulation",
+    progress: Callable[[int, int], None] | None = None,
 ) -> dict[str, np.ndarray]:
     """Advance ``run`` through compiled ``batch``/``step`` from ``state`` (accumulated inputs by name).
 
@@ -134,6 +188,7 @@ def sweep(
     single-step name, (rows, size), ``"b1"``, the base kinematics at the kept rows, and
     ``"max_residual"`` (1,), the largest relative residual of all steps (0 without outputs y).
     Raises :class:`~needlegen.errors.DivergenceError` naming the time and state of a failed step.
+    ``progress(done, total)`` is called after every chunk of steps.
     """
     fb, fs = model.new_cfunction(batch), model.new_cfunction(step)
     names = list(state)
@@ -185,5 +240,7 @@ def sweep(
         kept["b1"][rows_k] = B[sel]
         for nm, seg in zip(names, states):
             cur[nm] = seg[-1].copy()
+        if progress is not None:
+            progress(k + m, run.n)
     kept["max_residual"] = np.array([max_res])
     return kept

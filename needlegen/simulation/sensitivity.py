@@ -112,7 +112,7 @@ def simulate_sensitivities(
     dq0s, dqd0s, dps = _directions(model, wrt)
     K = len(wrt)
     sm = model.sensitivity_model(K)
-    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "sens_step")
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     nf = sm.nf
@@ -216,7 +216,7 @@ def misfit_gradient(
     sensitivities' gradient to round-off: a test checks it to 1e-8).
     """
     sm = model if model.spec.sensitivity_directions else model.sensitivity_model(1)
-    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "step", "all")
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     columns = _columns(sm)

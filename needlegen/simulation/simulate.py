@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -30,12 +31,15 @@ def simulate(
     qd0=None,
     inputs: np.ndarray | None = None,
     trajectory: Trajectory | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> SimulationResult:
     """Fixed-step generalised-alpha simulation of ``case`` (compiled batches of steps).
 
     ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
     ``trajectory``: a :class:`~needlegen.simulation.trajectory.Trajectory` replacing the case's base motion.
-    Raises :class:`DivergenceError` naming the time and state if a step fails.
+    ``progress(done, total)``: called with the steps done after every batch of steps.
+    Raises :class:`DivergenceError` naming the time and state if a step fails; a run that would
+    not fit in memory is refused before it starts (:func:`~needlegen.simulation.run.check_size`).
     """
     run = prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
     case, p, every, times, nf = run.case, run.p, run.every, run.times, model.nf
@@ -43,7 +47,8 @@ def simulate(
     u0 = run.U[0]
     x0 = model.initial_state(times[0], run.q0, run.qd0, b0, p, u0)
     # only the output samples are kept (every `every`-th step); memory does not grow with n / every
-    kept = sweep(model, run, batch="batch", step="step", state={"x": x0}, fixed={"integ": run.integ, "p": p})
+    fixed = {"integ": run.integ, "p": p}
+    kept = sweep(model, run, batch="batch", step="step", state={"x": x0}, fixed=fixed, progress=progress)
     Xs, Ys = kept["x1"], kept["y1"]
     Xs[0] = x0
     Ys[0] = 0.0

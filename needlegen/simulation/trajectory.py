@@ -12,6 +12,7 @@ model itself uses A, omega and alpha, free of singularities.
 
 from __future__ import annotations
 
+import bisect
 from collections.abc import Callable, Sequence
 
 import casadi as ca
@@ -20,6 +21,17 @@ import numpy as np
 from ..errors import CaseError
 
 __all__ = ["Trajectory", "euler_zyx_to_rotation"]
+
+#: the parts of b (24,) and where each starts (needlegen.symbolic.virtual_work.BASE_LAYOUT)
+_B_PARTS = (
+    "position R",
+    "orientation A",
+    "velocity Rd",
+    "angular velocity omega",
+    "acceleration Rdd",
+    "angular acceleration alpha",
+)
+_B_OFFSETS = (0, 3, 12, 15, 18, 21)
 
 
 def euler_zyx_to_rotation(psi, theta, phi):
@@ -111,12 +123,10 @@ class Trajectory:
             raise CaseError("base position and euler_zyx need three formulas each")
         t = ca.SX.sym("t")
         env = {"t": t}
-        R = ca.vertcat(
-            *[build_casadi(parse(s, {"t"}, f"base position {'xyz'[i]}"), env) for i, s in enumerate(position)]
-        )
-        ang = [build_casadi(parse(s, {"t"}, f"base euler_zyx[{i}]"), env) for i, s in enumerate(euler_zyx)]
+        whats = [f"base position {c}" for c in "xyz"] + [f"base euler_zyx[{i}]" for i in range(3)]
+        built = [build_casadi(parse(s, {"t"}, w), env, w) for s, w in zip((*position, *euler_zyx), whats)]
         desc = f"R(t) = [{', '.join(position)}] m, ZYX Euler = [{', '.join(euler_zyx)}] rad"
-        return cls(t, R, euler_zyx_to_rotation(*ang), desc)
+        return cls(t, ca.vertcat(*built[:3]), euler_zyx_to_rotation(*built[3:]), desc)
 
     @classmethod
     def fixed(cls, R0: Sequence[float] = (0.0, 0.0, 0.0)) -> Trajectory:
@@ -149,7 +159,9 @@ class Trajectory:
             self._buf.set_res(0, self._bout.data)
         self._tin[0] = t
         self._trig()
-        return self._bout.copy()
+        out = self._bout.copy()
+        self._check_finite(np.array([t]), out[None, :])
+        return out
 
     def kinematics(self, times) -> np.ndarray:
         """b at each time: array (len(times), 24) in the layout of BASE_LAYOUT.
@@ -172,4 +184,16 @@ class Trajectory:
             self._min[m:] = ts[k + m - 1]
             self._mtrig()
             out[k : k + m] = self._mout[:m]
+        self._check_finite(ts, out)
         return out
+
+    def _check_finite(self, ts: np.ndarray, b: np.ndarray) -> None:
+        """Refuse base kinematics that are NaN or infinite, naming the first time and the quantity."""
+        bad = ~np.isfinite(b)
+        if bad.any():
+            i, j = np.argwhere(bad)[0]
+            what = _B_PARTS[bisect.bisect_right(_B_OFFSETS, int(j)) - 1]
+            raise CaseError(
+                f"the base motion is not finite at t = {ts[i]:.6g} s (its {what} is {b[i, j]}): check the base "
+                f"formulas ({self.description or 'the trajectory'}) over the whole run"
+            )

@@ -15,6 +15,7 @@ Grammar: numbers, whitelisted names, ``+ - * / **``, unary ``-``/``+``, and call
 from __future__ import annotations
 
 import ast
+import math
 from collections.abc import Callable, Iterable, Mapping
 from typing import Any
 
@@ -69,7 +70,90 @@ def parse(text: str, allowed: Iterable[str], what: str = "expression") -> ast.ex
         raise ExpressionError(f"{what}: cannot parse {text!r}: {exc.msg}") from None
     allowed = set(allowed)
     _check(tree.body, allowed, what, 0)
+    _fold(tree.body, f"{what}: {text.strip()!r}")
     return tree.body
+
+
+#: math-module twins of the functions, for the constant parts of a formula (checked at parse time)
+_MATH: dict[str, Callable[..., float]] = {
+    "sin": math.sin,
+    "cos": math.cos,
+    "tan": math.tan,
+    "exp": math.exp,
+    "log": math.log,
+    "sqrt": math.sqrt,
+    "sinh": math.sinh,
+    "cosh": math.cosh,
+    "tanh": math.tanh,
+    "asin": math.asin,
+    "acos": math.acos,
+    "atan": math.atan,
+    "atan2": math.atan2,
+    "abs": abs,
+    "sign": lambda z: float((z > 0) - (z < 0)),
+    "heaviside": lambda z: 1.0 if z > 0 else (0.0 if z < 0 else 0.5),
+    "min": min,
+    "max": max,
+}
+
+
+def _fold(node: ast.AST, what: str) -> float | None:
+    """The value of ``node`` in floating point if it is constant (None if it has a symbol).
+
+    Every constant part of a formula is computed here once, in IEEE doubles, so a constant that
+    overflows (``10**10**10``), divides by zero (``1/0``), leaves a function's domain
+    (``log(0)``, ``sqrt(-1)``) or is not finite (``1e999``) is refused naming the formula, and the
+    backends never meet an unbounded integer power (a double's exponent is bounded)."""
+    if isinstance(node, ast.Constant):
+        try:
+            v = float(node.value)
+        except OverflowError:
+            raise ExpressionError(f"{what}: the number {str(node.value)[:30]}... is too large") from None
+        if not math.isfinite(v):
+            raise ExpressionError(f"{what}: the number {v} is not finite (largest is about 1.8e308)")
+        return v
+    if isinstance(node, ast.Name):
+        return math.pi if node.id == "pi" else None
+    if isinstance(node, ast.UnaryOp):
+        v = _fold(node.operand, what)
+        return None if v is None else (-v if isinstance(node.op, ast.USub) else v)
+    if isinstance(node, ast.BinOp):
+        a, b = _fold(node.left, what), _fold(node.right, what)
+        if a is None or b is None:
+            return None
+        return _checked(what, _BINOPS[type(node.op)], lambda: _FLOAT_OPS[type(node.op)](a, b))
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
+        args = [_fold(x, what) for x in node.args]
+        if any(v is None for v in args):
+            return None
+        name = node.func.id
+        return _checked(what, f"{name}()", lambda: float(_MATH[name](*args)))
+    return None  # pragma: no cover - _check admits nothing else
+
+
+_FLOAT_OPS: dict[type, Callable[[float, float], float]] = {
+    ast.Add: lambda a, b: a + b,
+    ast.Sub: lambda a, b: a - b,
+    ast.Mult: lambda a, b: a * b,
+    ast.Div: lambda a, b: a / b,
+    ast.Pow: math.pow,
+}
+
+
+def _checked(what: str, op: str, compute: Callable[[], float]) -> float:
+    try:
+        v = compute()
+    except ZeroDivisionError:
+        raise ExpressionError(f"{what}: division by zero in a constant part") from None
+    except OverflowError:
+        raise ExpressionError(
+            f"{what}: a constant part overflows (at {op}; the largest number is about 1.8e308)"
+        ) from None
+    except ValueError:
+        raise ExpressionError(f"{what}: a constant part is outside the domain of {op} (not a real number)") from None
+    if not math.isfinite(v):
+        raise ExpressionError(f"{what}: a constant part is not finite (at {op})")
+    return v
 
 
 def _check(node: ast.AST, allowed: set[str], what: str, depth: int) -> None:
@@ -139,7 +223,7 @@ def _build(tree: ast.expr, symbols: Mapping[str, Any], funcs: Mapping[str, Calla
     return rec(tree)
 
 
-def build_sympy(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
+def build_sympy(tree: ast.expr, symbols: Mapping[str, Any], what: str = "formula") -> Any:
     """The SymPy expression of a checked tree; ``symbols`` maps names to SymPy objects."""
     import sympy as sp
 
@@ -164,7 +248,10 @@ def build_sympy(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
         "max": sp.Max,
     }
     out = _build(tree, symbols, funcs, sp.pi)
-    return sp.sympify(out) if isinstance(out, (int, float)) else out
+    out = sp.sympify(out) if isinstance(out, (int, float)) else out
+    if out.has(sp.zoo, sp.nan, sp.oo, -sp.oo):
+        raise ExpressionError(f"{what}: {ast.unparse(tree)!r}: infinite or undefined for every value of its symbols")
+    return out
 
 
 def heaviside(z):
@@ -174,11 +261,10 @@ def heaviside(z):
     return ca.if_else(z > 0, 1.0, ca.if_else(z < 0, 0.0, 0.5))
 
 
-def build_casadi(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
+def build_casadi(tree: ast.expr, symbols: Mapping[str, Any], what: str = "formula") -> Any:
     """The CasADi expression of a checked tree; ``symbols`` maps names to SX/MX objects."""
-    import math
-
     import casadi as ca
+    import numpy as np
 
     funcs = {
         "sin": ca.sin,
@@ -201,7 +287,10 @@ def build_casadi(tree: ast.expr, symbols: Mapping[str, Any]) -> Any:
         "max": ca.fmax,
     }
     out = _build(tree, symbols, funcs, math.pi)
-    return ca.SX(out) if isinstance(out, (int, float)) else out
+    out = ca.SX(out) if isinstance(out, (int, float)) else out
+    if out.is_constant() and not np.all(np.isfinite(np.array(ca.DM(out)))):
+        raise ExpressionError(f"{what}: {ast.unparse(tree)!r}: infinite or undefined for every value of its symbols")
+    return out
 
 
 def three_formulas(v: Any, where: str) -> tuple[str, str, str]:

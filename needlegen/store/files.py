@@ -3,7 +3,8 @@
 ``generated/<model-id>/`` holds the C files (:data:`needlegen.store.hashing.C_FILES`),
 :data:`CASADI_FILE` (serialised CasADi functions) and :data:`METADATA_FILE`; the compiled library
 goes to its ``build/`` subfolder. A folder is written into a temporary folder beside it and
-renamed into place, so an interrupted or concurrent generation never leaves half a model.
+renamed into place, so an interrupted or concurrent generation never leaves half a model (and
+:mod:`needlegen.store.locks` removes what a killed one left).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..errors import ModelExistsError
+from .locks import TMP_SEPARATOR, check_writable
 
 if TYPE_CHECKING:
     from ..codegen.render import RenderedModel
@@ -31,11 +33,11 @@ def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Pat
     An existing folder is replaced only with ``force``; otherwise :class:`ModelExistsError`.
     """
     root = Path(root)
-    root.mkdir(parents=True, exist_ok=True)
+    check_writable(root)
     final = root / rendered.model_id
     if final.exists() and not force:
         raise ModelExistsError(f"{final} exists; pass force=True (CLI: --force) to regenerate it")
-    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{rendered.model_id}-", dir=root))
+    tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{rendered.model_id}{TMP_SEPARATOR}", dir=root))
     try:
         for nm, text in rendered.c_sources.items():
             (tmp / nm).write_text(text)
@@ -44,7 +46,7 @@ def write_model(rendered: RenderedModel, root: Path, force: bool = False) -> Pat
         (tmp / ".gitignore").write_text("build/\n")
         os.chmod(tmp, 0o755)
         if final.exists():
-            trash = Path(tempfile.mkdtemp(prefix=f".old-{rendered.model_id}-", dir=root))
+            trash = Path(tempfile.mkdtemp(prefix=f".old-{rendered.model_id}{TMP_SEPARATOR}", dir=root))
             os.replace(final, trash / "old")
             os.replace(tmp, final)
             shutil.rmtree(trash, ignore_errors=True)
