@@ -6,6 +6,7 @@ import argparse
 import contextlib
 import json
 import logging
+import os
 import sys
 from pathlib import Path
 
@@ -215,8 +216,11 @@ def cmd_simulate(args) -> int:
             res = model.simulate(case, progress=progress, **kw)
     wall = time.perf_counter() - t0
     out = Path(args.out)
-    csv = res.to_csv(out / f"{case.name}.csv")
-    png = None if args.no_plot else res.plot(out / f"{case.name}.png")
+    from .results.files import written_together
+
+    with written_together():  # the CSV and the plot appear together, or neither does
+        csv = res.to_csv(out / f"{case.name}.csv")
+        png = None if args.no_plot else res.plot(out / f"{case.name}.png")
     import numpy as np
 
     i = int(np.argmax(np.abs(res.F[:, 2])))
@@ -257,8 +261,11 @@ def cmd_sensitivity(args) -> int:
     res = model.simulate(case, sensitivities=args.wrt, **kw)
     wall = time.perf_counter() - t0
     out = Path(args.out)
-    csv = res.sensitivities_to_csv(out / f"{case.name}-sensitivity.csv")
-    png = None if args.no_plot else plot_sensitivities(res, out / f"{case.name}-sensitivity.png")
+    from .results.files import written_together
+
+    with written_together():
+        csv = res.sensitivities_to_csv(out / f"{case.name}-sensitivity.csv")
+        png = None if args.no_plot else plot_sensitivities(res, out / f"{case.name}-sensitivity.png")
     i = int(np.argmax(np.abs(res.F[:, 2])))
     peak = {name: float(res.sens["Fz"][name][i]) for name in args.wrt}
     data = {
@@ -320,7 +327,7 @@ def cmd_bench(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(
+    ap = _Parser(
         prog="needlegen",
         description="Real-time dynamic models of surgical needles (FFR; Rayleigh-Ritz modes or beam elements).",
     )
@@ -447,12 +454,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except NeedlegenError as exc:
-        return _fail(str(exc))
+        return _fail(str(exc), verbose=args.verbose)
     except KeyboardInterrupt:
         print(
             "needlegen: interrupted (nothing half-written is left: every file is written atomically)", file=sys.stderr
         )
         return 130
+    except BrokenPipeError:  # the reader of stdout went away (`needlegen ... | head`): stop quietly
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except MemoryError:
         return _fail("out of memory; shorten the run (--t-end), coarsen the output (--output-dt) or use fewer modes")
     except OSError as exc:  # a file or folder the user named cannot be read or written
@@ -468,9 +479,22 @@ def main(argv: list[str] | None = None) -> int:
         )
 
 
-def _fail(message: str, code: int = 2) -> int:
-    print(f"needlegen: error: {message}", file=sys.stderr)
+def _fail(message: str, code: int = 2, verbose: bool = False) -> int:
+    """Print one line naming the problem and the fix (a long message, such as a compiler's output,
+    is cut to its first line unless -v asked for all of it)."""
+    lines = message.strip().splitlines() or [""]
+    if len(lines) > 1 and not verbose:
+        rest = next((ln.strip() for ln in lines[1:] if "error" in ln.lower()), lines[1].strip())
+        lines = [f"{lines[0].rstrip(':')}: {rest} ({len(lines) - 1} more lines with -v)"]
+    print("needlegen: error: " + "\n".join(lines), file=sys.stderr)
     return code
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a usage error in one line (the usage itself is under --help)."""
+
+    def error(self, message: str):  # noqa: D401 - argparse's hook
+        self.exit(2, f"needlegen: error: {message} (see `{self.prog} --help`)\n")
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -33,8 +33,11 @@ def _seed_models_root() -> None:
         dst = _ROOT / src.name
         shutil.copytree(src, dst, ignore=shutil.ignore_patterns("build", ".gitignore"))
         cached = _CACHE / src.name
-        if cached.is_dir():
-            shutil.copytree(cached, dst / "build", dirs_exist_ok=True)
+        for lib in sorted(cached.glob("libmodel-*.so")) if cached.is_dir() else []:
+            if lib.with_suffix(".json").exists():  # a library with its build record
+                (dst / "build").mkdir(exist_ok=True)
+                shutil.copy2(lib, dst / "build" / lib.name)
+                shutil.copy2(lib.with_suffix(".json"), dst / "build" / lib.with_suffix(".json").name)
 
 
 def pytest_configure(config):
@@ -50,8 +53,10 @@ def pytest_unconfigure(config):
             if (REPO / "generated" / d.name).is_dir() and build.is_dir():
                 (_CACHE / d.name).mkdir(parents=True, exist_ok=True)
                 for lib in build.glob("libmodel-*.so"):
-                    if not (_CACHE / d.name / lib.name).exists():
+                    rec = lib.with_suffix(".json")
+                    if rec.exists() and not (_CACHE / d.name / rec.name).exists():
                         shutil.copy2(lib, _CACHE / d.name / lib.name)
+                        shutil.copy2(rec, _CACHE / d.name / rec.name)
     except OSError:
         pass
     shutil.rmtree(_ROOT, ignore_errors=True)

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import hashlib
 import json
-import re
 from collections.abc import Callable
 from pathlib import Path
 
 from needlegen.codegen.render import identity_function
-from needlegen.store.hashing import IDENTITY_SYMBOL, digest_of_texts, identity_text
+from needlegen.store.hashing import IDENTITY_MARKER, digest_of_texts, identity_text
 
 
 def restamp(model_dir: Path, edit: Callable[[dict], None]) -> None:
@@ -19,8 +18,10 @@ def restamp(model_dir: Path, edit: Callable[[dict], None]) -> None:
     meta = json.loads((model_dir / "metadata.json").read_text())
     edit(meta)
     texts = {nm: (model_dir / nm).read_text() for nm in ("model.c", "model_aux.c")}
-    head = re.split(r"\n/\* needlegen: [^\n]*\n" + IDENTITY_SYMBOL, texts["model.c"])[0]
-    texts["model.c"] = head + identity_function(identity_text(meta["model_id"], meta))
+    head = texts["model.c"].split(IDENTITY_MARKER)[0]
+    texts["model.c"] = head + identity_function(
+        identity_text(meta["model_id"], meta, digest_of_texts({**texts, "model.c": head}))
+    )
     meta["c_sha256"] = digest_of_texts(texts)
     meta["c_files"] = {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in texts.items()}
     meta["c_bytes"] = sum(len(t.encode()) for t in texts.values())

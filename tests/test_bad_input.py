@@ -7,6 +7,8 @@ import pytest
 import needlegen as ng
 from needlegen.cli import main
 
+REPO_GENERATED = __import__("pathlib").Path(__file__).resolve().parents[1] / "generated"
+
 
 @pytest.mark.parametrize(
     "values, match",
@@ -237,16 +239,93 @@ def test_an_unwritable_models_root_is_refused_before_any_derivation(tmp_path, ca
     t0 = __import__("time").perf_counter()
     assert main(["generate", "--modes", "3", "--out", str(blocker / "models")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "cannot create the models root" in err[0] and "NEEDLEGEN_MODELS" in err[0]
+    assert len(err) == 1 and "a part of its path is a file" in err[0] and "set NEEDLEGEN_MODELS" in err[0]
     assert __import__("time").perf_counter() - t0 < 5.0  # checked first, not after the derivation
 
 
-def test_writability_is_checked_with_the_permissions(tmp_path, monkeypatch):
-    from needlegen.store.locks import check_writable
+def test_writability_is_checked_with_the_permissions(tmp_path, monkeypatch, capsys):
+    import os
 
-    monkeypatch.setattr("os.access", lambda *a, **k: False)  # as for a user without write permission
-    with pytest.raises(ng.StoreError, match="is not writable"):
-        check_writable(tmp_path)
+    import needlegen.store.locks as locks
+
+    real = os.access
+    root = tmp_path / "ro"
+    root.mkdir()
+    # as for a user without write permission on this folder only (tests may run as root)
+    monkeypatch.setattr(locks.os, "access", lambda p, mode: False if os.fspath(p) == str(root) else real(p, mode))
+    with pytest.raises(ng.StoreError, match="is not writable; make it writable, or set NEEDLEGEN_MODELS"):
+        locks.check_writable(root)
+    locks.check_writable(tmp_path)  # the other folders are fine
+    assert main(["generate", "--modes", "3", "--out", str(root)]) == 2
+    assert "is not writable" in capsys.readouterr().err
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ng.StoreError, match="is a file, not a folder; remove it or set NEEDLEGEN_MODELS"):
+        locks.check_writable(blocker)
+
+
+def test_usage_errors_divergence_and_compiler_output_are_one_line(tmp_path, capsys, monkeypatch):
+    with pytest.raises(SystemExit) as stop:
+        main(["simulate", "paper-fixed", "--no-such-flag"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unrecognized arguments" in err[0] and "--help" in err[0]
+    case = _write(tmp_path, 'name = "x"\n[time]\nt_end = 0.5\n[[loads.tip]]\nforce = ["0", "0", "exp(1000*t)"]\n')
+    assert main(["simulate", str(case), "--no-plot", "--out", str(tmp_path / "out")]) == 2
+    err = [ln for ln in capsys.readouterr().err.strip().splitlines() if not ln.startswith("needlegen: ritz")]
+    errors = [ln for ln in err if ln.startswith("needlegen: error")]  # (the rest: generation progress)
+    assert len(errors) == 1 and err[-1] == errors[0] and "diverged at t =" in errors[0] and "reduce dt" in errors[0]
+
+
+def test_a_compiler_failure_is_one_line_and_complete_with_verbose(tmp_path, capsys, monkeypatch):
+    import shutil
+
+    shutil.copytree(REPO_GENERATED / "ritz-n01", tmp_path / "ritz-n01", ignore=shutil.ignore_patterns("build"))
+    fake = tmp_path / "cc"
+    fake.write_text("#!/bin/sh\necho 'model.c:1: error: this compiler always fails' >&2\necho detail >&2\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("CC", str(fake))
+    monkeypatch.setenv("NEEDLEGEN_MODELS", str(tmp_path))
+    assert main(["simulate", "paper-fixed", "--modes", "1", "--no-plot", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err[-1:]) == 1 and "this compiler always fails" in err[-1] and "more lines with -v" in err[-1]
+
+
+def test_case_values_beyond_the_numbers_are_refused(tmp_path, capsys):
+    big = _write(tmp_path, 'name = "x"\n[params]\nE = ' + "9" * 5000 + "\n")
+    assert main(["simulate", str(big), "--out", str(tmp_path / "o")]) == 2
+    assert len(capsys.readouterr().err.strip().splitlines()) == 1
+    assert main(["simulate", "paper-fixed", "--t-end", "1e300", "--dt", "1e-300", "--output-dt", "1e-300"]) == 2
+    err = capsys.readouterr().err
+    assert "at most 1e+15" in err or "at most 1e15" in err
+    with pytest.raises(ng.CaseError, match="take a larger dt"):
+        ng.cases.paper_fixed().with_time(t_end=1e300, dt=1e-300, output_dt=1e-300)
+
+
+def test_a_device_is_not_taken_for_a_folder(capsys):
+    assert main(["simulate", "/dev/null"]) == 2
+    assert "not a regular file" in capsys.readouterr().err
+
+
+def test_result_files_appear_together_and_dead_writers_temporaries_are_removed(tmp_path):
+    import subprocess
+    import sys
+
+    from needlegen.results.files import atomic_write, written_together
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    stale = tmp_path / f".tmp-x.csv.{int(dead.stdout)}-abc.csv"  # left by a killed process
+    stale.write_text("half")
+    mine = tmp_path / ".tmp-x.csv.1-abc.csv"  # pid 1 is alive: not touched
+    mine.write_text("other")
+    atomic_write(tmp_path / "x.csv", lambda p: open(p, "w").write("new"))
+    assert not stale.exists() and mine.exists() and (tmp_path / "x.csv").read_text() == "new"
+    with pytest.raises(KeyboardInterrupt):
+        with written_together():
+            atomic_write(tmp_path / "x.csv", lambda p: open(p, "w").write("newer"))
+            raise KeyboardInterrupt  # as if Ctrl-C came while the plot was drawn
+    assert (tmp_path / "x.csv").read_text() == "new"  # the old set stays whole
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".tmp-x.csv.1-abc.csv", "x.csv"]
 
 
 def test_an_internal_error_is_one_line_and_the_traceback_needs_verbose(monkeypatch, capsys):

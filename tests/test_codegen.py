@@ -44,7 +44,7 @@ def _generate_in_subprocess(root: Path, spec: str, seed: str) -> None:
 def test_same_spec_gives_the_same_bytes(tmp_path, spec, name):
     _generate_in_subprocess(tmp_path / "a", spec, "1")
     _generate_in_subprocess(tmp_path / "b", spec, "12345")
-    name = name or next((tmp_path / "a").iterdir()).name
+    name = name or next(p for p in (tmp_path / "a").iterdir() if not p.name.startswith(".")).name
     for f in FILES:
         assert (tmp_path / "a" / name / f).read_bytes() == (tmp_path / "b" / name / f).read_bytes()
 

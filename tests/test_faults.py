@@ -17,6 +17,10 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 
+def _default_sigint() -> None:  # a child of a background job inherits SIGINT ignored: restore it
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _cli(root: Path, *args: str, **kw) -> subprocess.Popen:
     env = {**os.environ, "NEEDLEGEN_MODELS": str(root)}
     return subprocess.Popen(
@@ -25,6 +29,7 @@ def _cli(root: Path, *args: str, **kw) -> subprocess.Popen:
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=_default_sigint,
         **kw,
     )
 
@@ -62,43 +67,48 @@ def test_two_processes_needing_a_missing_model_derive_it_once(tmp_path):
     assert not _leftovers(tmp_path)
 
 
+def _timed(root: Path, *args: str) -> float:
+    t0 = time.perf_counter()
+    proc = _cli(root, *args)
+    _, err = proc.communicate(timeout=600)
+    assert proc.returncode == 0, err
+    return time.perf_counter() - t0
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", [1, 2, 3])
-def test_a_generation_or_compilation_killed_at_a_random_point_is_recovered(tmp_path, seed):
-    rng = random.Random(seed)
+def test_a_generation_or_compilation_killed_at_a_random_point_is_recovered(tmp_path):
+    """SIGKILL at seeded random points over the measured length of a generation over an existing
+    model (``--force``: derivation, writing, the replace of the old folder) and of a compilation;
+    each time the folder is complete (old or new) or absent, and the next run recovers it."""
+    rng = random.Random(15)
     root = tmp_path / "models"
     clean = REPO / "generated" / "ritz-n01"
-    for what in ("generate", "compile"):
-        if what == "generate":  # killed while deriving, rendering or writing the model folder
-            args = ["generate", "--modes", "1", "--force", "--no-compile", "--out", str(root)]
-        else:  # the model is there: killed while compiling it
-            shutil.rmtree(root / "ritz-n01" / "build", ignore_errors=True)
-            args = ["generate", "--modes", "1", "--out", str(root)]
+    files = ("model.c", "model_aux.c", "casadi.json", "metadata.json")
+    gen = ["generate", "--modes", "1", "--force", "--no-compile", "--out", str(root)]
+    comp = ["generate", "--modes", "1", "--out", str(root)]
+    t_gen = _timed(root, *gen)
+    shutil.rmtree(root / "ritz-n01" / "build", ignore_errors=True)
+    t_comp = _timed(root, *comp)
+    folder = root / "ritz-n01"
+    for what, args, length in [("generate", gen, t_gen)] * 3 + [("compile", comp, t_comp)] * 3:
+        if what == "compile":
+            shutil.rmtree(folder / "build", ignore_errors=True)
         proc = _cli(root, *args)
-        time.sleep(rng.uniform(0.3, 4.0) if what == "generate" else rng.uniform(0.6, 2.5))
+        time.sleep(rng.uniform(0.4, 1.0) * length)
         proc.send_signal(signal.SIGKILL)
         proc.communicate()
-        folder = root / "ritz-n01"
-        if folder.exists():  # complete or absent, never half-written
-            for name in ("model.c", "model_aux.c", "casadi.json", "metadata.json"):
+        if folder.exists():  # complete (the old or the new model: the same bytes) or absent, never half
+            for name in files:
                 assert (folder / name).read_bytes() == (clean / name).read_bytes()
-        rerun = _cli(root, "generate", "--modes", "1", "--out", str(root))
-        out, err = rerun.communicate(timeout=600)
+        rerun = _cli(root, *comp)
+        _, err = rerun.communicate(timeout=600)
         assert rerun.returncode == 0, err
         assert not _leftovers(root), _leftovers(root)
-        for name in ("model.c", "model_aux.c", "casadi.json", "metadata.json"):
+        for name in files:
             assert (folder / name).read_bytes() == (clean / name).read_bytes()
     sim = _cli(root, "simulate", "paper-fixed", "--modes", "1", "--no-plot", "--out", str(tmp_path / "a"))
-    ref = _cli(
-        Path(os.environ["NEEDLEGEN_MODELS"]),
-        "simulate",
-        "paper-fixed",
-        "--modes",
-        "1",
-        "--no-plot",
-        "--out",
-        str(tmp_path / "b"),
-    )
+    session = Path(os.environ["NEEDLEGEN_MODELS"])
+    ref = _cli(session, "simulate", "paper-fixed", "--modes", "1", "--no-plot", "--out", str(tmp_path / "b"))
     for p in (sim, ref):
         assert p.wait(timeout=600) == 0
     assert (tmp_path / "a" / "paper-fixed.csv").read_bytes() == (tmp_path / "b" / "paper-fixed.csv").read_bytes()

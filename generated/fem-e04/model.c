@@ -12019,4 +12019,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4ae7643909104f79b5741b0f74ed3a835d6f2173ff169632a618751d7d9f569d\",\"model_id\":\"fem-e04\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"19912c45a6d004de7e859596049c615ad8acbe343baecc4a66892a9d131055b6\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"25117f8dee026b335899bd9f0bc961e4fd38dbcc0f0ee846503b7420130bdbef\"}"; }

@@ -22623,4 +22623,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"747042e16e640c9a53f5e3107cf29b5e9dfe81865b94ef92a312ecedd1d71a21\",\"model_id\":\"fem-e08\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dde0bbcc49122d800f62e76088c94daf9141c10fd6d004a74351221382f5ee63\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"8ff25a7e6c9d9735281763fc3c287594599ae6f751e46ec711cec967a9df591b\"}"; }

@@ -2213,4 +2213,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5daf5134521734f49f5dfa849dcc50ab640afaa39dd3a869d69755a605f4259b\",\"model_id\":\"ritz-n01\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f8ce7d6659b3c12f787e3dc63371aaab563e37fc128a0157098cbbf653c761ea\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"9b2d4283f8941bbe7c3269c6e7beb123240c56fbef4e40c7251cda307631dfab\"}"; }

@@ -2670,4 +2670,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d3a1d2aaa4f82276fed18b2d3b24f0eff1ae270d5311c7dab6121f02eaa9f9cf\",\"model_id\":\"ritz-n02\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ba79bba74e2a85284c741caf911e3ff11cf162277c4a8d0642991ce90cf03da6\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"e83c841948320fad8c1b4931d7f7b203ece193f37feabac5192483cdfe3dd53b\"}"; }

@@ -3646,4 +3646,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"291bd0359a540cda66b2cb2546f96e058655ac8d11b10e515fbf4defbf4b7704\",\"model_id\":\"ritz-n04\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3b97b317d99b80b9ff9cb868bb864c37d77aa1095f945ad5ddd51499134485a0\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"498f98877ae9b1d2e51e9b717269cc7a5b5c5aa3a033a8edd32979c9601e4e1c\"}"; }

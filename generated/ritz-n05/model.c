@@ -4131,4 +4131,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3dd605f48e246b7c8418b24b03e7d1d9f02fc049fcb83d815e2489a87666ea38\",\"model_id\":\"ritz-n05\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2ee9e92ab845a773ac06b07d7b66bc47ca7f9d3232d77d53280a19e884f16820\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"d382e257cad43bcc74fb67258c027517ed53ce19fabc577765e1adf018cbf3f1\"}"; }

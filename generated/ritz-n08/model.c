@@ -5595,4 +5595,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b2a047f2f7219f8678eeed47a7c1e47de6584ecea13e2532c34a9df0472b8f5b\",\"model_id\":\"ritz-n08\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"bbe0ba4f088579eb2427cea3d0a64399fd3db261c3b42a7d5ec69a0d45e12516\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"3c9992cbccefaf71a73d58f0cb893e3af15a9f05bdd819b40cff8d579a1f6d7e\"}"; }

@@ -7549,4 +7549,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"eaac305e06a173cd56549050724b6116cd4aa73919f76368ab941cafe42a57c0\",\"model_id\":\"ritz-n12\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"efa373ddb20ef74dbed733bcfa33b1f2ff3481484c33338abc70e97d7a9a2115\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"032ae6fdcf88fdffc4e51e6fa0e7c4859784ce8b08c818c92e2657da2f8b516a\"}"; }

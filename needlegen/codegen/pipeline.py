@@ -14,9 +14,10 @@ from pathlib import Path
 
 from ..errors import ModelExistsError
 from ..spec.model import ModelSpec
-from ..store.build import compile_model, find_library
+from ..store.build import compile_model, find_library, verify_library
 from ..store.files import write_model
 from ..store.folders import model_status, models_root, read_metadata
+from ..store.hashing import C_FILES
 from ..store.locks import model_lock
 from .render import RenderedModel, render
 
@@ -127,10 +128,15 @@ def generate(
                     f"{path} exists but is {'stale' if st.ok else 'corrupt'} ({st.problem}); "
                     f"pass force=True (CLI: --force) to regenerate it"
                 )
-            report = GenerationReport(spec.model_id, path, {}, int(read_metadata(path)["c_bytes"]), reused=True)
+            size = sum((path / name).stat().st_size for name in C_FILES)
+            report = GenerationReport(spec.model_id, path, {}, size, reused=True)
             if compile:
                 sha = read_metadata(path)["c_sha256"]
-                report.library = find_library(path, sha) or _compile(path, sha, say, report.timings)
+                lib = find_library(path, sha)
+                problem = verify_library(lib, sha) if lib is not None else ""
+                if problem:  # generate is the repair command: a damaged library is rebuilt
+                    log.warning("%s; rebuilding it", problem)
+                report.library = lib if lib is not None and not problem else _compile(path, sha, say, report.timings)
             return report
         timings: dict[str, float] = {}
         t0 = time.perf_counter()

@@ -18,7 +18,15 @@ import casadi as ca
 
 from ..errors import SpecError
 from ..spec.model import ModelSpec
-from ..store.hashing import C_FILES, IDENTITY_SYMBOL, c_string_literal, digest_of_texts, generator_hash, identity_text
+from ..store.hashing import (
+    C_FILES,
+    IDENTITY_MARKER,
+    IDENTITY_SYMBOL,
+    c_string_literal,
+    digest_of_texts,
+    generator_hash,
+    identity_text,
+)
 
 __all__ = ["RenderedModel", "render", "signatures", "tool_versions", "FORMAT_VERSION", "HOT_FUNCTIONS"]
 
@@ -103,7 +111,7 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
         **extra,
     }
     # the identity goes into the C text (so into the library) after everything it covers is known
-    sources[main] += identity_function(identity_text(spec.model_id, meta))
+    sources[main] += identity_function(identity_text(spec.model_id, meta, digest_of_texts(sources)))
     meta["c_sha256"] = digest_of_texts(sources)
     meta["c_files"] = {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()}
     meta["c_bytes"] = sum(len(t.encode()) for t in sources.values())
@@ -113,7 +121,4 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
 def identity_function(identity: str) -> str:
     """C text of the exported function that returns the model's identity (a JSON string)."""
     literal = c_string_literal(identity)
-    return (
-        "\n/* needlegen: which model and metadata this library was built for (checked on load) */\n"
-        f'CASADI_SYMBOL_EXPORT const char* {IDENTITY_SYMBOL}(void) {{ return "{literal}"; }}\n'
-    )
+    return IDENTITY_MARKER + f'CASADI_SYMBOL_EXPORT const char* {IDENTITY_SYMBOL}(void) {{ return "{literal}"; }}\n'

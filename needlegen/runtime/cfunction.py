@@ -32,7 +32,15 @@ class CFunction:
         self.out_names = [str(a["name"]) for a in outs]
         self.shapes_in = [tuple(int(n) for n in a["shape"]) for a in ins]
         self.shapes_out = [tuple(int(n) for n in a["shape"]) for a in outs]
-        self.fn = getattr(lib, name)
+        try:
+            self.fn = getattr(lib, name)
+        except AttributeError:
+            from ..errors import CorruptModelError
+
+            raise CorruptModelError(
+                f"the library has no function {name}: it does not belong to this model; delete its build/ "
+                "folder (it is rebuilt on next use)"
+            ) from None
         self.fn.restype = ctypes.c_int
         _check_signature(lib, name, self.shapes_in, self.shapes_out)
         work = getattr(lib, name + "_work")

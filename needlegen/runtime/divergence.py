@@ -39,8 +39,13 @@ def first_failed_step(L: float, nf: int, states: list[np.ndarray], Y: np.ndarray
 
 
 def raise_divergence(what: str, t: float, step: int, dt: float, y: np.ndarray | None, before: np.ndarray) -> None:
-    detail = f"y = {np.array2string(y, precision=4)}, " if y is not None else ""
+    detail = f"y = {one_line(y)}, " if y is not None else ""
     raise DivergenceError(
         f"{what} diverged at t = {t:.6g} s (step {step}, dt = {dt} s): {detail}"
-        f"state before = {np.array2string(before, precision=4)}; reduce dt, lower rho_inf or check the loads"
+        f"state before = {one_line(before)}; reduce dt, lower rho_inf or check the loads"
     )
+
+
+def one_line(a: np.ndarray, edge: int = 6) -> str:
+    """An array in one line of a message (the first and last ``edge`` entries of a long one)."""
+    return np.array2string(np.asarray(a), precision=4, max_line_width=10**6, threshold=2 * edge, edgeitems=edge)

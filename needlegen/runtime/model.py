@@ -26,10 +26,10 @@ import numpy as np
 from ..errors import CorruptModelError, ModelNotFoundError, NeedlegenError, ParameterError, StaleModelError
 from ..spec.model import ModelSpec
 from ..spec.parameters import Parameter, ParameterTable
-from ..store.build import compile_model, find_library, library_path
+from ..store.build import compile_model, find_library, library_path, verify_library
 from ..store.files import CASADI_FILE
-from ..store.folders import model_status, models_root, read_metadata
-from ..store.hashing import IDENTITY_SYMBOL, generator_hash, identity_text
+from ..store.folders import expected_identity, model_status, models_root, read_metadata
+from ..store.hashing import IDENTITY_SYMBOL, generator_hash
 from ..store.locks import model_lock
 from .cfunction import CFunction
 from .stepper import Stepper, identity_base
@@ -49,8 +49,9 @@ def _base(b) -> np.ndarray:
     return identity_base() if b is None else np.asarray(b, float)
 
 
-def open_library(lib: Path, meta: dict) -> ctypes.CDLL:
-    """Load the shared library ``lib`` and check that it was built for the model of ``meta``.
+def open_library(lib: Path, meta: dict, want: str) -> ctypes.CDLL:
+    """Load the shared library ``lib`` and check that it was built for the model of ``meta``: its
+    identity must be ``want`` (:func:`~needlegen.store.folders.expected_identity`).
 
     Every model library exports :data:`~needlegen.store.hashing.IDENTITY_SYMBOL`, which returns
     the model id and the digest of the metadata it was generated with; a library of another model
@@ -68,7 +69,6 @@ def open_library(lib: Path, meta: dict) -> ctypes.CDLL:
     ident_fn.restype = ctypes.c_char_p
     ident_fn.argtypes = []
     raw = ident_fn() or b""
-    want = identity_text(meta["model_id"], meta)
     if raw.decode(errors="replace") != want:
         try:
             got = json.loads(raw)
@@ -138,7 +138,10 @@ class Model:
                 else:
                     lib = found
         self.library = lib
-        self._cdll = open_library(lib, self.meta)
+        problem = verify_library(lib, sha)
+        if problem:
+            raise CorruptModelError(f"{problem}; delete {lib} (it is rebuilt from the model's C files on next use)")
+        self._cdll = open_library(lib, self.meta, expected_identity(self.path, self.meta))
         self._ext: dict[str, ca.Function] = {}
         self._local = threading.local()  # per-thread ctypes buffers (see cfunction)
         self._casadi: dict[str, ca.Function] = {}

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import ConcurrentUseError, DivergenceError, ParameterError
-from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS
+from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
 
 if TYPE_CHECKING:
     from .model import Model
@@ -108,8 +108,8 @@ class Stepper:
         # y[9] NaN; the runaway is checked every 64 steps (it costs as much as the step)
         if not y[9] <= RESIDUAL_TOL or (not k & 63 and math.hypot(y[6], y[7], y[8]) > self._runaway):
             raise DivergenceError(
-                f"step to t = {t1:.6g} s failed: y = {np.array2string(y, precision=4)}; state before "
-                f"x = {np.array2string(self.x, precision=4)}; reduce dt or check the loads"
+                f"step to t = {t1:.6g} s failed: y = {one_line(y)}; state before "
+                f"x = {one_line(self.x)}; reduce dt or check the loads"
             )
         self._k = k
         self.t = t1

@@ -34,6 +34,8 @@ from .trajectory import Trajectory
 
 #: the largest case file read (a case is a few hundred bytes; this bounds what a parser is fed)
 MAX_CASE_BYTES = 1_000_000
+#: the most steps a run may have (beyond it the step count is not a whole number in doubles)
+MAX_STEPS = 1e15
 #: what a case name may be: it names the output files (no folders, no leading dot)
 _CASE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
@@ -83,11 +85,16 @@ class Case:
         if not 0.0 <= self.rho_inf <= 1.0:
             raise CaseError(f"case {self.name!r}: rho_inf must lie in [0, 1], got {self.rho_inf}")
         ratio = self.output_dt / self.dt
+        steps = self.t_end / self.dt
+        if not (ratio < MAX_STEPS and steps < MAX_STEPS):
+            raise CaseError(
+                f"case {self.name!r}: t_end / dt = {steps:.3g} and output_dt / dt = {ratio:.3g} steps; at most "
+                f"{MAX_STEPS:.0e} are possible: take a larger dt"
+            )
         if abs(ratio - round(ratio)) > 1e-9 * ratio or round(ratio) < 1:
             raise CaseError(
                 f"case {self.name!r}: output_dt = {self.output_dt} s must be a whole multiple of dt = {self.dt} s"
             )
-        steps = self.t_end / self.dt
         if abs(steps - round(steps)) > 1e-6 * steps:
             raise CaseError(f"case {self.name!r}: t_end = {self.t_end} s must be a whole multiple of dt = {self.dt} s")
 
@@ -158,16 +165,35 @@ def _unknown(d: dict, allowed: set[str], where: str) -> None:
 
 def _num(v, where: str) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise CaseError(f"{where} must be a number, got {v!r}")
-    return float(v)
+        raise CaseError(f"{where} must be a number, got {_short(v)}")
+    try:
+        x = float(v)
+    except OverflowError:
+        raise CaseError(f"{where} = {_short(v)} is too large") from None
+    if not math.isfinite(x):
+        raise CaseError(f"{where} must be a finite number, got {x}")
+    return x
+
+
+def _short(v) -> str:
+    """repr of a value, cut to a readable length for a message."""
+    try:
+        r = repr(v)
+    except ValueError:  # an integer of more digits than Python converts to text
+        return "a number of thousands of digits"
+    return r if len(r) <= 60 else r[:57] + "..."
 
 
 def parse_case(d: dict, source: str = "case") -> Case:
     """Build a :class:`Case` from a TOML table, checking every key and value."""
     _unknown(d, _TOP, source)
+    if not isinstance(d, dict):
+        raise CaseError(f"{source}: a case is a table of keys and values")
     if "name" not in d or not isinstance(d["name"], str) or not d["name"]:
         raise CaseError(f"{source}: missing value: 'name' (a non-empty string)")
-    kw: dict = {"name": d["name"], "description": str(d.get("description", ""))}
+    if not isinstance(d.get("description", ""), str):
+        raise CaseError(f"{source}: description must be text")
+    kw: dict = {"name": d["name"], "description": d.get("description", "")}
     time = d.get("time", {})
     if not isinstance(time, dict):
         raise CaseError(f"{source}: [time] must be a table")
@@ -183,15 +209,20 @@ def parse_case(d: dict, source: str = "case") -> Case:
     if not isinstance(loads, dict):
         raise CaseError(f"{source}: [loads] must be a table")
     extra = []
-    for name, spec in loads.get("params", {}).items():
+    declared = loads.get("params", {})
+    if not isinstance(declared, dict):
+        raise CaseError(f"{source}: [loads.params] must be a table of [loads.params.NAME] tables")
+    for name, spec in declared.items():
+        where = f"{source} [loads.params.{name}]"
         if not isinstance(spec, dict):
-            raise CaseError(f"{source} [loads.params.{name}] must be a table with value, unit, doc")
-        _unknown(spec, _LPARAM, f"{source} [loads.params.{name}]")
+            raise CaseError(f"{where} must be a table with value, unit, doc")
+        _unknown(spec, _LPARAM, where)
         if "value" not in spec:
-            raise CaseError(f"{source} [loads.params.{name}]: missing value: 'value'")
-        extra.append(
-            Parameter(name, str(spec.get("unit", "-")), _num(spec["value"], f"{name}.value"), str(spec.get("doc", "")))
-        )
+            raise CaseError(f"{where}: missing value: 'value'")
+        unit, doc = spec.get("unit", "-"), spec.get("doc", "")
+        if not isinstance(unit, str) or not isinstance(doc, str):
+            raise CaseError(f"{where}: unit and doc must be text")
+        extra.append(Parameter(name, unit, _num(spec["value"], f"{where} value"), doc))
     kw["extra_params"] = tuple(extra)
     tables = {cls.table: cls for cls in LOADS.values() if cls.table}
     _unknown(loads, set(tables) | {"params"}, f"{source} [loads]")
@@ -245,14 +276,20 @@ def load_case(name_or_path: str | Path) -> Case:
     path = Path(s)
     if not path.exists():
         raise CaseError(f"{s!r} is neither a built-in case ({', '.join(BUILTIN)}) nor an existing file")
-    if not path.is_file():
+    if path.is_dir():
         raise CaseError(f"{path} is a folder, not a case file; give the path of a .toml file")
+    if not path.is_file():
+        raise CaseError(f"{path} is not a regular file (a device or a pipe); give the path of a .toml file")
     try:
-        raw = path.read_bytes()
+        size = path.stat().st_size
+        if size > MAX_CASE_BYTES:  # checked before reading: a huge file is never read
+            raise CaseError(f"{path} is {size} bytes; a case file may have at most {MAX_CASE_BYTES} bytes")
+        with path.open("rb") as fh:
+            raw = fh.read(MAX_CASE_BYTES + 1)
     except OSError as exc:
         raise CaseError(f"cannot read {path}: {exc.strerror or exc}; check its permissions") from None
     if len(raw) > MAX_CASE_BYTES:
-        raise CaseError(f"{path} is {len(raw)} bytes; a case file may have at most {MAX_CASE_BYTES} bytes")
+        raise CaseError(f"{path} has more than {MAX_CASE_BYTES} bytes; a case file may have at most that")
     try:
         text = raw.decode("utf-8-sig")  # a byte-order mark (some editors write one) is allowed
     except UnicodeDecodeError as exc:
@@ -268,6 +305,8 @@ def parse_case_text(text: str, source: str = "case") -> Case:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise CaseError(f"{source}: not valid TOML: {exc}") from None
+    except ValueError as exc:  # e.g. an integer of thousands of digits
+        raise CaseError(f"{source}: not a value needlegen can read: {str(exc)[:200]}") from None
     except RecursionError:
         raise CaseError(f"{source}: not valid TOML: arrays or tables nested too deeply") from None
     try:

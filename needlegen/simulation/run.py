@@ -121,6 +121,8 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, st
     dt = float(dt if dt is not None else case.dt)
     output_dt = float(output_dt if output_dt is not None else case.output_dt)
     t_end = float(t_end if t_end is not None else case.t_end)
+    if not (t_end / dt < 1e15 and output_dt / dt < 1e15):
+        raise CaseError(f"t_end / dt = {t_end / dt:.3g} steps; at most 1e15 are possible: take a larger dt")
     n = int(round(t_end / dt))
     every = int(round(output_dt / dt))
     if every < 1 or abs(every * dt - output_dt) > 1e-9 * output_dt:

@@ -105,6 +105,8 @@ def _fold(node: ast.AST, what: str) -> float | None:
     (``log(0)``, ``sqrt(-1)``) or is not finite (``1e999``) is refused naming the formula, and the
     backends never meet an unbounded integer power (a double's exponent is bounded)."""
     if isinstance(node, ast.Constant):
+        if not isinstance(node.value, (int, float)):  # pragma: no cover - _check admits numbers only
+            return None
         try:
             v = float(node.value)
         except OverflowError:
@@ -115,8 +117,8 @@ def _fold(node: ast.AST, what: str) -> float | None:
     if isinstance(node, ast.Name):
         return math.pi if node.id == "pi" else None
     if isinstance(node, ast.UnaryOp):
-        v = _fold(node.operand, what)
-        return None if v is None else (-v if isinstance(node.op, ast.USub) else v)
+        w = _fold(node.operand, what)
+        return None if w is None else (-w if isinstance(node.op, ast.USub) else w)
     if isinstance(node, ast.BinOp):
         a, b = _fold(node.left, what), _fold(node.right, what)
         if a is None or b is None:

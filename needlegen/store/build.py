@@ -30,6 +30,7 @@ __all__ = [
     "library_path",
     "find_library",
     "compile_model",
+    "verify_library",
 ]
 
 DEFAULT_FLAGS = ("-fPIC",)
@@ -151,9 +152,42 @@ def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str
         import casadi as ca
 
         record = {"c_sha256": sha, "compiler": compiler_identity(), "flags": list(flags), "casadi": ca.__version__}
+        record.update(_file_identity(tmp))
         (tmpdir / "lib.json").write_text(json.dumps(record, indent=1, sort_keys=True) + "\n")
         os.replace(tmpdir / "lib.json", out.with_suffix(".json"))
         os.replace(tmp, out)
     finally:
         shutil.rmtree(tmpdir, ignore_errors=True)
     return out
+
+
+def _file_identity(path: Path) -> dict:
+    data = Path(path).read_bytes()
+    return {"library_sha256": hashlib.sha256(data).hexdigest(), "bytes": len(data)}
+
+
+def verify_library(lib: Path, c_sha256: str) -> str:
+    """'' if ``lib`` is the file its build record (``libmodel-<key>.json``) describes, built from
+    the C files of digest ``c_sha256``, else the problem: a truncated, replaced or unrecorded
+    library is never handed to the dynamic loader (loading a truncated ELF file can crash the
+    process)."""
+    lib = Path(lib)
+    rec = lib.with_suffix(".json")
+    try:
+        info = json.loads(rec.read_text())
+        want = {"library_sha256": info["library_sha256"], "bytes": info["bytes"]}
+        built_from = info["c_sha256"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return f"{lib} has no readable build record ({rec.name})"
+    if built_from != c_sha256:
+        return f"{lib} was built from other C files than this model's (its build record says so: swapped)"
+    try:
+        got = _file_identity(lib)
+    except OSError as exc:
+        return f"{lib} cannot be read ({exc.strerror or exc})"
+    if got != want:
+        return (
+            f"{lib} is not the library its build record describes ({got['bytes']} bytes, recorded "
+            f"{want['bytes']}: truncated or replaced)"
+        )
+    return ""

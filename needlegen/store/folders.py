@@ -13,7 +13,7 @@ from pathlib import Path
 
 from ..errors import CorruptModelError
 
-__all__ = ["models_root", "ModelStatus", "model_status", "list_models", "read_metadata"]
+__all__ = ["models_root", "ModelStatus", "model_status", "list_models", "read_metadata", "expected_identity"]
 
 _REPO_GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
@@ -35,7 +35,7 @@ def read_metadata(model_dir: Path, verify: bool = True) -> dict:
     """A model folder's metadata, checked: valid JSON with every key, and (``verify``) matching the
     C files, whose digest it records, and whose identity records the digest of the metadata
     (:func:`~needlegen.store.hashing.identity_text`). Raises :class:`CorruptModelError` naming the fix."""
-    from .hashing import c_string_literal, identity_text, sources_digest
+    from .hashing import c_string_literal, sources_digest
 
     model_dir = Path(model_dir)
     path = model_dir / "metadata.json"
@@ -53,27 +53,56 @@ def read_metadata(model_dir: Path, verify: bool = True) -> dict:
         raise CorruptModelError(f"{path} is not valid JSON ({str(exc)[:200]}); {fix}") from None
     if not isinstance(meta, dict):
         raise CorruptModelError(f"{path} is not a JSON object; {fix}")
+    fix = f"regenerate the model with `needlegen generate {_cli_args(meta)} --force`"
     for key in _REQUIRED:
         if key not in meta:
             raise CorruptModelError(f"{path} lacks the key {key!r}; {fix}")
     if not verify:
         return meta
+    if meta["model_id"] != model_dir.name:
+        raise CorruptModelError(
+            f"{model_dir} holds model {meta['model_id']!r}, not {model_dir.name!r} (a folder copied or renamed); "
+            f"delete it and {fix.replace('regenerate', 'generate')}"
+        )
     sha = sources_digest(model_dir)  # raises CorruptModelError naming a missing file
     if sha != meta["c_sha256"]:
         raise CorruptModelError(
             f"the C files in {model_dir} do not match the hash recorded in its metadata (edited or truncated); {fix}"
         )
-    try:
-        ident = identity_text(str(meta["model_id"]), meta)
-    except (TypeError, ValueError) as exc:
-        raise CorruptModelError(f"{path} holds values that are not plain JSON ({exc}); {fix}") from None
-    literal = f'"{c_string_literal(ident)}"'.encode()
+    literal = f'"{c_string_literal(expected_identity(model_dir, meta))}"'.encode()
     if literal not in (model_dir / "model.c").read_bytes():
         raise CorruptModelError(
-            f"{path} was edited after generation (its content does not match the identity in the model's C "
-            f"files); {fix}"
+            f"{model_dir}: metadata.json or the C files were edited after generation (they do not match the "
+            f"identity in model.c); {fix}"
         )
     return meta
+
+
+def expected_identity(model_dir: Path, meta: dict) -> str:
+    """The identity (:func:`~needlegen.store.hashing.identity_text`) that this folder's metadata and C
+    text make: what model.c and the library must carry."""
+    from .hashing import C_FILES, body_digest, identity_text
+
+    texts = {}
+    for name in C_FILES:
+        try:
+            texts[name] = (Path(model_dir) / name).read_bytes().decode("utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise CorruptModelError(f"{Path(model_dir) / name} cannot be read ({exc}); regenerate the model") from None
+    try:
+        return identity_text(str(meta["model_id"]), meta, body_digest(texts))
+    except (TypeError, ValueError) as exc:
+        raise CorruptModelError(f"{model_dir}/metadata.json holds values that are not plain JSON ({exc})") from None
+
+
+def _cli_args(meta: dict) -> str:
+    """The ``needlegen generate`` options of the model a metadata names ('...' if they cannot be read)."""
+    from ..spec.model import ModelSpec
+
+    try:
+        return ModelSpec.from_json(meta["spec"]).cli_args
+    except Exception:  # noqa: BLE001 - any damage: the message falls back to a placeholder
+        return "..."
 
 
 @dataclass
@@ -99,7 +128,7 @@ class ModelStatus:
 def model_status(model_dir: Path) -> ModelStatus:
     from ..errors import SpecError
     from ..spec.model import ModelSpec
-    from .build import find_library
+    from .build import find_library, verify_library
     from .hashing import generator_hash
 
     model_dir = Path(model_dir)
@@ -117,8 +146,10 @@ def model_status(model_dir: Path) -> ModelStatus:
     except SpecError as exc:
         return ModelStatus(meta["model_id"], model_dir, False, False, False, str(exc))
     stale = meta["generator_hash"] != generator_hash(spec.plugin_sources())
-    built = find_library(model_dir, sha) is not None
-    return ModelStatus(meta["model_id"], model_dir, True, stale, built, "stale: generator changed" if stale else "")
+    lib = find_library(model_dir, sha)
+    bad = verify_library(lib, sha) if lib is not None else ""
+    problem = "; ".join(x for x in ("stale: generator changed" if stale else "", bad) if x)
+    return ModelStatus(meta["model_id"], model_dir, True, stale, lib is not None and not bad, problem)
 
 
 def list_models(root: Path | None = None) -> list[ModelStatus]:

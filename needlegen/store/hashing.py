@@ -6,10 +6,11 @@ load plugin registered from outside needlegen; a model made by other sources is 
 digest covers the model's C files (name and content, in :data:`C_FILES` order).
 
 The metadata digest covers everything in ``metadata.json`` that the runtime trusts (all of it
-but the keys derived from the C text, :data:`C_DERIVED_KEYS`). The C text carries it, in the
-model's identity (:func:`identity_text`), returned by the compiled function
-:data:`IDENTITY_SYMBOL`: a library answers which model and which metadata it was built for, so a
-library copied over another model's, or metadata edited after generation, is refused on load.
+but the keys derived from the C text, :data:`C_DERIVED_KEYS`). The C text carries it, with the
+digest of the rest of the C text, in the model's identity (:func:`identity_text`), returned by
+the compiled function :data:`IDENTITY_SYMBOL`: a library answers which model, which metadata and
+which C it was built for, so a library copied over another model's, metadata edited after
+generation or C edited with its recorded hash is refused on load.
 """
 
 from __future__ import annotations
@@ -31,7 +32,9 @@ __all__ = [
     "digest_of_texts",
     "metadata_digest",
     "identity_text",
+    "body_digest",
     "c_string_literal",
+    "IDENTITY_MARKER",
 ]
 
 _PKG = Path(__file__).resolve().parent.parent
@@ -103,9 +106,26 @@ def metadata_digest(meta: Mapping[str, Any]) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def identity_text(model_id: str, meta: Mapping[str, Any]) -> str:
-    """The identity a model's C text and library carry: format, model id and metadata digest (JSON)."""
-    record = {"format": IDENTITY_FORMAT, "metadata_sha256": metadata_digest(meta), "model_id": model_id}
+#: What precedes the identity function at the end of model.c (the C text before it is the "body").
+IDENTITY_MARKER = "\n/* needlegen: which model and metadata this library was built for (checked on load) */\n"
+
+
+def body_digest(texts: Mapping[str, str]) -> str:
+    """The C digest of a model's C texts without the identity function at the end of model.c."""
+    main = next(iter(C_FILES))
+    return digest_of_texts({**texts, main: texts[main].split(IDENTITY_MARKER, 1)[0]})
+
+
+def identity_text(model_id: str, meta: Mapping[str, Any], sources_sha256: str) -> str:
+    """The identity a model's C text and library carry (JSON): format, model id, the digest of the
+    metadata and the digest of the C text around it (:func:`body_digest`), so that neither the
+    metadata nor the rest of the C can change without the identity."""
+    record = {
+        "format": IDENTITY_FORMAT,
+        "metadata_sha256": metadata_digest(meta),
+        "model_id": model_id,
+        "sources_sha256": sources_sha256,
+    }
     return json.dumps(record, sort_keys=True, separators=(",", ":"))
 
 

@@ -34,9 +34,15 @@ TMP_SEPARATOR = "~"
 def check_writable(root: Path) -> None:
     """Create ``root`` if needed; raise :class:`StoreError` naming the fix if it cannot be written."""
     root = Path(root)
-    fix = "make it writable, or set NEEDLEGEN_MODELS (CLI: --out) to a folder you can write"
+    fix = "make it writable, or set NEEDLEGEN_MODELS to a folder you can write"
+    if root.exists() and not root.is_dir():
+        raise StoreError(f"the models root {root} is a file, not a folder; remove it or set NEEDLEGEN_MODELS")
     try:
         root.mkdir(parents=True, exist_ok=True)
+    except NotADirectoryError:
+        raise StoreError(
+            f"cannot create the models root {root}: a part of its path is a file; set NEEDLEGEN_MODELS to a folder"
+        ) from None
     except OSError as exc:
         raise StoreError(f"cannot create the models root {root} ({exc.strerror or exc}); {fix}") from None
     if not root.is_dir():
