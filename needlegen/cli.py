@@ -212,6 +212,8 @@ def cmd_simulate(args) -> int:
     else:
         if args.rho_inf is not None:
             kw["rho_inf"] = args.rho_inf
+        if args.integrator is not None:
+            kw["integrator"] = args.integrator
         with _run_progress(args, case.name) as progress:
             res = model.simulate(case, progress=progress, **kw)
     wall = time.perf_counter() - t0
@@ -394,6 +396,12 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--output-dt", type=float, help="output interval [s] (default 1e-3)")
     s.add_argument("--t-end", type=float, help="end time [s]")
     s.add_argument("--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1]")
+    s.add_argument(
+        "--integrator",
+        choices=("auto", "generalised-alpha", "exponential"),
+        help="fixed-step scheme (default: the case's, generalised-alpha): exponential is exact at any step for a "
+        "base that does not rotate; auto picks it where it applies",
+    )
     s.add_argument("--reference", action="store_true", help="use the tight-tolerance reference integrator")
     s.add_argument("--out", default="results", help="output folder")
     s.add_argument("--no-plot", action="store_true")

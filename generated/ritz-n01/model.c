@@ -18,20 +18,29 @@
 #endif
 
 /* Add prefix to internal symbols */
+#define casadi_clear CASADI_PREFIX(clear)
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_mtimes_dense CASADI_PREFIX(mtimes_dense)
+#define casadi_norm_1 CASADI_PREFIX(norm_1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -69,6 +78,35 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
+void casadi_clear(casadi_real* x, casadi_int n) {
+  casadi_int i;
+  if (x) {
+    for (i=0; i<n; ++i) *x++ = 0;
+  }
+}
+
+void casadi_mtimes_dense(const casadi_real* x, casadi_int nrow_x, casadi_int ncol_x,
+    const casadi_real* y, casadi_int ncol_y, casadi_real* z, casadi_int tr) {
+  casadi_int i, j, k;
+  if (tr) {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<ncol_x; ++j) {
+        for (k=0; k<nrow_x; ++k) {
+          z[j + i*ncol_x] += x[k + j*nrow_x] * y[k + i*nrow_x];
+        }
+      }
+    }
+  } else {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<nrow_x; ++j) {
+        for (k=0; k<ncol_x; ++k) {
+          z[j + i*nrow_x] += x[j + k*nrow_x] * y[k + i*ncol_x];
+        }
+      }
+    }
+  }
+}
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -79,6 +117,19 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
+
+casadi_real casadi_norm_1(casadi_int n, const casadi_real* x) {
+  casadi_int i;
+  casadi_real ret = 0;
+  if (x) {
+    for (i=0; i<n; ++i) ret += casadi_fabs(*x++);
+  }
+  return ret;
+}
+
+#ifndef casadi_inf
+  #define casadi_inf INFINITY
+#endif
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void model_casadi_version(int* major, int* minor, int* patch) {
@@ -96,11 +147,14 @@ static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {16, 1, 1};
 static const casadi_int casadi_s5[3] = {8, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
-static const casadi_int casadi_s7[3] = {1, 1000, 1};
-static const casadi_int casadi_s8[3] = {24, 1000, 1};
-static const casadi_int casadi_s9[3] = {3, 1000, 1};
-static const casadi_int casadi_s10[3] = {8, 1000, 1};
-static const casadi_int casadi_s11[3] = {10, 1000, 1};
+static const casadi_int casadi_s7[3] = {4, 4, 1};
+static const casadi_int casadi_s8[3] = {4, 2, 1};
+static const casadi_int casadi_s9[3] = {2, 4, 1};
+static const casadi_int casadi_s10[3] = {1, 1000, 1};
+static const casadi_int casadi_s11[3] = {24, 1000, 1};
+static const casadi_int casadi_s12[3] = {3, 1000, 1};
+static const casadi_int casadi_s13[3] = {8, 1000, 1};
+static const casadi_int casadi_s14[3] = {10, 1000, 1};
 
 static const casadi_real casadi_zeros[24000] = 
   {0.};
@@ -1465,8 +1519,962 @@ CASADI_SYMBOL_EXPORT int step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* init:(t,q[2],qd[2],b[24],p[16],u[3])->(x0[8]) */
+/* outputs9:(i0,i1[2],i2[2],i3[2],i4[24],i5[16],i6[3])->(o0[9]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75;
+  a00=arg[4]? arg[4][3] : 0;
+  a01=arg[4]? arg[4][16] : 0;
+  a02=-3.9269908169872414e-01;
+  a03=arg[5]? arg[5][5] : 0;
+  a04=(a02*a03);
+  a05=(a04*a01);
+  a06=arg[5]? arg[5][0] : 0;
+  a07=casadi_sq(a06);
+  a05=(a05*a07);
+  a08=arg[5]? arg[5][1] : 0;
+  a08=casadi_sq(a08);
+  a09=arg[5]? arg[5][2] : 0;
+  a09=casadi_sq(a09);
+  a10=(a08-a09);
+  a05=(a05*a10);
+  a11=6.1496028714886497e-01;
+  a11=(a11*a06);
+  a12=arg[1]? arg[1][0] : 0;
+  a13=(a11*a12);
+  a13=(a13*a03);
+  a14=arg[4]? arg[4][15] : 0;
+  a15=(a13*a14);
+  a15=(a15*a10);
+  a05=(a05+a15);
+  a15=(a01*a05);
+  a16=arg[5]? arg[5][13] : 0;
+  a17=7.8539816339744828e-01;
+  a17=(a17*a06);
+  a18=(a17*a03);
+  a19=(a18*a10);
+  a20=(a16+a19);
+  a21=arg[4]? arg[4][18] : 0;
+  a22=(a00*a21);
+  a23=arg[4]? arg[4][6] : 0;
+  a24=arg[4]? arg[4][19] : 0;
+  a25=(a23*a24);
+  a22=(a22+a25);
+  a25=arg[4]? arg[4][9] : 0;
+  a26=arg[4]? arg[4][20] : 0;
+  a27=(a25*a26);
+  a22=(a22+a27);
+  a27=(a20*a22);
+  a15=(a15+a27);
+  a27=arg[6]? arg[6][0] : 0;
+  a28=(a00*a27);
+  a15=(a15-a28);
+  a29=arg[6]? arg[6][1] : 0;
+  a30=(a23*a29);
+  a15=(a15-a30);
+  a31=arg[6]? arg[6][2] : 0;
+  a32=(a25*a31);
+  a15=(a15-a32);
+  a33=arg[5]? arg[5][10] : 0;
+  a34=(a00*a33);
+  a35=arg[5]? arg[5][11] : 0;
+  a36=(a23*a35);
+  a37=(a34+a36);
+  a38=arg[5]? arg[5][12] : 0;
+  a39=(a25*a38);
+  a37=(a37+a39);
+  a40=(a16*a37);
+  a15=(a15-a40);
+  a40=arg[4]? arg[4][17] : 0;
+  a41=3.9269908169872414e-01;
+  a42=(a41*a03);
+  a43=(a42*a40);
+  a43=(a43*a07);
+  a43=(a43*a10);
+  a44=-6.1496028714886497e-01;
+  a44=(a44*a06);
+  a45=arg[1]? arg[1][1] : 0;
+  a46=(a44*a45);
+  a46=(a46*a03);
+  a47=(a46*a14);
+  a47=(a47*a10);
+  a43=(a43+a47);
+  a47=(a40*a43);
+  a15=(a15-a47);
+  a47=-7.8539816339744828e-01;
+  a47=(a47*a06);
+  a48=(a47*a03);
+  a48=(a48*a10);
+  a37=(a48*a37);
+  a15=(a15+a37);
+  a37=arg[4]? arg[4][22] : 0;
+  a49=(a11*a37);
+  a49=(a49*a45);
+  a49=(a49*a03);
+  a49=(a49*a10);
+  a15=(a15+a49);
+  a49=1.2299205742977299e+00;
+  a49=(a49*a06);
+  a50=arg[2]? arg[2][1] : 0;
+  a51=(a49*a50);
+  a51=(a51*a03);
+  a51=(a51*a01);
+  a51=(a51*a10);
+  a15=(a15+a51);
+  a51=arg[4]? arg[4][23] : 0;
+  a52=(a44*a51);
+  a52=(a52*a12);
+  a52=(a52*a03);
+  a52=(a52*a10);
+  a15=(a15+a52);
+  a52=-1.2299205742977299e+00;
+  a52=(a52*a06);
+  a53=arg[2]? arg[2][0] : 0;
+  a54=(a52*a53);
+  a54=(a54*a03);
+  a54=(a54*a40);
+  a54=(a54*a10);
+  a15=(a15+a54);
+  a54=(a00*a15);
+  a55=arg[4]? arg[4][4] : 0;
+  a56=(a11*a45);
+  a56=(a56*a03);
+  a57=(a56*a01);
+  a57=(a57*a10);
+  a58=(a44*a12);
+  a58=(a58*a03);
+  a59=(a58*a40);
+  a59=(a59*a10);
+  a57=(a57+a59);
+  a59=(a40*a57);
+  a60=(a55*a21);
+  a61=arg[4]? arg[4][7] : 0;
+  a62=(a61*a24);
+  a60=(a60+a62);
+  a62=arg[4]? arg[4][10] : 0;
+  a63=(a62*a26);
+  a60=(a60+a63);
+  a63=(a20*a60);
+  a59=(a59+a63);
+  a63=(a55*a27);
+  a59=(a59-a63);
+  a64=(a61*a29);
+  a59=(a59-a64);
+  a65=(a62*a31);
+  a59=(a59-a65);
+  a66=(a55*a33);
+  a67=(a61*a35);
+  a68=(a66+a67);
+  a69=(a62*a38);
+  a68=(a68+a69);
+  a70=(a16*a68);
+  a59=(a59-a70);
+  a05=(a14*a05);
+  a59=(a59-a05);
+  a05=(a48*a68);
+  a59=(a59+a05);
+  a41=(a41*a51);
+  a41=(a41*a03);
+  a41=(a41*a07);
+  a41=(a41*a10);
+  a59=(a59+a41);
+  a41=arg[3]? arg[3][0] : 0;
+  a05=(a11*a41);
+  a05=(a05*a03);
+  a05=(a05*a10);
+  a59=(a59+a05);
+  a05=arg[4]? arg[4][21] : 0;
+  a70=(a44*a05);
+  a70=(a70*a45);
+  a70=(a70*a03);
+  a70=(a70*a10);
+  a59=(a59+a70);
+  a52=(a52*a50);
+  a52=(a52*a03);
+  a52=(a52*a14);
+  a52=(a52*a10);
+  a59=(a59+a52);
+  a52=(a55*a59);
+  a54=(a54+a52);
+  a52=arg[4]? arg[4][5] : 0;
+  a43=(a14*a43);
+  a21=(a52*a21);
+  a70=arg[4]? arg[4][8] : 0;
+  a24=(a70*a24);
+  a21=(a21+a24);
+  a24=arg[4]? arg[4][11] : 0;
+  a26=(a24*a26);
+  a21=(a21+a26);
+  a20=(a20*a21);
+  a43=(a43+a20);
+  a27=(a52*a27);
+  a43=(a43-a27);
+  a29=(a70*a29);
+  a43=(a43-a29);
+  a31=(a24*a31);
+  a43=(a43-a31);
+  a20=arg[5]? arg[5][8] : 0;
+  a26=0.;
+  a71=arg[0]? arg[0][0] : 0;
+  a72=arg[5]? arg[5][9] : 0;
+  a71=(a71-a72);
+  a72=(a26<a71);
+  a73=1.;
+  a73=(a72?a73:0);
+  a72=(!a72);
+  a71=(a71<a26);
+  a71=(!a71);
+  a26=5.0000000000000000e-01;
+  a71=(a71?a26:0);
+  a72=(a72?a71:0);
+  a73=(a73+a72);
+  a72=(a20*a73);
+  a43=(a43-a72);
+  a33=(a52*a33);
+  a35=(a70*a35);
+  a72=(a33+a35);
+  a38=(a24*a38);
+  a72=(a72+a38);
+  a16=(a16*a72);
+  a43=(a43-a16);
+  a57=(a01*a57);
+  a43=(a43-a57);
+  a48=(a48*a72);
+  a43=(a43+a48);
+  a02=(a02*a37);
+  a02=(a02*a03);
+  a02=(a02*a07);
+  a02=(a02*a10);
+  a43=(a43+a02);
+  a02=arg[3]? arg[3][1] : 0;
+  a48=(a11*a02);
+  a48=(a48*a03);
+  a48=(a48*a10);
+  a43=(a43+a48);
+  a11=(a11*a05);
+  a11=(a11*a12);
+  a11=(a11*a03);
+  a11=(a11*a10);
+  a43=(a43+a11);
+  a49=(a49*a53);
+  a49=(a49*a03);
+  a49=(a49*a14);
+  a49=(a49*a10);
+  a43=(a43+a49);
+  a49=(a52*a43);
+  a54=(a54+a49);
+  if (res[0]!=0) res[0][0]=a54;
+  a54=(a23*a15);
+  a49=(a61*a59);
+  a54=(a54+a49);
+  a49=(a70*a43);
+  a54=(a54+a49);
+  if (res[0]!=0) res[0][1]=a54;
+  a15=(a25*a15);
+  a59=(a62*a59);
+  a15=(a15+a59);
+  a43=(a24*a43);
+  a15=(a15+a43);
+  if (res[0]!=0) res[0][2]=a15;
+  a15=arg[5]? arg[5][14] : 0;
+  a43=9.8174770424681035e-02;
+  a43=(a43*a06);
+  a43=(a43*a03);
+  a08=casadi_sq(a08);
+  a09=casadi_sq(a09);
+  a08=(a08-a09);
+  a43=(a43*a08);
+  a15=(a15+a43);
+  a43=(a05*a15);
+  a09=2.6179938779914941e-01;
+  a09=(a09*a03);
+  a59=(a06*a07);
+  a54=(a09*a59);
+  a54=(a54*a10);
+  a49=casadi_sq(a12);
+  a11=(a18*a49);
+  a11=(a11*a10);
+  a54=(a54+a11);
+  a11=casadi_sq(a45);
+  a48=(a18*a11);
+  a48=(a48*a10);
+  a54=(a54+a48);
+  a48=(a05*a54);
+  a43=(a43+a48);
+  a48=(a18*a01);
+  a48=(a48*a49);
+  a48=(a48*a10);
+  a57=4.4675469440295157e-01;
+  a16=(a57*a12);
+  a16=(a16*a03);
+  a71=(a16*a14);
+  a71=(a71*a07);
+  a71=(a71*a10);
+  a48=(a48+a71);
+  a71=(a17*a12);
+  a26=(a71*a45);
+  a26=(a26*a03);
+  a74=(a26*a40);
+  a74=(a74*a10);
+  a48=(a48+a74);
+  a74=(a40*a48);
+  a43=(a43+a74);
+  a18=(a18*a40);
+  a18=(a18*a11);
+  a18=(a18*a10);
+  a74=(a57*a45);
+  a74=(a74*a03);
+  a75=(a74*a14);
+  a75=(a75*a07);
+  a75=(a75*a10);
+  a18=(a18+a75);
+  a26=(a26*a01);
+  a26=(a26*a10);
+  a18=(a18+a26);
+  a26=(a01*a18);
+  a43=(a43-a26);
+  a26=(2.*a14);
+  a71=(a71*a53);
+  a71=(a71*a03);
+  a71=(a71*a10);
+  a17=(a17*a45);
+  a17=(a17*a50);
+  a17=(a17*a03);
+  a17=(a17*a10);
+  a71=(a71+a17);
+  a26=(a26*a71);
+  a43=(a43+a26);
+  a26=(2.*a45);
+  a63=(a63+a64);
+  a63=(a63+a65);
+  a26=(a26*a63);
+  a43=(a43+a26);
+  a26=-2.;
+  a65=(a26*a12);
+  a27=(a27+a29);
+  a27=(a27+a31);
+  a65=(a65*a27);
+  a43=(a43+a65);
+  a65=(a26*a20);
+  a65=(a65*a12);
+  a65=(a65*a73);
+  a43=(a43+a65);
+  a65=-2.6179938779914941e-01;
+  a65=(a65*a05);
+  a65=(a65*a03);
+  a65=(a65*a59);
+  a65=(a65*a10);
+  a43=(a43+a65);
+  a65=(a12*a02);
+  a31=(a45*a41);
+  a65=(a65-a31);
+  a19=(a19*a65);
+  a43=(a43+a19);
+  a44=(a44*a03);
+  a44=(a44*a10);
+  a33=(a33*a12);
+  a35=(a35*a12);
+  a33=(a33+a35);
+  a38=(a38*a12);
+  a33=(a33+a38);
+  a66=(a66*a45);
+  a33=(a33-a66);
+  a67=(a67*a45);
+  a33=(a33-a67);
+  a69=(a69*a45);
+  a33=(a33-a69);
+  a33=(a44*a33);
+  a43=(a43+a33);
+  a13=(a13*a10);
+  a13=(a13*a21);
+  a43=(a43+a13);
+  a46=(a46*a10);
+  a46=(a46*a60);
+  a43=(a43+a46);
+  a46=-4.4675469440295157e-01;
+  a13=(a46*a37);
+  a13=(a13*a12);
+  a13=(a13*a03);
+  a13=(a13*a07);
+  a13=(a13*a10);
+  a43=(a43+a13);
+  a13=(a46*a51);
+  a13=(a13*a45);
+  a13=(a13*a03);
+  a13=(a13*a07);
+  a13=(a13*a10);
+  a43=(a43+a13);
+  a00=(a00*a43);
+  a27=(a06*a27);
+  a13=arg[5]? arg[5][15] : 0;
+  a33=4.9087385212340517e-02;
+  a33=(a33*a06);
+  a33=(a33*a03);
+  a33=(a33*a08);
+  a13=(a13+a33);
+  a33=(a37*a13);
+  a27=(a27+a33);
+  a33=(a37*a54);
+  a27=(a27+a33);
+  a18=(a14*a18);
+  a27=(a27+a18);
+  a09=(a09*a14);
+  a09=(a09*a59);
+  a09=(a09*a10);
+  a16=(a16*a01);
+  a16=(a16*a07);
+  a16=(a16*a10);
+  a09=(a09+a16);
+  a74=(a74*a40);
+  a74=(a74*a07);
+  a74=(a74*a10);
+  a09=(a09+a74);
+  a74=(a40*a09);
+  a27=(a27-a74);
+  a74=(2.*a01);
+  a74=(a74*a71);
+  a27=(a27+a74);
+  a26=(a26*a45);
+  a28=(a28+a30);
+  a28=(a28+a32);
+  a26=(a26*a28);
+  a27=(a27+a26);
+  a20=(a20*a06);
+  a20=(a20*a73);
+  a27=(a27+a20);
+  a20=(a14*a40);
+  a73=(a20*a15);
+  a27=(a27+a73);
+  a20=(a20*a13);
+  a27=(a27-a20);
+  a04=(a04*a07);
+  a04=(a04*a10);
+  a21=(a04*a21);
+  a27=(a27+a21);
+  a72=(a04*a72);
+  a27=(a27-a72);
+  a72=(a34*a45);
+  a21=(a36*a45);
+  a72=(a72+a21);
+  a21=(a39*a45);
+  a72=(a72+a21);
+  a72=(a44*a72);
+  a27=(a27+a72);
+  a02=(a46*a02);
+  a02=(a02*a03);
+  a02=(a02*a07);
+  a02=(a02*a10);
+  a27=(a27+a02);
+  a56=(a56*a10);
+  a56=(a56*a22);
+  a27=(a27+a56);
+  a37=(a47*a37);
+  a56=(a37*a03);
+  a56=(a56*a49);
+  a56=(a56*a10);
+  a27=(a27+a56);
+  a46=(a46*a05);
+  a05=(a46*a12);
+  a05=(a05*a03);
+  a05=(a05*a07);
+  a05=(a05*a10);
+  a27=(a27+a05);
+  a05=-8.9350938880590314e-01;
+  a56=(a05*a53);
+  a56=(a56*a03);
+  a56=(a56*a14);
+  a56=(a56*a07);
+  a56=(a56*a10);
+  a27=(a27+a56);
+  a47=(a47*a51);
+  a56=(a47*a12);
+  a56=(a56*a45);
+  a56=(a56*a03);
+  a56=(a56*a10);
+  a27=(a27+a56);
+  a56=-1.5707963267948966e+00;
+  a56=(a56*a06);
+  a49=(a56*a12);
+  a02=(a49*a53);
+  a02=(a02*a03);
+  a02=(a02*a01);
+  a02=(a02*a10);
+  a27=(a27+a02);
+  a56=(a56*a45);
+  a53=(a56*a53);
+  a53=(a53*a03);
+  a53=(a53*a40);
+  a53=(a53*a10);
+  a27=(a27+a53);
+  a53=(a55*a27);
+  a00=(a00+a53);
+  a53=(a51*a13);
+  a51=(a51*a54);
+  a53=(a53+a51);
+  a09=(a01*a09);
+  a53=(a53+a09);
+  a06=(a06*a63);
+  a53=(a53-a06);
+  a48=(a14*a48);
+  a53=(a53-a48);
+  a48=(2.*a40);
+  a48=(a48*a71);
+  a53=(a53+a48);
+  a48=(2.*a12);
+  a48=(a48*a28);
+  a53=(a53+a48);
+  a48=(a14*a01);
+  a13=(a48*a13);
+  a53=(a53+a13);
+  a48=(a48*a15);
+  a53=(a53-a48);
+  a04=(a04*a68);
+  a53=(a53+a04);
+  a42=(a42*a07);
+  a42=(a42*a10);
+  a42=(a42*a60);
+  a53=(a53+a42);
+  a57=(a57*a41);
+  a57=(a57*a03);
+  a57=(a57*a07);
+  a57=(a57*a10);
+  a53=(a53+a57);
+  a34=(a34*a12);
+  a36=(a36*a12);
+  a34=(a34+a36);
+  a39=(a39*a12);
+  a34=(a34+a39);
+  a44=(a44*a34);
+  a53=(a53-a44);
+  a47=(a47*a03);
+  a47=(a47*a11);
+  a47=(a47*a10);
+  a53=(a53+a47);
+  a58=(a58*a10);
+  a58=(a58*a22);
+  a53=(a53+a58);
+  a46=(a46*a45);
+  a46=(a46*a03);
+  a46=(a46*a07);
+  a46=(a46*a10);
+  a53=(a53+a46);
+  a05=(a05*a50);
+  a05=(a05*a03);
+  a05=(a05*a14);
+  a05=(a05*a07);
+  a05=(a05*a10);
+  a53=(a53+a05);
+  a37=(a37*a12);
+  a37=(a37*a45);
+  a37=(a37*a03);
+  a37=(a37*a10);
+  a53=(a53+a37);
+  a49=(a49*a50);
+  a49=(a49*a03);
+  a49=(a49*a01);
+  a49=(a49*a10);
+  a53=(a53+a49);
+  a56=(a56*a50);
+  a56=(a56*a03);
+  a56=(a56*a40);
+  a56=(a56*a10);
+  a53=(a53+a56);
+  a56=(a52*a53);
+  a00=(a00+a56);
+  if (res[0]!=0) res[0][3]=a00;
+  a23=(a23*a43);
+  a00=(a61*a27);
+  a23=(a23+a00);
+  a00=(a70*a53);
+  a23=(a23+a00);
+  if (res[0]!=0) res[0][4]=a23;
+  a25=(a25*a43);
+  a27=(a62*a27);
+  a25=(a25+a27);
+  a53=(a24*a53);
+  a25=(a25+a53);
+  if (res[0]!=0) res[0][5]=a25;
+  a55=(2.*a55);
+  a55=(a55*a12);
+  a52=(2.*a52);
+  a52=(a52*a45);
+  a55=(a55+a52);
+  if (res[0]!=0) res[0][6]=a55;
+  a61=(2.*a61);
+  a61=(a61*a12);
+  a70=(2.*a70);
+  a70=(a70*a45);
+  a61=(a61+a70);
+  if (res[0]!=0) res[0][7]=a61;
+  a62=(2.*a62);
+  a62=(a62*a12);
+  a24=(2.*a24);
+  a24=(a24*a45);
+  a62=(a62+a24);
+  if (res[0]!=0) res[0][8]=a62;
+  return 0;
+}
+
+/* exp_step:(x[8],t1,integ[2],b1[24],p[16],u1[3],Phi[4x4],G0[4x2],G1[4x2],Gtau[4x2],A2[2x4],gB[2],jump)->(x1[8],y1[10]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+76, *w03=w+80, *w04=w+84, *w05=w+92, w06, *w07=w+94, *w09=w+96, *w10=w+99, w11, w12;
+  casadi_real w13, w14, *w15=w+101, *w16=w+103, *w17=w+107, *w18=w+109;
+  const casadi_real **arg1=arg+13, *cr, *cs, *wr01, *wr02, *wr03, *wr04, *wr05, *wr08, *wr09;
+  casadi_clear(w00, 4);
+  wr01 = arg[6] ? arg[6] : casadi_zeros;
+  wr02 = arg[0] ? arg[0] : casadi_zeros;
+  wr03 = wr02+0;
+  casadi_mtimes_dense(wr01, 4, 4, wr03, 1, w00, 0);
+  casadi_clear(w03, 4);
+  wr04 = arg[7] ? arg[7] : casadi_zeros;
+  wr05 = wr02+6;
+  casadi_mtimes_dense(wr04, 4, 2, wr05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<4; ++i) (*rr++) += (*cs++);
+  casadi_clear(w03, 4);
+  wr02 = arg[8] ? arg[8] : casadi_zeros;
+  w06 = arg[1] ? arg[1][0] : 0;
+  casadi_clear(w07, 2);
+  wr08 = arg[3] ? arg[3] : casadi_zeros;
+  wr01 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w09);
+  arg1[0]=(&w06);
+  arg1[1]=w07;
+  arg1[2]=w07;
+  arg1[3]=wr08;
+  arg1[4]=wr01;
+  arg1[5]=w09;
+  res1[0]=w10;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w11 = 0.;
+  w12 = wr01[9];
+  w12  = (w06-w12);
+  w11  = (w11<w12);
+  w13 = 1.;
+  w13  = (w11?w13:0);
+  w11 = (! w11 );
+  w14 = 0.;
+  w12  = (w12<w14);
+  w12 = (! w12 );
+  w14 = 5.0000000000000000e-01;
+  w12  = (w12?w14:0);
+  w11  = (w11?w12:0);
+  w13 += w11;
+  casadi_copy(arg[11], 2, w07);
+  for (i=0, rr=w15, cs=w07; i<2; ++i) (*rr++)  = (w13*(*cs++));
+  for (i=0, rr=w15, cr=w10, cs=w15; i<2; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  for (i=0, rr=w05, cr=w15, cs=wr05; i<2; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  casadi_mtimes_dense(wr02, 4, 2, w05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<4; ++i) (*rr++) += (*cs++);
+  w13 = arg[12] ? arg[12][0] : 0;
+  w11 = 5.0000000000000000e-01;
+  casadi_copy(arg[2], 2, w05);
+  for (rr=(&w12), cs=w05+0; cs!=w05+1; cs+=1) *rr++ = *cs;
+  w11 *= w12;
+  w11  = (w13+w11);
+  w11  = (w11<w06);
+  casadi_clear(w03, 4);
+  casadi_mtimes_dense(wr04, 4, 2, w07, 1, w03, 0);
+  for (i=0, rr=w03, cs=w03; i<4; ++i) (*rr++)  = (w11?cs[i]:0);
+  w14 = 5.0000000000000000e-01;
+  w14 *= w12;
+  w13 -= w14;
+  w13  = (w13<w06);
+  w14 = 1.;
+  w13  = (w13?w14:0);
+  w14 = 1.;
+  w11  = (w11?w14:0);
+  w13 -= w11;
+  casadi_clear(w16, 4);
+  wr04 = arg[9] ? arg[9] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 4, 2, w07, 1, w16, 0);
+  for (i=0, rr=w16, cs=w16; i<4; ++i) (*rr++)  = (w13*(*cs++));
+  for (i=0, rr=w03, cs=w16; i<4; ++i) (*rr++) += (*cs++);
+  for (i=0, rr=w00, cs=w03; i<4; ++i) (*rr++) += (*cs++);
+  for (rr=w07, cs=w00+0; cs!=w00+2; cs+=1) *rr++ = *cs;
+  casadi_copy(w07, 2, res[0]);
+  for (rr=w05, cs=w00+2; cs!=w00+4; cs+=1) *rr++ = *cs;
+  if (res[0]) casadi_copy(w05, 2, res[0]+2);
+  casadi_clear(w17, 2);
+  wr04 = arg[10] ? arg[10] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 2, 4, w00, 1, w17, 0);
+  for (i=0, rr=w17, cs=w10; i<2; ++i) (*rr++) += (*cs++);
+  if (res[0]) casadi_copy(w17, 2, res[0]+4);
+  if (res[0]) casadi_copy(w15, 2, res[0]+6);
+  arg1[0]=(&w06);
+  arg1[1]=w07;
+  arg1[2]=w05;
+  arg1[3]=w17;
+  arg1[4]=wr08;
+  arg1[5]=wr01;
+  arg1[6]=w09;
+  res1[0]=w18;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w18, 9, res[1]);
+  w06 = 0.;
+  wr09 = wr08+15;
+  w13 = casadi_norm_1(3, wr09);
+  wr09 = wr08+21;
+  w11 = casadi_norm_1(3, wr09);
+  w13 += w11;
+  w06  = (w06<w13);
+  w13 = casadi_inf;
+  w06  = (w06?w13:0);
+  w13 = 1.0000000000000000e-300;
+  rr=w04;
+  for (i=0, cs=w07; i<2; ++i) *rr++ = *cs++;
+  for (i=0, cs=w05; i<2; ++i) *rr++ = *cs++;
+  for (i=0, cs=w17; i<2; ++i) *rr++ = *cs++;
+  for (i=0, cs=w15; i<2; ++i) *rr++ = *cs++;
+  w11 = casadi_norm_1(8, w04);
+  w14 = casadi_norm_1(9, w18);
+  w11 += w14;
+  w13 *= w11;
+  w06 += w13;
+  if (res[1]) res[1][9] = w06;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_in(void) { return 13;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_step_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t1";
+    case 2: return "integ";
+    case 3: return "b1";
+    case 4: return "p";
+    case 5: return "u1";
+    case 6: return "Phi";
+    case 7: return "G0";
+    case 8: return "G1";
+    case 9: return "Gtau";
+    case 10: return "A2";
+    case 11: return "gB";
+    case 12: return "jump";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x1";
+    case 1: return "y1";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s3;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s7;
+    case 7: return casadi_s8;
+    case 8: return casadi_s8;
+    case 9: return casadi_s8;
+    case 10: return casadi_s9;
+    case 11: return casadi_s0;
+    case 12: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 118;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 118*sizeof(casadi_real);
+  return 0;
+}
+
+/* exp_init:(t,q[2],qd[2],b[24],p[16],u[3],gB[2])->(x0[8]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, *rr, *w0=w+38, *w1=w+40, w2, *w5=w+42, *w6=w+45, w7, w8, w9;
+  const casadi_real **arg1=arg+7, *cs, *wr3, *wr4;
+  casadi_copy(arg[1], 2, w0);
+  casadi_copy(w0, 2, res[0]);
+  casadi_copy(arg[2], 2, w1);
+  if (res[0]) casadi_copy(w1, 2, res[0]+2);
+  w2 = arg[0] ? arg[0][0] : 0;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w5);
+  arg1[0]=(&w2);
+  arg1[1]=w0;
+  arg1[2]=w1;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w6;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  if (res[0]) casadi_copy(w6, 2, res[0]+4);
+  casadi_clear(w6, 2);
+  casadi_clear(w0, 2);
+  arg1[0]=(&w2);
+  arg1[1]=w6;
+  arg1[2]=w0;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w1;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w7 = 0.;
+  w8 = wr4[9];
+  w2 -= w8;
+  w7  = (w7<w2);
+  w8 = 1.;
+  w8  = (w7?w8:0);
+  w7 = (! w7 );
+  w9 = 0.;
+  w2  = (w2<w9);
+  w2 = (! w2 );
+  w9 = 5.0000000000000000e-01;
+  w2  = (w2?w9:0);
+  w7  = (w7?w2:0);
+  w8 += w7;
+  casadi_copy(arg[6], 2, w6);
+  for (i=0, rr=w6, cs=w6; i<2; ++i) (*rr++)  = (w8*(*cs++));
+  for (i=0, rr=w1, cs=w6; i<2; ++i) (*rr++) -= (*cs++);
+  if (res[0]) casadi_copy(w1, 2, res[0]+6);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_init_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    case 6: return "gB";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 47;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 47*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[2],qd[2],b[24],p[16],u[3])->(x0[8]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+38, *w1=w+40, w2, *w5=w+42, *w6=w+45;
   const casadi_real **arg1=arg+6, *wr3, *wr4;
   casadi_copy(arg[1], 2, w0);
@@ -1491,7 +2499,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -1572,7 +2580,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[8],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[8x10],y1[10x10]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+87, w01, *w02=w+95, *w05=w+97, *w06=w+100, *w07=w+108, *w08=w+118, *w09=w+128, *w10=w+138, *w11=w+148, *w12=w+158;
   casadi_real *w13=w+168, *w14=w+178, *w15=w+188, *w16=w+198;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -1741,7 +2749,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[8],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[8x100],y1[10x100]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+249, *w06=w+257, *w07=w+337, *w08=w+437, *w09=w+537, *w10=w+637, *w11=w+737, *w12=w+837, *w13=w+937, *w14=w+1037, *w15=w+1137;
   casadi_real *w16=w+1237;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -1759,7 +2767,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 80, res[0]);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -1775,7 +2783,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+80);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -1791,7 +2799,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+160);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -1807,7 +2815,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+240);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -1823,7 +2831,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+320);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -1839,7 +2847,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+400);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -1855,7 +2863,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+480);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -1871,7 +2879,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+560);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -1887,7 +2895,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+640);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -1903,7 +2911,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+720);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -1919,7 +2927,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[8],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[8x1000],y1[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+1797, *w06=w+1805, *w07=w+2605, *w08=w+3605, *w09=w+4605, *w10=w+5605, *w11=w+6605, *w12=w+7605, *w13=w+8605, *w14=w+9605, *w15=w+10605;
   casadi_real *w16=w+11605;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -1937,7 +2945,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 800, res[0]);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -1953,7 +2961,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+800);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -1969,7 +2977,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+1600);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -1985,7 +2993,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+2400);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -2001,7 +3009,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+3200);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -2017,7 +3025,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+4000);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -2033,7 +3041,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+4800);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -2049,7 +3057,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+5600);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -2065,7 +3073,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+6400);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -2081,7 +3089,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+7200);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -2097,7 +3105,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[8],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[8x1000],Y[10x1000]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+17205, *w3=w+17207, *w6=w+19207, *w8=w+35207, *w9=w+43207;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -2121,14 +3129,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 8000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -2177,19 +3185,19 @@ CASADI_SYMBOL_EXPORT const char* batch_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s7;
+    case 1: return casadi_s10;
     case 2: return casadi_s0;
-    case 3: return casadi_s8;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
-    case 5: return casadi_s9;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s11;
+    case 0: return casadi_s13;
+    case 1: return casadi_s14;
     default: return 0;
   }
 }
@@ -2213,4 +3221,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f8ce7d6659b3c12f787e3dc63371aaab563e37fc128a0157098cbbf653c761ea\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"9b2d4283f8941bbe7c3269c6e7beb123240c56fbef4e40c7251cda307631dfab\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4a09843cf41ce35cfd432d866915cde8f4c38104eff6fac9eeefea4173ad234a\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"22ac19f5a0de9d15ef408d577e9f9156b2e6fb8d4cd79d9ef0fe4044be8f77af\"}"; }

@@ -18,20 +18,29 @@
 #endif
 
 /* Add prefix to internal symbols */
+#define casadi_clear CASADI_PREFIX(clear)
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_mtimes_dense CASADI_PREFIX(mtimes_dense)
+#define casadi_norm_1 CASADI_PREFIX(norm_1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -69,6 +78,35 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
+void casadi_clear(casadi_real* x, casadi_int n) {
+  casadi_int i;
+  if (x) {
+    for (i=0; i<n; ++i) *x++ = 0;
+  }
+}
+
+void casadi_mtimes_dense(const casadi_real* x, casadi_int nrow_x, casadi_int ncol_x,
+    const casadi_real* y, casadi_int ncol_y, casadi_real* z, casadi_int tr) {
+  casadi_int i, j, k;
+  if (tr) {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<ncol_x; ++j) {
+        for (k=0; k<nrow_x; ++k) {
+          z[j + i*ncol_x] += x[k + j*nrow_x] * y[k + i*nrow_x];
+        }
+      }
+    }
+  } else {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<nrow_x; ++j) {
+        for (k=0; k<ncol_x; ++k) {
+          z[j + i*nrow_x] += x[j + k*nrow_x] * y[k + i*ncol_x];
+        }
+      }
+    }
+  }
+}
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -79,6 +117,19 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
+
+casadi_real casadi_norm_1(casadi_int n, const casadi_real* x) {
+  casadi_int i;
+  casadi_real ret = 0;
+  if (x) {
+    for (i=0; i<n; ++i) ret += casadi_fabs(*x++);
+  }
+  return ret;
+}
+
+#ifndef casadi_inf
+  #define casadi_inf INFINITY
+#endif
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void model_casadi_version(int* major, int* minor, int* patch) {
@@ -96,11 +147,14 @@ static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {16, 1, 1};
 static const casadi_int casadi_s5[3] = {2, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
-static const casadi_int casadi_s7[3] = {1, 1000, 1};
-static const casadi_int casadi_s8[3] = {24, 1000, 1};
-static const casadi_int casadi_s9[3] = {3, 1000, 1};
-static const casadi_int casadi_s10[3] = {16, 1000, 1};
-static const casadi_int casadi_s11[3] = {10, 1000, 1};
+static const casadi_int casadi_s7[3] = {8, 8, 1};
+static const casadi_int casadi_s8[3] = {8, 4, 1};
+static const casadi_int casadi_s9[3] = {4, 8, 1};
+static const casadi_int casadi_s10[3] = {1, 1000, 1};
+static const casadi_int casadi_s11[3] = {24, 1000, 1};
+static const casadi_int casadi_s12[3] = {3, 1000, 1};
+static const casadi_int casadi_s13[3] = {16, 1000, 1};
+static const casadi_int casadi_s14[3] = {10, 1000, 1};
 
 static const casadi_real casadi_zeros[24000] = 
   {0.};
@@ -1922,8 +1976,1028 @@ CASADI_SYMBOL_EXPORT int step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* init:(t,q[4],qd[4],b[24],p[16],u[3])->(x0[16]) */
+/* outputs9:(i0,i1[4],i2[4],i3[4],i4[24],i5[16],i6[3])->(o0[9]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
+  casadi_real a84, a85, a86, a87, a88, a89, a90;
+  a00=arg[4]? arg[4][3] : 0;
+  a01=arg[4]? arg[4][22] : 0;
+  a02=3.4081245505218649e-01;
+  a03=arg[5]? arg[5][0] : 0;
+  a02=(a02*a03);
+  a04=arg[1]? arg[1][3] : 0;
+  a05=(a02*a04);
+  a06=arg[5]? arg[5][5] : 0;
+  a05=(a05*a06);
+  a07=arg[5]? arg[5][1] : 0;
+  a07=casadi_sq(a07);
+  a08=arg[5]? arg[5][2] : 0;
+  a08=casadi_sq(a08);
+  a09=(a07-a08);
+  a05=(a05*a09);
+  a10=6.1496028714886497e-01;
+  a10=(a10*a03);
+  a11=arg[1]? arg[1][2] : 0;
+  a12=(a10*a11);
+  a12=(a12*a06);
+  a12=(a12*a09);
+  a05=(a05+a12);
+  a12=(a01*a05);
+  a13=arg[4]? arg[4][16] : 0;
+  a14=arg[4]? arg[4][15] : 0;
+  a15=arg[1]? arg[1][1] : 0;
+  a16=(a02*a15);
+  a16=(a16*a06);
+  a16=(a16*a09);
+  a17=arg[1]? arg[1][0] : 0;
+  a18=(a10*a17);
+  a18=(a18*a06);
+  a18=(a18*a09);
+  a16=(a16+a18);
+  a18=(a14*a16);
+  a19=-3.9269908169872414e-01;
+  a20=(a19*a06);
+  a21=(a20*a13);
+  a22=casadi_sq(a03);
+  a21=(a21*a22);
+  a21=(a21*a09);
+  a18=(a18+a21);
+  a21=(a13*a18);
+  a12=(a12+a21);
+  a21=arg[5]? arg[5][13] : 0;
+  a23=7.8539816339744828e-01;
+  a23=(a23*a03);
+  a24=(a23*a06);
+  a25=(a24*a09);
+  a26=(a21+a25);
+  a27=arg[4]? arg[4][18] : 0;
+  a28=(a00*a27);
+  a29=arg[4]? arg[4][6] : 0;
+  a30=arg[4]? arg[4][19] : 0;
+  a31=(a29*a30);
+  a28=(a28+a31);
+  a31=arg[4]? arg[4][9] : 0;
+  a32=arg[4]? arg[4][20] : 0;
+  a33=(a31*a32);
+  a28=(a28+a33);
+  a33=(a26*a28);
+  a12=(a12+a33);
+  a33=arg[6]? arg[6][0] : 0;
+  a34=(a00*a33);
+  a12=(a12-a34);
+  a35=arg[6]? arg[6][1] : 0;
+  a36=(a29*a35);
+  a12=(a12-a36);
+  a37=arg[6]? arg[6][2] : 0;
+  a38=(a31*a37);
+  a12=(a12-a38);
+  a39=arg[4]? arg[4][23] : 0;
+  a40=(a39*a16);
+  a12=(a12-a40);
+  a40=arg[5]? arg[5][10] : 0;
+  a41=(a00*a40);
+  a42=arg[5]? arg[5][11] : 0;
+  a43=(a29*a42);
+  a44=(a41+a43);
+  a45=arg[5]? arg[5][12] : 0;
+  a46=(a31*a45);
+  a44=(a44+a46);
+  a47=(a21*a44);
+  a12=(a12-a47);
+  a47=arg[4]? arg[4][17] : 0;
+  a48=3.9269908169872414e-01;
+  a49=(a48*a06);
+  a50=(a49*a47);
+  a50=(a50*a22);
+  a50=(a50*a09);
+  a51=(a14*a05);
+  a50=(a50-a51);
+  a51=(a47*a50);
+  a12=(a12-a51);
+  a51=-2.;
+  a52=(a51*a47);
+  a53=arg[2]? arg[2][1] : 0;
+  a54=(a02*a53);
+  a54=(a54*a06);
+  a54=(a54*a09);
+  a55=arg[2]? arg[2][0] : 0;
+  a56=(a10*a55);
+  a56=(a56*a06);
+  a56=(a56*a09);
+  a54=(a54+a56);
+  a56=(a52*a54);
+  a12=(a12+a56);
+  a56=(2.*a13);
+  a57=arg[2]? arg[2][3] : 0;
+  a58=(a02*a57);
+  a58=(a58*a06);
+  a58=(a58*a09);
+  a59=arg[2]? arg[2][2] : 0;
+  a60=(a10*a59);
+  a60=(a60*a06);
+  a60=(a60*a09);
+  a58=(a58+a60);
+  a60=(a56*a58);
+  a12=(a12+a60);
+  a60=-7.8539816339744828e-01;
+  a60=(a60*a03);
+  a60=(a60*a06);
+  a60=(a60*a09);
+  a44=(a60*a44);
+  a12=(a12+a44);
+  a44=(a00*a12);
+  a61=arg[4]? arg[4][4] : 0;
+  a62=(a13*a05);
+  a63=(a47*a16);
+  a62=(a62-a63);
+  a63=(a47*a62);
+  a64=(a61*a27);
+  a65=arg[4]? arg[4][7] : 0;
+  a66=(a65*a30);
+  a64=(a64+a66);
+  a66=arg[4]? arg[4][10] : 0;
+  a67=(a66*a32);
+  a64=(a64+a67);
+  a67=(a26*a64);
+  a63=(a63+a67);
+  a67=(a61*a33);
+  a63=(a63-a67);
+  a68=(a65*a35);
+  a63=(a63-a68);
+  a69=(a66*a37);
+  a63=(a63-a69);
+  a70=arg[4]? arg[4][21] : 0;
+  a71=(a70*a05);
+  a63=(a63-a71);
+  a71=(a61*a40);
+  a72=(a65*a42);
+  a73=(a71+a72);
+  a74=(a66*a45);
+  a73=(a73+a74);
+  a75=(a21*a73);
+  a63=(a63-a75);
+  a18=(a14*a18);
+  a63=(a63-a18);
+  a18=(a51*a14);
+  a58=(a18*a58);
+  a63=(a63+a58);
+  a58=(a60*a73);
+  a63=(a63+a58);
+  a48=(a48*a39);
+  a48=(a48*a06);
+  a48=(a48*a22);
+  a48=(a48*a09);
+  a63=(a63+a48);
+  a48=arg[3]? arg[3][1] : 0;
+  a58=(a02*a48);
+  a58=(a58*a06);
+  a58=(a58*a09);
+  a63=(a63+a58);
+  a58=arg[3]? arg[3][0] : 0;
+  a75=(a10*a58);
+  a75=(a75*a06);
+  a75=(a75*a09);
+  a63=(a63+a75);
+  a75=(a61*a63);
+  a44=(a44+a75);
+  a75=arg[4]? arg[4][5] : 0;
+  a76=(a70*a16);
+  a50=(a14*a50);
+  a76=(a76+a50);
+  a27=(a75*a27);
+  a50=arg[4]? arg[4][8] : 0;
+  a30=(a50*a30);
+  a27=(a27+a30);
+  a30=arg[4]? arg[4][11] : 0;
+  a32=(a30*a32);
+  a27=(a27+a32);
+  a26=(a26*a27);
+  a76=(a76+a26);
+  a33=(a75*a33);
+  a76=(a76-a33);
+  a35=(a50*a35);
+  a76=(a76-a35);
+  a37=(a30*a37);
+  a76=(a76-a37);
+  a26=arg[5]? arg[5][8] : 0;
+  a32=0.;
+  a77=arg[0]? arg[0][0] : 0;
+  a78=arg[5]? arg[5][9] : 0;
+  a77=(a77-a78);
+  a78=(a32<a77);
+  a79=1.;
+  a79=(a78?a79:0);
+  a78=(!a78);
+  a77=(a77<a32);
+  a77=(!a77);
+  a32=5.0000000000000000e-01;
+  a77=(a77?a32:0);
+  a78=(a78?a77:0);
+  a79=(a79+a78);
+  a78=(a26*a79);
+  a76=(a76-a78);
+  a40=(a75*a40);
+  a42=(a50*a42);
+  a78=(a40+a42);
+  a45=(a30*a45);
+  a78=(a78+a45);
+  a21=(a21*a78);
+  a76=(a76-a21);
+  a62=(a13*a62);
+  a76=(a76-a62);
+  a62=(2.*a14);
+  a54=(a62*a54);
+  a76=(a76+a54);
+  a60=(a60*a78);
+  a76=(a76+a60);
+  a19=(a19*a01);
+  a19=(a19*a06);
+  a19=(a19*a22);
+  a19=(a19*a09);
+  a76=(a76+a19);
+  a19=arg[3]? arg[3][3] : 0;
+  a02=(a02*a19);
+  a02=(a02*a06);
+  a02=(a02*a09);
+  a76=(a76+a02);
+  a02=arg[3]? arg[3][2] : 0;
+  a10=(a10*a02);
+  a10=(a10*a06);
+  a10=(a10*a09);
+  a76=(a76+a10);
+  a10=(a75*a76);
+  a44=(a44+a10);
+  if (res[0]!=0) res[0][0]=a44;
+  a44=(a29*a12);
+  a10=(a65*a63);
+  a44=(a44+a10);
+  a10=(a50*a76);
+  a44=(a44+a10);
+  if (res[0]!=0) res[0][1]=a44;
+  a12=(a31*a12);
+  a63=(a66*a63);
+  a12=(a12+a63);
+  a76=(a30*a76);
+  a12=(a12+a76);
+  if (res[0]!=0) res[0][2]=a12;
+  a12=arg[5]? arg[5][14] : 0;
+  a76=9.8174770424681035e-02;
+  a76=(a76*a03);
+  a76=(a76*a06);
+  a07=casadi_sq(a07);
+  a08=casadi_sq(a08);
+  a07=(a07-a08);
+  a76=(a76*a07);
+  a12=(a12+a76);
+  a76=(a70*a12);
+  a08=2.6179938779914941e-01;
+  a08=(a08*a06);
+  a63=(a03*a22);
+  a44=(a08*a63);
+  a44=(a44*a09);
+  a10=casadi_sq(a17);
+  a10=(a24*a10);
+  a10=(a10*a09);
+  a44=(a44+a10);
+  a60=casadi_sq(a11);
+  a24=(a24*a60);
+  a24=(a24*a09);
+  a44=(a44+a24);
+  a60=7.8539816339744861e-01;
+  a60=(a60*a03);
+  a54=(a60*a06);
+  a21=casadi_sq(a15);
+  a21=(a54*a21);
+  a21=(a21*a09);
+  a44=(a44+a21);
+  a77=casadi_sq(a04);
+  a77=(a54*a77);
+  a77=(a77*a09);
+  a44=(a44+a77);
+  a32=(a70*a44);
+  a76=(a76+a32);
+  a32=7.1288067718055778e-02;
+  a80=(a32*a15);
+  a80=(a80*a06);
+  a80=(a80*a22);
+  a80=(a80*a09);
+  a81=4.4675469440295157e-01;
+  a82=(a81*a17);
+  a82=(a82*a06);
+  a82=(a82*a22);
+  a82=(a82*a09);
+  a80=(a80+a82);
+  a82=(a14*a80);
+  a10=(a10+a21);
+  a21=(a13*a10);
+  a82=(a82+a21);
+  a21=(a23*a17);
+  a83=(a21*a11);
+  a83=(a83*a06);
+  a83=(a83*a09);
+  a84=(a60*a15);
+  a85=(a84*a04);
+  a85=(a85*a06);
+  a85=(a85*a09);
+  a83=(a83+a85);
+  a85=(a47*a83);
+  a82=(a82+a85);
+  a85=(a47*a82);
+  a76=(a76+a85);
+  a85=(a16*a27);
+  a76=(a76+a85);
+  a85=(a01*a80);
+  a76=(a76-a85);
+  a85=(a32*a04);
+  a85=(a85*a06);
+  a85=(a85*a22);
+  a85=(a85*a09);
+  a86=(a81*a11);
+  a86=(a86*a06);
+  a86=(a86*a22);
+  a86=(a86*a09);
+  a85=(a85+a86);
+  a86=(a39*a85);
+  a76=(a76-a86);
+  a86=(a14*a85);
+  a87=(a13*a83);
+  a86=(a86+a87);
+  a24=(a24+a77);
+  a77=(a47*a24);
+  a86=(a86+a77);
+  a77=(a13*a86);
+  a76=(a76-a77);
+  a77=(2.*a17);
+  a87=-2.0000000000000009e+00;
+  a88=(a87*a15);
+  a77=(a77+a88);
+  a33=(a33+a35);
+  a33=(a33+a37);
+  a37=(a77*a33);
+  a76=(a76-a37);
+  a37=2.0000000000000009e+00;
+  a35=(a37*a04);
+  a88=(a51*a11);
+  a35=(a35+a88);
+  a67=(a67+a68);
+  a67=(a67+a69);
+  a35=(a35*a67);
+  a76=(a76-a35);
+  a35=(a05*a64);
+  a76=(a76-a35);
+  a35=(a21*a55);
+  a35=(a35*a06);
+  a35=(a35*a09);
+  a23=(a23*a11);
+  a69=(a23*a59);
+  a69=(a69*a06);
+  a69=(a69*a09);
+  a68=(a35+a69);
+  a88=(a84*a53);
+  a88=(a88*a06);
+  a88=(a88*a09);
+  a68=(a68+a88);
+  a60=(a60*a04);
+  a89=(a60*a57);
+  a89=(a89*a06);
+  a89=(a89*a09);
+  a68=(a68+a89);
+  a62=(a62*a68);
+  a76=(a76+a62);
+  a62=(a26*a77);
+  a62=(a62*a79);
+  a76=(a76-a62);
+  a62=-2.6179938779914941e-01;
+  a62=(a62*a70);
+  a62=(a62*a06);
+  a62=(a62*a63);
+  a62=(a62*a09);
+  a76=(a76+a62);
+  a62=(a17*a02);
+  a90=(a11*a58);
+  a62=(a62-a90);
+  a25=(a25*a62);
+  a76=(a76+a25);
+  a54=(a54*a09);
+  a25=(a15*a19);
+  a62=(a04*a48);
+  a25=(a25-a62);
+  a54=(a54*a25);
+  a76=(a76+a54);
+  a54=-3.4081245505218649e-01;
+  a54=(a54*a03);
+  a54=(a54*a06);
+  a54=(a54*a09);
+  a25=(a40*a15);
+  a62=(a42*a15);
+  a25=(a25+a62);
+  a62=(a45*a15);
+  a25=(a25+a62);
+  a62=(a71*a04);
+  a25=(a25-a62);
+  a62=(a72*a04);
+  a25=(a25-a62);
+  a62=(a74*a04);
+  a25=(a25-a62);
+  a25=(a54*a25);
+  a76=(a76+a25);
+  a25=-6.1496028714886497e-01;
+  a25=(a25*a03);
+  a25=(a25*a06);
+  a25=(a25*a09);
+  a40=(a40*a17);
+  a42=(a42*a17);
+  a40=(a40+a42);
+  a45=(a45*a17);
+  a40=(a40+a45);
+  a71=(a71*a11);
+  a40=(a40-a71);
+  a72=(a72*a11);
+  a40=(a40-a72);
+  a74=(a74*a11);
+  a40=(a40-a74);
+  a40=(a25*a40);
+  a76=(a76+a40);
+  a00=(a00*a76);
+  a33=(a03*a33);
+  a40=arg[5]? arg[5][15] : 0;
+  a74=4.9087385212340517e-02;
+  a74=(a74*a03);
+  a74=(a74*a06);
+  a74=(a74*a07);
+  a40=(a40+a74);
+  a74=(a01*a40);
+  a33=(a33+a74);
+  a74=(a01*a44);
+  a33=(a33+a74);
+  a86=(a14*a86);
+  a33=(a33+a86);
+  a05=(a05*a28);
+  a33=(a33+a05);
+  a05=(a70*a80);
+  a33=(a33-a05);
+  a10=(a01*a10);
+  a33=(a33-a10);
+  a10=(a39*a83);
+  a33=(a33-a10);
+  a80=(a13*a80);
+  a10=(a47*a85);
+  a80=(a80+a10);
+  a08=(a08*a14);
+  a08=(a08*a63);
+  a08=(a08*a09);
+  a80=(a80+a08);
+  a08=(a47*a80);
+  a33=(a33-a08);
+  a08=(2.*a11);
+  a87=(a87*a04);
+  a08=(a08+a87);
+  a34=(a34+a36);
+  a34=(a34+a38);
+  a38=(a08*a34);
+  a33=(a33-a38);
+  a38=(a32*a53);
+  a38=(a38*a06);
+  a38=(a38*a22);
+  a38=(a38*a09);
+  a36=(a81*a55);
+  a36=(a36*a06);
+  a36=(a36*a22);
+  a36=(a36*a09);
+  a38=(a38+a36);
+  a38=(a18*a38);
+  a33=(a33+a38);
+  a38=(a51*a13);
+  a35=(a35+a88);
+  a35=(a38*a35);
+  a33=(a33+a35);
+  a23=(a23*a55);
+  a23=(a23*a06);
+  a23=(a23*a09);
+  a60=(a60*a53);
+  a60=(a60*a06);
+  a60=(a60*a09);
+  a23=(a23+a60);
+  a23=(a52*a23);
+  a33=(a33+a23);
+  a56=(a56*a68);
+  a33=(a33+a56);
+  a26=(a26*a03);
+  a26=(a26*a79);
+  a33=(a33+a26);
+  a26=(a14*a47);
+  a79=(a26*a12);
+  a33=(a33+a79);
+  a26=(a26*a40);
+  a33=(a33-a26);
+  a20=(a20*a22);
+  a20=(a20*a09);
+  a27=(a20*a27);
+  a33=(a33+a27);
+  a78=(a20*a78);
+  a33=(a33-a78);
+  a78=-7.1288067718055778e-02;
+  a78=(a78*a19);
+  a78=(a78*a06);
+  a78=(a78*a22);
+  a78=(a78*a09);
+  a33=(a33+a78);
+  a78=(a41*a04);
+  a19=(a43*a04);
+  a78=(a78+a19);
+  a04=(a46*a04);
+  a78=(a78+a04);
+  a78=(a54*a78);
+  a33=(a33+a78);
+  a78=(a41*a11);
+  a04=(a43*a11);
+  a78=(a78+a04);
+  a11=(a46*a11);
+  a78=(a78+a11);
+  a78=(a25*a78);
+  a33=(a33+a78);
+  a78=-4.4675469440295157e-01;
+  a78=(a78*a02);
+  a78=(a78*a06);
+  a78=(a78*a22);
+  a78=(a78*a09);
+  a33=(a33+a78);
+  a78=(a61*a33);
+  a00=(a00+a78);
+  a78=(a39*a40);
+  a44=(a39*a44);
+  a78=(a78+a44);
+  a80=(a13*a80);
+  a78=(a78+a80);
+  a03=(a03*a67);
+  a78=(a78-a03);
+  a70=(a70*a85);
+  a78=(a78-a70);
+  a01=(a01*a83);
+  a78=(a78-a01);
+  a39=(a39*a24);
+  a78=(a78-a39);
+  a82=(a14*a82);
+  a78=(a78-a82);
+  a37=(a37*a15);
+  a51=(a51*a17);
+  a37=(a37+a51);
+  a37=(a37*a34);
+  a78=(a78-a37);
+  a16=(a16*a28);
+  a78=(a78-a16);
+  a16=(a32*a57);
+  a16=(a16*a06);
+  a16=(a16*a22);
+  a16=(a16*a09);
+  a28=(a81*a59);
+  a28=(a28*a06);
+  a28=(a28*a22);
+  a28=(a28*a09);
+  a16=(a16+a28);
+  a18=(a18*a16);
+  a78=(a78+a18);
+  a21=(a21*a59);
+  a21=(a21*a06);
+  a21=(a21*a09);
+  a84=(a84*a57);
+  a84=(a84*a06);
+  a84=(a84*a09);
+  a21=(a21+a84);
+  a38=(a38*a21);
+  a78=(a78+a38);
+  a69=(a69+a89);
+  a52=(a52*a69);
+  a78=(a78+a52);
+  a47=(2.*a47);
+  a47=(a47*a68);
+  a78=(a78+a47);
+  a14=(a14*a13);
+  a40=(a14*a40);
+  a78=(a78+a40);
+  a14=(a14*a12);
+  a78=(a78-a14);
+  a20=(a20*a73);
+  a78=(a78+a20);
+  a49=(a49*a22);
+  a49=(a49*a09);
+  a49=(a49*a64);
+  a78=(a78+a49);
+  a32=(a32*a48);
+  a32=(a32*a06);
+  a32=(a32*a22);
+  a32=(a32*a09);
+  a78=(a78+a32);
+  a81=(a81*a58);
+  a81=(a81*a06);
+  a81=(a81*a22);
+  a81=(a81*a09);
+  a78=(a78+a81);
+  a81=(a41*a15);
+  a09=(a43*a15);
+  a81=(a81+a09);
+  a15=(a46*a15);
+  a81=(a81+a15);
+  a54=(a54*a81);
+  a78=(a78-a54);
+  a41=(a41*a17);
+  a43=(a43*a17);
+  a41=(a41+a43);
+  a46=(a46*a17);
+  a41=(a41+a46);
+  a25=(a25*a41);
+  a78=(a78-a25);
+  a25=(a75*a78);
+  a00=(a00+a25);
+  if (res[0]!=0) res[0][3]=a00;
+  a29=(a29*a76);
+  a00=(a65*a33);
+  a29=(a29+a00);
+  a00=(a50*a78);
+  a29=(a29+a00);
+  if (res[0]!=0) res[0][4]=a29;
+  a31=(a31*a76);
+  a33=(a66*a33);
+  a31=(a31+a33);
+  a78=(a30*a78);
+  a31=(a31+a78);
+  if (res[0]!=0) res[0][5]=a31;
+  a61=(a61*a77);
+  a75=(a75*a08);
+  a61=(a61+a75);
+  if (res[0]!=0) res[0][6]=a61;
+  a65=(a65*a77);
+  a50=(a50*a08);
+  a65=(a65+a50);
+  if (res[0]!=0) res[0][7]=a65;
+  a66=(a66*a77);
+  a30=(a30*a08);
+  a66=(a66+a30);
+  if (res[0]!=0) res[0][8]=a66;
+  return 0;
+}
+
+/* exp_step:(x[16],t1,integ[2],b1[24],p[16],u1[3],Phi[8x8],G0[8x4],G1[8x4],Gtau[8x4],A2[4x8],gB[4],jump)->(x1[16],y1[10]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+91, *w02=w+99, *w03=w+115, *w05=w+123, w07, *w08=w+127, *w10=w+131, *w11=w+134, w12, w13;
+  casadi_real w14, w15, *w16=w+138, *w17=w+142, *w18=w+144, *w19=w+152, *w20=w+156;
+  const casadi_real **arg1=arg+13, *cr, *cs, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr09, *wr10;
+  casadi_clear(w00, 8);
+  wr01 = arg[6] ? arg[6] : casadi_zeros;
+  wr02 = arg[0] ? arg[0] : casadi_zeros;
+  wr03 = wr02+0;
+  casadi_mtimes_dense(wr01, 8, 8, wr03, 1, w00, 0);
+  casadi_clear(w03, 8);
+  wr04 = arg[7] ? arg[7] : casadi_zeros;
+  wr05 = wr02+12;
+  casadi_mtimes_dense(wr04, 8, 4, wr05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<8; ++i) (*rr++) += (*cs++);
+  casadi_clear(w03, 8);
+  wr06 = arg[8] ? arg[8] : casadi_zeros;
+  w07 = arg[1] ? arg[1][0] : 0;
+  casadi_clear(w08, 4);
+  wr09 = arg[3] ? arg[3] : casadi_zeros;
+  wr02 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w10);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w08;
+  arg1[3]=wr09;
+  arg1[4]=wr02;
+  arg1[5]=w10;
+  res1[0]=w11;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w12 = 0.;
+  w13 = wr02[9];
+  w13  = (w07-w13);
+  w12  = (w12<w13);
+  w14 = 1.;
+  w14  = (w12?w14:0);
+  w12 = (! w12 );
+  w15 = 0.;
+  w13  = (w13<w15);
+  w13 = (! w13 );
+  w15 = 5.0000000000000000e-01;
+  w13  = (w13?w15:0);
+  w12  = (w12?w13:0);
+  w14 += w12;
+  casadi_copy(arg[11], 4, w08);
+  for (i=0, rr=w16, cs=w08; i<4; ++i) (*rr++)  = (w14*(*cs++));
+  for (i=0, rr=w16, cr=w11, cs=w16; i<4; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  for (i=0, rr=w05, cr=w16, cs=wr05; i<4; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  casadi_mtimes_dense(wr06, 8, 4, w05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<8; ++i) (*rr++) += (*cs++);
+  w14 = arg[12] ? arg[12][0] : 0;
+  w12 = 5.0000000000000000e-01;
+  casadi_copy(arg[2], 2, w17);
+  for (rr=(&w13), cs=w17+0; cs!=w17+1; cs+=1) *rr++ = *cs;
+  w12 *= w13;
+  w12  = (w14+w12);
+  w12  = (w12<w07);
+  casadi_clear(w03, 8);
+  casadi_mtimes_dense(wr04, 8, 4, w08, 1, w03, 0);
+  for (i=0, rr=w03, cs=w03; i<8; ++i) (*rr++)  = (w12?cs[i]:0);
+  w15 = 5.0000000000000000e-01;
+  w15 *= w13;
+  w14 -= w15;
+  w14  = (w14<w07);
+  w15 = 1.;
+  w14  = (w14?w15:0);
+  w15 = 1.;
+  w12  = (w12?w15:0);
+  w14 -= w12;
+  casadi_clear(w18, 8);
+  wr04 = arg[9] ? arg[9] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 8, 4, w08, 1, w18, 0);
+  for (i=0, rr=w18, cs=w18; i<8; ++i) (*rr++)  = (w14*(*cs++));
+  for (i=0, rr=w03, cs=w18; i<8; ++i) (*rr++) += (*cs++);
+  for (i=0, rr=w00, cs=w03; i<8; ++i) (*rr++) += (*cs++);
+  for (rr=w08, cs=w00+0; cs!=w00+4; cs+=1) *rr++ = *cs;
+  casadi_copy(w08, 4, res[0]);
+  for (rr=w05, cs=w00+4; cs!=w00+8; cs+=1) *rr++ = *cs;
+  if (res[0]) casadi_copy(w05, 4, res[0]+4);
+  casadi_clear(w19, 4);
+  wr04 = arg[10] ? arg[10] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 4, 8, w00, 1, w19, 0);
+  for (i=0, rr=w19, cs=w11; i<4; ++i) (*rr++) += (*cs++);
+  if (res[0]) casadi_copy(w19, 4, res[0]+8);
+  if (res[0]) casadi_copy(w16, 4, res[0]+12);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w05;
+  arg1[3]=w19;
+  arg1[4]=wr09;
+  arg1[5]=wr02;
+  arg1[6]=w10;
+  res1[0]=w20;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w20, 9, res[1]);
+  w07 = 0.;
+  wr10 = wr09+15;
+  w14 = casadi_norm_1(3, wr10);
+  wr10 = wr09+21;
+  w12 = casadi_norm_1(3, wr10);
+  w14 += w12;
+  w07  = (w07<w14);
+  w14 = casadi_inf;
+  w07  = (w07?w14:0);
+  w14 = 1.0000000000000000e-300;
+  rr=w02;
+  for (i=0, cs=w08; i<4; ++i) *rr++ = *cs++;
+  for (i=0, cs=w05; i<4; ++i) *rr++ = *cs++;
+  for (i=0, cs=w19; i<4; ++i) *rr++ = *cs++;
+  for (i=0, cs=w16; i<4; ++i) *rr++ = *cs++;
+  w12 = casadi_norm_1(16, w02);
+  w15 = casadi_norm_1(9, w20);
+  w12 += w15;
+  w14 *= w12;
+  w07 += w14;
+  if (res[1]) res[1][9] = w07;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_in(void) { return 13;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_step_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t1";
+    case 2: return "integ";
+    case 3: return "b1";
+    case 4: return "p";
+    case 5: return "u1";
+    case 6: return "Phi";
+    case 7: return "G0";
+    case 8: return "G1";
+    case 9: return "Gtau";
+    case 10: return "A2";
+    case 11: return "gB";
+    case 12: return "jump";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x1";
+    case 1: return "y1";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s3;
+    case 2: return casadi_s5;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s7;
+    case 7: return casadi_s8;
+    case 8: return casadi_s8;
+    case 9: return casadi_s8;
+    case 10: return casadi_s9;
+    case 11: return casadi_s0;
+    case 12: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s6;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 165;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 165*sizeof(casadi_real);
+  return 0;
+}
+
+/* exp_init:(t,q[4],qd[4],b[24],p[16],u[3],gB[4])->(x0[16]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, *rr, *w0=w+55, *w1=w+59, w2, *w5=w+63, *w6=w+66, w7, w8, w9;
+  const casadi_real **arg1=arg+7, *cs, *wr3, *wr4;
+  casadi_copy(arg[1], 4, w0);
+  casadi_copy(w0, 4, res[0]);
+  casadi_copy(arg[2], 4, w1);
+  if (res[0]) casadi_copy(w1, 4, res[0]+4);
+  w2 = arg[0] ? arg[0][0] : 0;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w5);
+  arg1[0]=(&w2);
+  arg1[1]=w0;
+  arg1[2]=w1;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w6;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  if (res[0]) casadi_copy(w6, 4, res[0]+8);
+  casadi_clear(w6, 4);
+  casadi_clear(w0, 4);
+  arg1[0]=(&w2);
+  arg1[1]=w6;
+  arg1[2]=w0;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w1;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w7 = 0.;
+  w8 = wr4[9];
+  w2 -= w8;
+  w7  = (w7<w2);
+  w8 = 1.;
+  w8  = (w7?w8:0);
+  w7 = (! w7 );
+  w9 = 0.;
+  w2  = (w2<w9);
+  w2 = (! w2 );
+  w9 = 5.0000000000000000e-01;
+  w2  = (w2?w9:0);
+  w7  = (w7?w2:0);
+  w8 += w7;
+  casadi_copy(arg[6], 4, w6);
+  for (i=0, rr=w6, cs=w6; i<4; ++i) (*rr++)  = (w8*(*cs++));
+  for (i=0, rr=w1, cs=w6; i<4; ++i) (*rr++) -= (*cs++);
+  if (res[0]) casadi_copy(w1, 4, res[0]+12);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_init_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    case 6: return "gB";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 70;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 70*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[4],qd[4],b[24],p[16],u[3])->(x0[16]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+55, *w1=w+59, w2, *w5=w+63, *w6=w+66;
   const casadi_real **arg1=arg+6, *wr3, *wr4;
   casadi_copy(arg[1], 4, w0);
@@ -1948,7 +3022,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -2029,7 +3103,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[16],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[16x10],y1[10x10]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+105, w01, *w02=w+121, *w04=w+123, *w05=w+139, *w06=w+142, *w07=w+158, *w08=w+168, *w09=w+178, *w10=w+188, *w11=w+198;
   casadi_real *w12=w+208, *w13=w+218, *w14=w+228, *w15=w+238, *w16=w+248;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04, *wr06;
@@ -2198,7 +3272,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[16],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[16x100],y1[10x100]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+283, *w04=w+299, *w06=w+459, *w07=w+619, *w08=w+719, *w09=w+819, *w10=w+919, *w11=w+1019, *w12=w+1119, *w13=w+1219, *w14=w+1319;
   casadi_real *w15=w+1419, *w16=w+1519;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06;
@@ -2216,7 +3290,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 160, res[0]);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -2232,7 +3306,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+160);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -2248,7 +3322,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+320);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -2264,7 +3338,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+480);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -2280,7 +3354,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+640);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -2296,7 +3370,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+800);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -2312,7 +3386,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+960);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -2328,7 +3402,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+1120);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -2344,7 +3418,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+1280);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -2360,7 +3434,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+1440);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -2376,7 +3450,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[16],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[16x1000],y1[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+1919, *w04=w+1935, *w06=w+3535, *w07=w+5135, *w08=w+6135, *w09=w+7135, *w10=w+8135, *w11=w+9135, *w12=w+10135, *w13=w+11135, *w14=w+12135;
   casadi_real *w15=w+13135, *w16=w+14135;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06;
@@ -2394,7 +3468,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 1600, res[0]);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -2410,7 +3484,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w08;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+1600);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -2426,7 +3500,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+3200);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -2442,7 +3516,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+4800);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -2458,7 +3532,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+6400);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -2474,7 +3548,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w12;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+8000);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -2490,7 +3564,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+9600);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -2506,7 +3580,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w14;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+11200);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -2522,7 +3596,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+12800);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -2538,7 +3612,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w16;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+14400);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -2554,7 +3628,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[16],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[16x1000],Y[10x1000]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+18135, *w3=w+18137, *w6=w+20137, *w8=w+36137, *w9=w+52137;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -2578,14 +3652,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 16000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -2634,19 +3708,19 @@ CASADI_SYMBOL_EXPORT const char* batch_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
-    case 1: return casadi_s7;
+    case 1: return casadi_s10;
     case 2: return casadi_s5;
-    case 3: return casadi_s8;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
-    case 5: return casadi_s9;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s11;
+    case 0: return casadi_s13;
+    case 1: return casadi_s14;
     default: return 0;
   }
 }
@@ -2670,4 +3744,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ba79bba74e2a85284c741caf911e3ff11cf162277c4a8d0642991ce90cf03da6\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"e83c841948320fad8c1b4931d7f7b203ece193f37feabac5192483cdfe3dd53b\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5f70ca4a9cea1904f19f3aa367a59b7892e3a0e114dbce9c0624fb5cd18f72e9\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"784be1420d9c9fe45a24f24ddcd6025a22486beeb1be293a24e1633ee2f21aca\"}"; }

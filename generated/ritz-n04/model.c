@@ -18,21 +18,30 @@
 #endif
 
 /* Add prefix to internal symbols */
+#define casadi_clear CASADI_PREFIX(clear)
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_mtimes_dense CASADI_PREFIX(mtimes_dense)
+#define casadi_norm_1 CASADI_PREFIX(norm_1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
+#define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -70,6 +79,35 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
+void casadi_clear(casadi_real* x, casadi_int n) {
+  casadi_int i;
+  if (x) {
+    for (i=0; i<n; ++i) *x++ = 0;
+  }
+}
+
+void casadi_mtimes_dense(const casadi_real* x, casadi_int nrow_x, casadi_int ncol_x,
+    const casadi_real* y, casadi_int ncol_y, casadi_real* z, casadi_int tr) {
+  casadi_int i, j, k;
+  if (tr) {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<ncol_x; ++j) {
+        for (k=0; k<nrow_x; ++k) {
+          z[j + i*ncol_x] += x[k + j*nrow_x] * y[k + i*nrow_x];
+        }
+      }
+    }
+  } else {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<nrow_x; ++j) {
+        for (k=0; k<ncol_x; ++k) {
+          z[j + i*nrow_x] += x[j + k*nrow_x] * y[k + i*ncol_x];
+        }
+      }
+    }
+  }
+}
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -80,6 +118,19 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
+
+casadi_real casadi_norm_1(casadi_int n, const casadi_real* x) {
+  casadi_int i;
+  casadi_real ret = 0;
+  if (x) {
+    for (i=0; i<n; ++i) ret += casadi_fabs(*x++);
+  }
+  return ret;
+}
+
+#ifndef casadi_inf
+  #define casadi_inf INFINITY
+#endif
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void model_casadi_version(int* major, int* minor, int* patch) {
@@ -98,11 +149,14 @@ static const casadi_int casadi_s4[3] = {16, 1, 1};
 static const casadi_int casadi_s5[3] = {32, 1, 1};
 static const casadi_int casadi_s6[3] = {2, 1, 1};
 static const casadi_int casadi_s7[3] = {10, 1, 1};
-static const casadi_int casadi_s8[3] = {1, 1000, 1};
-static const casadi_int casadi_s9[3] = {24, 1000, 1};
-static const casadi_int casadi_s10[3] = {3, 1000, 1};
-static const casadi_int casadi_s11[3] = {32, 1000, 1};
-static const casadi_int casadi_s12[3] = {10, 1000, 1};
+static const casadi_int casadi_s8[3] = {16, 16, 1};
+static const casadi_int casadi_s9[3] = {16, 8, 1};
+static const casadi_int casadi_s10[3] = {8, 16, 1};
+static const casadi_int casadi_s11[3] = {1, 1000, 1};
+static const casadi_int casadi_s12[3] = {24, 1000, 1};
+static const casadi_int casadi_s13[3] = {3, 1000, 1};
+static const casadi_int casadi_s14[3] = {32, 1000, 1};
+static const casadi_int casadi_s15[3] = {10, 1000, 1};
 
 static const casadi_real casadi_zeros[24000] = 
   {0.};
@@ -2898,8 +2952,1320 @@ CASADI_SYMBOL_EXPORT int step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* init:(t,q[8],qd[8],b[24],p[16],u[3])->(x0[32]) */
+/* outputs9:(i0,i1[8],i2[8],i3[8],i4[24],i5[16],i6[3])->(o0[9]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114;
+  a000=arg[4]? arg[4][3] : 0;
+  a001=arg[4]? arg[4][22] : 0;
+  a002=1.4286237211936728e-01;
+  a003=arg[5]? arg[5][0] : 0;
+  a002=(a002*a003);
+  a004=arg[1]? arg[1][7] : 0;
+  a005=(a002*a004);
+  a006=arg[5]? arg[5][5] : 0;
+  a005=(a005*a006);
+  a007=arg[5]? arg[5][1] : 0;
+  a007=casadi_sq(a007);
+  a008=arg[5]? arg[5][2] : 0;
+  a008=casadi_sq(a008);
+  a009=(a007-a008);
+  a005=(a005*a009);
+  a010=3.4081245505218649e-01;
+  a010=(a010*a003);
+  a011=arg[1]? arg[1][5] : 0;
+  a012=(a010*a011);
+  a012=(a012*a006);
+  a012=(a012*a009);
+  a005=(a005+a012);
+  a012=1.9982516088048999e-01;
+  a012=(a012*a003);
+  a013=arg[1]? arg[1][6] : 0;
+  a014=(a012*a013);
+  a014=(a014*a006);
+  a014=(a014*a009);
+  a005=(a005+a014);
+  a014=6.1496028714886497e-01;
+  a014=(a014*a003);
+  a015=arg[1]? arg[1][4] : 0;
+  a016=(a014*a015);
+  a016=(a016*a006);
+  a016=(a016*a009);
+  a005=(a005+a016);
+  a016=(a001*a005);
+  a017=arg[4]? arg[4][16] : 0;
+  a018=arg[4]? arg[4][15] : 0;
+  a019=arg[1]? arg[1][3] : 0;
+  a020=(a002*a019);
+  a020=(a020*a006);
+  a020=(a020*a009);
+  a021=arg[1]? arg[1][1] : 0;
+  a022=(a010*a021);
+  a022=(a022*a006);
+  a022=(a022*a009);
+  a020=(a020+a022);
+  a022=arg[1]? arg[1][2] : 0;
+  a023=(a012*a022);
+  a023=(a023*a006);
+  a023=(a023*a009);
+  a020=(a020+a023);
+  a023=arg[1]? arg[1][0] : 0;
+  a024=(a014*a023);
+  a024=(a024*a006);
+  a024=(a024*a009);
+  a020=(a020+a024);
+  a024=(a018*a020);
+  a025=-3.9269908169872414e-01;
+  a026=(a025*a006);
+  a027=(a026*a017);
+  a028=casadi_sq(a003);
+  a027=(a027*a028);
+  a027=(a027*a009);
+  a024=(a024+a027);
+  a027=(a017*a024);
+  a016=(a016+a027);
+  a027=arg[5]? arg[5][13] : 0;
+  a029=7.8539816339744828e-01;
+  a029=(a029*a003);
+  a030=(a029*a006);
+  a031=(a030*a009);
+  a032=(a027+a031);
+  a033=arg[4]? arg[4][18] : 0;
+  a034=(a000*a033);
+  a035=arg[4]? arg[4][6] : 0;
+  a036=arg[4]? arg[4][19] : 0;
+  a037=(a035*a036);
+  a034=(a034+a037);
+  a037=arg[4]? arg[4][9] : 0;
+  a038=arg[4]? arg[4][20] : 0;
+  a039=(a037*a038);
+  a034=(a034+a039);
+  a039=(a032*a034);
+  a016=(a016+a039);
+  a039=arg[6]? arg[6][0] : 0;
+  a040=(a000*a039);
+  a016=(a016-a040);
+  a041=arg[6]? arg[6][1] : 0;
+  a042=(a035*a041);
+  a016=(a016-a042);
+  a043=arg[6]? arg[6][2] : 0;
+  a044=(a037*a043);
+  a016=(a016-a044);
+  a045=arg[4]? arg[4][23] : 0;
+  a046=(a045*a020);
+  a016=(a016-a046);
+  a046=arg[5]? arg[5][10] : 0;
+  a047=(a000*a046);
+  a048=arg[5]? arg[5][11] : 0;
+  a049=(a035*a048);
+  a050=(a047+a049);
+  a051=arg[5]? arg[5][12] : 0;
+  a052=(a037*a051);
+  a050=(a050+a052);
+  a053=(a027*a050);
+  a016=(a016-a053);
+  a053=arg[4]? arg[4][17] : 0;
+  a054=3.9269908169872414e-01;
+  a055=(a054*a006);
+  a056=(a055*a053);
+  a056=(a056*a028);
+  a056=(a056*a009);
+  a057=(a018*a005);
+  a056=(a056-a057);
+  a057=(a053*a056);
+  a016=(a016-a057);
+  a057=-2.;
+  a058=(a057*a053);
+  a059=arg[2]? arg[2][3] : 0;
+  a060=(a002*a059);
+  a060=(a060*a006);
+  a060=(a060*a009);
+  a061=arg[2]? arg[2][1] : 0;
+  a062=(a010*a061);
+  a062=(a062*a006);
+  a062=(a062*a009);
+  a060=(a060+a062);
+  a062=arg[2]? arg[2][2] : 0;
+  a063=(a012*a062);
+  a063=(a063*a006);
+  a063=(a063*a009);
+  a060=(a060+a063);
+  a063=arg[2]? arg[2][0] : 0;
+  a064=(a014*a063);
+  a064=(a064*a006);
+  a064=(a064*a009);
+  a060=(a060+a064);
+  a064=(a058*a060);
+  a016=(a016+a064);
+  a064=(2.*a017);
+  a065=arg[2]? arg[2][7] : 0;
+  a066=(a002*a065);
+  a066=(a066*a006);
+  a066=(a066*a009);
+  a067=arg[2]? arg[2][5] : 0;
+  a068=(a010*a067);
+  a068=(a068*a006);
+  a068=(a068*a009);
+  a066=(a066+a068);
+  a068=arg[2]? arg[2][6] : 0;
+  a069=(a012*a068);
+  a069=(a069*a006);
+  a069=(a069*a009);
+  a066=(a066+a069);
+  a069=arg[2]? arg[2][4] : 0;
+  a070=(a014*a069);
+  a070=(a070*a006);
+  a070=(a070*a009);
+  a066=(a066+a070);
+  a070=(a064*a066);
+  a016=(a016+a070);
+  a070=-7.8539816339744828e-01;
+  a070=(a070*a003);
+  a070=(a070*a006);
+  a070=(a070*a009);
+  a050=(a070*a050);
+  a016=(a016+a050);
+  a050=(a000*a016);
+  a071=arg[4]? arg[4][4] : 0;
+  a072=(a017*a005);
+  a073=(a053*a020);
+  a072=(a072-a073);
+  a073=(a053*a072);
+  a074=(a071*a033);
+  a075=arg[4]? arg[4][7] : 0;
+  a076=(a075*a036);
+  a074=(a074+a076);
+  a076=arg[4]? arg[4][10] : 0;
+  a077=(a076*a038);
+  a074=(a074+a077);
+  a077=(a032*a074);
+  a073=(a073+a077);
+  a077=(a071*a039);
+  a073=(a073-a077);
+  a078=(a075*a041);
+  a073=(a073-a078);
+  a079=(a076*a043);
+  a073=(a073-a079);
+  a080=arg[4]? arg[4][21] : 0;
+  a081=(a080*a005);
+  a073=(a073-a081);
+  a081=(a071*a046);
+  a082=(a075*a048);
+  a083=(a081+a082);
+  a084=(a076*a051);
+  a083=(a083+a084);
+  a085=(a027*a083);
+  a073=(a073-a085);
+  a024=(a018*a024);
+  a073=(a073-a024);
+  a024=(a057*a018);
+  a066=(a024*a066);
+  a073=(a073+a066);
+  a066=(a070*a083);
+  a073=(a073+a066);
+  a054=(a054*a045);
+  a054=(a054*a006);
+  a054=(a054*a028);
+  a054=(a054*a009);
+  a073=(a073+a054);
+  a054=arg[3]? arg[3][3] : 0;
+  a066=(a002*a054);
+  a066=(a066*a006);
+  a066=(a066*a009);
+  a073=(a073+a066);
+  a066=arg[3]? arg[3][1] : 0;
+  a085=(a010*a066);
+  a085=(a085*a006);
+  a085=(a085*a009);
+  a073=(a073+a085);
+  a085=arg[3]? arg[3][2] : 0;
+  a086=(a012*a085);
+  a086=(a086*a006);
+  a086=(a086*a009);
+  a073=(a073+a086);
+  a086=arg[3]? arg[3][0] : 0;
+  a087=(a014*a086);
+  a087=(a087*a006);
+  a087=(a087*a009);
+  a073=(a073+a087);
+  a087=(a071*a073);
+  a050=(a050+a087);
+  a087=arg[4]? arg[4][5] : 0;
+  a088=(a080*a020);
+  a056=(a018*a056);
+  a088=(a088+a056);
+  a033=(a087*a033);
+  a056=arg[4]? arg[4][8] : 0;
+  a036=(a056*a036);
+  a033=(a033+a036);
+  a036=arg[4]? arg[4][11] : 0;
+  a038=(a036*a038);
+  a033=(a033+a038);
+  a032=(a032*a033);
+  a088=(a088+a032);
+  a039=(a087*a039);
+  a088=(a088-a039);
+  a041=(a056*a041);
+  a088=(a088-a041);
+  a043=(a036*a043);
+  a088=(a088-a043);
+  a032=arg[5]? arg[5][8] : 0;
+  a038=0.;
+  a089=arg[0]? arg[0][0] : 0;
+  a090=arg[5]? arg[5][9] : 0;
+  a089=(a089-a090);
+  a090=(a038<a089);
+  a091=1.;
+  a091=(a090?a091:0);
+  a090=(!a090);
+  a089=(a089<a038);
+  a089=(!a089);
+  a038=5.0000000000000000e-01;
+  a089=(a089?a038:0);
+  a090=(a090?a089:0);
+  a091=(a091+a090);
+  a090=(a032*a091);
+  a088=(a088-a090);
+  a046=(a087*a046);
+  a048=(a056*a048);
+  a090=(a046+a048);
+  a051=(a036*a051);
+  a090=(a090+a051);
+  a027=(a027*a090);
+  a088=(a088-a027);
+  a072=(a017*a072);
+  a088=(a088-a072);
+  a072=(2.*a018);
+  a060=(a072*a060);
+  a088=(a088+a060);
+  a070=(a070*a090);
+  a088=(a088+a070);
+  a025=(a025*a001);
+  a025=(a025*a006);
+  a025=(a025*a028);
+  a025=(a025*a009);
+  a088=(a088+a025);
+  a025=arg[3]? arg[3][7] : 0;
+  a002=(a002*a025);
+  a002=(a002*a006);
+  a002=(a002*a009);
+  a088=(a088+a002);
+  a002=arg[3]? arg[3][5] : 0;
+  a010=(a010*a002);
+  a010=(a010*a006);
+  a010=(a010*a009);
+  a088=(a088+a010);
+  a010=arg[3]? arg[3][6] : 0;
+  a012=(a012*a010);
+  a012=(a012*a006);
+  a012=(a012*a009);
+  a088=(a088+a012);
+  a012=arg[3]? arg[3][4] : 0;
+  a014=(a014*a012);
+  a014=(a014*a006);
+  a014=(a014*a009);
+  a088=(a088+a014);
+  a014=(a087*a088);
+  a050=(a050+a014);
+  if (res[0]!=0) res[0][0]=a050;
+  a050=(a035*a016);
+  a014=(a075*a073);
+  a050=(a050+a014);
+  a014=(a056*a088);
+  a050=(a050+a014);
+  if (res[0]!=0) res[0][1]=a050;
+  a016=(a037*a016);
+  a073=(a076*a073);
+  a016=(a016+a073);
+  a088=(a036*a088);
+  a016=(a016+a088);
+  if (res[0]!=0) res[0][2]=a016;
+  a016=arg[5]? arg[5][14] : 0;
+  a088=9.8174770424681035e-02;
+  a088=(a088*a003);
+  a088=(a088*a006);
+  a007=casadi_sq(a007);
+  a008=casadi_sq(a008);
+  a007=(a007-a008);
+  a088=(a088*a007);
+  a016=(a016+a088);
+  a088=(a080*a016);
+  a008=2.6179938779914941e-01;
+  a008=(a008*a006);
+  a073=(a003*a028);
+  a050=(a008*a073);
+  a050=(a050*a009);
+  a014=casadi_sq(a023);
+  a014=(a030*a014);
+  a014=(a014*a009);
+  a050=(a050+a014);
+  a070=casadi_sq(a022);
+  a070=(a030*a070);
+  a070=(a070*a009);
+  a050=(a050+a070);
+  a060=casadi_sq(a015);
+  a060=(a030*a060);
+  a060=(a060*a009);
+  a050=(a050+a060);
+  a027=casadi_sq(a013);
+  a030=(a030*a027);
+  a030=(a030*a009);
+  a050=(a050+a030);
+  a027=7.8539816339744861e-01;
+  a027=(a027*a003);
+  a089=(a027*a006);
+  a038=casadi_sq(a021);
+  a038=(a089*a038);
+  a038=(a038*a009);
+  a050=(a050+a038);
+  a092=casadi_sq(a011);
+  a092=(a089*a092);
+  a092=(a092*a009);
+  a050=(a050+a092);
+  a093=7.8539816339744850e-01;
+  a093=(a093*a003);
+  a094=(a093*a006);
+  a095=casadi_sq(a019);
+  a095=(a094*a095);
+  a095=(a095*a009);
+  a050=(a050+a095);
+  a096=casadi_sq(a004);
+  a096=(a094*a096);
+  a096=(a096*a009);
+  a050=(a050+a096);
+  a097=(a080*a050);
+  a088=(a088+a097);
+  a097=7.1288067718055778e-02;
+  a098=(a097*a021);
+  a098=(a098*a006);
+  a098=(a098*a028);
+  a098=(a098*a009);
+  a099=2.5459760894001406e-02;
+  a100=(a099*a022);
+  a100=(a100*a006);
+  a100=(a100*a028);
+  a100=(a100*a009);
+  a098=(a098+a100);
+  a100=1.2992319543681345e-02;
+  a101=(a100*a019);
+  a101=(a101*a006);
+  a101=(a101*a028);
+  a101=(a101*a009);
+  a098=(a098+a101);
+  a101=4.4675469440295157e-01;
+  a102=(a101*a023);
+  a102=(a102*a006);
+  a102=(a102*a028);
+  a102=(a102*a009);
+  a098=(a098+a102);
+  a102=(a018*a098);
+  a014=(a014+a070);
+  a014=(a014+a038);
+  a014=(a014+a095);
+  a095=(a017*a014);
+  a102=(a102+a095);
+  a095=(a029*a023);
+  a038=(a095*a015);
+  a038=(a038*a006);
+  a038=(a038*a009);
+  a070=(a029*a022);
+  a103=(a070*a013);
+  a103=(a103*a006);
+  a103=(a103*a009);
+  a038=(a038+a103);
+  a103=(a027*a021);
+  a104=(a103*a011);
+  a104=(a104*a006);
+  a104=(a104*a009);
+  a038=(a038+a104);
+  a104=(a093*a019);
+  a105=(a104*a004);
+  a105=(a105*a006);
+  a105=(a105*a009);
+  a038=(a038+a105);
+  a105=(a053*a038);
+  a102=(a102+a105);
+  a105=(a053*a102);
+  a088=(a088+a105);
+  a105=(a033*a020);
+  a088=(a088+a105);
+  a105=(a001*a098);
+  a088=(a088-a105);
+  a105=(a097*a011);
+  a105=(a105*a006);
+  a105=(a105*a028);
+  a105=(a105*a009);
+  a106=(a099*a013);
+  a106=(a106*a006);
+  a106=(a106*a028);
+  a106=(a106*a009);
+  a105=(a105+a106);
+  a106=(a100*a004);
+  a106=(a106*a006);
+  a106=(a106*a028);
+  a106=(a106*a009);
+  a105=(a105+a106);
+  a106=(a101*a015);
+  a106=(a106*a006);
+  a106=(a106*a028);
+  a106=(a106*a009);
+  a105=(a105+a106);
+  a106=(a045*a105);
+  a088=(a088-a106);
+  a106=(a018*a105);
+  a107=(a017*a038);
+  a106=(a106+a107);
+  a060=(a060+a030);
+  a060=(a060+a092);
+  a060=(a060+a096);
+  a096=(a053*a060);
+  a106=(a106+a096);
+  a096=(a017*a106);
+  a088=(a088-a096);
+  a096=(a074*a005);
+  a088=(a088-a096);
+  a077=(a077+a078);
+  a077=(a077+a079);
+  a079=2.0000000000000009e+00;
+  a078=(a079*a011);
+  a096=2.0000000000000004e+00;
+  a092=(a096*a004);
+  a078=(a078+a092);
+  a092=(a057*a015);
+  a078=(a078+a092);
+  a092=(a057*a013);
+  a078=(a078+a092);
+  a078=(a077*a078);
+  a088=(a088-a078);
+  a039=(a039+a041);
+  a039=(a039+a043);
+  a043=(2.*a023);
+  a041=(2.*a022);
+  a043=(a043+a041);
+  a041=-2.0000000000000009e+00;
+  a078=(a041*a021);
+  a043=(a043+a078);
+  a078=-2.0000000000000004e+00;
+  a092=(a078*a019);
+  a043=(a043+a092);
+  a092=(a039*a043);
+  a088=(a088-a092);
+  a092=(a095*a063);
+  a092=(a092*a006);
+  a092=(a092*a009);
+  a030=(a070*a062);
+  a030=(a030*a006);
+  a030=(a030*a009);
+  a092=(a092+a030);
+  a030=(a029*a015);
+  a107=(a030*a069);
+  a107=(a107*a006);
+  a107=(a107*a009);
+  a108=(a092+a107);
+  a029=(a029*a013);
+  a109=(a029*a068);
+  a109=(a109*a006);
+  a109=(a109*a009);
+  a108=(a108+a109);
+  a110=(a103*a061);
+  a110=(a110*a006);
+  a110=(a110*a009);
+  a108=(a108+a110);
+  a027=(a027*a011);
+  a111=(a027*a067);
+  a111=(a111*a006);
+  a111=(a111*a009);
+  a108=(a108+a111);
+  a112=(a104*a059);
+  a112=(a112*a006);
+  a112=(a112*a009);
+  a108=(a108+a112);
+  a093=(a093*a004);
+  a113=(a093*a065);
+  a113=(a113*a006);
+  a113=(a113*a009);
+  a108=(a108+a113);
+  a072=(a072*a108);
+  a088=(a088+a072);
+  a072=(a032*a043);
+  a072=(a072*a091);
+  a088=(a088-a072);
+  a072=-2.6179938779914941e-01;
+  a072=(a072*a080);
+  a072=(a072*a006);
+  a072=(a072*a073);
+  a072=(a072*a009);
+  a088=(a088+a072);
+  a072=(a023*a012);
+  a114=(a015*a086);
+  a072=(a072-a114);
+  a072=(a031*a072);
+  a088=(a088+a072);
+  a072=(a022*a010);
+  a114=(a013*a085);
+  a072=(a072-a114);
+  a031=(a031*a072);
+  a088=(a088+a031);
+  a089=(a089*a009);
+  a031=(a021*a002);
+  a072=(a011*a066);
+  a031=(a031-a072);
+  a089=(a089*a031);
+  a088=(a088+a089);
+  a094=(a094*a009);
+  a089=(a019*a025);
+  a031=(a004*a054);
+  a089=(a089-a031);
+  a094=(a094*a089);
+  a088=(a088+a094);
+  a094=-1.4286237211936728e-01;
+  a094=(a094*a003);
+  a094=(a094*a006);
+  a094=(a094*a009);
+  a089=(a046*a019);
+  a031=(a048*a019);
+  a089=(a089+a031);
+  a031=(a051*a019);
+  a089=(a089+a031);
+  a031=(a081*a004);
+  a089=(a089-a031);
+  a031=(a082*a004);
+  a089=(a089-a031);
+  a031=(a084*a004);
+  a089=(a089-a031);
+  a089=(a094*a089);
+  a088=(a088+a089);
+  a089=-3.4081245505218649e-01;
+  a089=(a089*a003);
+  a089=(a089*a006);
+  a089=(a089*a009);
+  a031=(a046*a021);
+  a072=(a048*a021);
+  a031=(a031+a072);
+  a072=(a051*a021);
+  a031=(a031+a072);
+  a072=(a081*a011);
+  a031=(a031-a072);
+  a072=(a082*a011);
+  a031=(a031-a072);
+  a072=(a084*a011);
+  a031=(a031-a072);
+  a031=(a089*a031);
+  a088=(a088+a031);
+  a031=-1.9982516088048999e-01;
+  a031=(a031*a003);
+  a031=(a031*a006);
+  a031=(a031*a009);
+  a072=(a046*a022);
+  a114=(a048*a022);
+  a072=(a072+a114);
+  a114=(a051*a022);
+  a072=(a072+a114);
+  a114=(a081*a013);
+  a072=(a072-a114);
+  a114=(a082*a013);
+  a072=(a072-a114);
+  a114=(a084*a013);
+  a072=(a072-a114);
+  a072=(a031*a072);
+  a088=(a088+a072);
+  a072=-6.1496028714886497e-01;
+  a072=(a072*a003);
+  a072=(a072*a006);
+  a072=(a072*a009);
+  a046=(a046*a023);
+  a048=(a048*a023);
+  a046=(a046+a048);
+  a051=(a051*a023);
+  a046=(a046+a051);
+  a081=(a081*a015);
+  a046=(a046-a081);
+  a082=(a082*a015);
+  a046=(a046-a082);
+  a084=(a084*a015);
+  a046=(a046-a084);
+  a046=(a072*a046);
+  a088=(a088+a046);
+  a000=(a000*a088);
+  a039=(a003*a039);
+  a046=arg[5]? arg[5][15] : 0;
+  a084=4.9087385212340517e-02;
+  a084=(a084*a003);
+  a084=(a084*a006);
+  a084=(a084*a007);
+  a046=(a046+a084);
+  a084=(a001*a046);
+  a039=(a039+a084);
+  a084=(a001*a050);
+  a039=(a039+a084);
+  a106=(a018*a106);
+  a039=(a039+a106);
+  a005=(a034*a005);
+  a039=(a039+a005);
+  a005=(a080*a098);
+  a039=(a039-a005);
+  a014=(a001*a014);
+  a039=(a039-a014);
+  a014=(a045*a038);
+  a039=(a039-a014);
+  a098=(a017*a098);
+  a014=(a053*a105);
+  a098=(a098+a014);
+  a008=(a008*a018);
+  a008=(a008*a073);
+  a008=(a008*a009);
+  a098=(a098+a008);
+  a008=(a053*a098);
+  a039=(a039-a008);
+  a040=(a040+a042);
+  a040=(a040+a044);
+  a044=(2.*a015);
+  a042=(2.*a013);
+  a044=(a044+a042);
+  a041=(a041*a011);
+  a044=(a044+a041);
+  a078=(a078*a004);
+  a044=(a044+a078);
+  a078=(a040*a044);
+  a039=(a039-a078);
+  a078=(a097*a061);
+  a078=(a078*a006);
+  a078=(a078*a028);
+  a078=(a078*a009);
+  a041=(a099*a062);
+  a041=(a041*a006);
+  a041=(a041*a028);
+  a041=(a041*a009);
+  a078=(a078+a041);
+  a041=(a100*a059);
+  a041=(a041*a006);
+  a041=(a041*a028);
+  a041=(a041*a009);
+  a078=(a078+a041);
+  a041=(a101*a063);
+  a041=(a041*a006);
+  a041=(a041*a028);
+  a041=(a041*a009);
+  a078=(a078+a041);
+  a078=(a024*a078);
+  a039=(a039+a078);
+  a078=(a057*a017);
+  a092=(a092+a110);
+  a092=(a092+a112);
+  a092=(a078*a092);
+  a039=(a039+a092);
+  a030=(a030*a063);
+  a030=(a030*a006);
+  a030=(a030*a009);
+  a029=(a029*a062);
+  a029=(a029*a006);
+  a029=(a029*a009);
+  a030=(a030+a029);
+  a027=(a027*a061);
+  a027=(a027*a006);
+  a027=(a027*a009);
+  a030=(a030+a027);
+  a093=(a093*a059);
+  a093=(a093*a006);
+  a093=(a093*a009);
+  a030=(a030+a093);
+  a030=(a058*a030);
+  a039=(a039+a030);
+  a064=(a064*a108);
+  a039=(a039+a064);
+  a032=(a032*a003);
+  a032=(a032*a091);
+  a039=(a039+a032);
+  a032=(a018*a053);
+  a091=(a032*a016);
+  a039=(a039+a091);
+  a032=(a032*a046);
+  a039=(a039-a032);
+  a026=(a026*a028);
+  a026=(a026*a009);
+  a033=(a026*a033);
+  a039=(a039+a033);
+  a090=(a026*a090);
+  a039=(a039-a090);
+  a090=-7.1288067718055778e-02;
+  a090=(a090*a002);
+  a090=(a090*a006);
+  a090=(a090*a028);
+  a090=(a090*a009);
+  a039=(a039+a090);
+  a090=(a047*a004);
+  a002=(a049*a004);
+  a090=(a090+a002);
+  a004=(a052*a004);
+  a090=(a090+a004);
+  a090=(a094*a090);
+  a039=(a039+a090);
+  a090=(a047*a011);
+  a004=(a049*a011);
+  a090=(a090+a004);
+  a011=(a052*a011);
+  a090=(a090+a011);
+  a090=(a089*a090);
+  a039=(a039+a090);
+  a090=(a047*a013);
+  a011=(a049*a013);
+  a090=(a090+a011);
+  a013=(a052*a013);
+  a090=(a090+a013);
+  a090=(a031*a090);
+  a039=(a039+a090);
+  a090=(a047*a015);
+  a013=(a049*a015);
+  a090=(a090+a013);
+  a015=(a052*a015);
+  a090=(a090+a015);
+  a090=(a072*a090);
+  a039=(a039+a090);
+  a090=-2.5459760894001406e-02;
+  a090=(a090*a010);
+  a090=(a090*a006);
+  a090=(a090*a028);
+  a090=(a090*a009);
+  a039=(a039+a090);
+  a090=-1.2992319543681345e-02;
+  a090=(a090*a025);
+  a090=(a090*a006);
+  a090=(a090*a028);
+  a090=(a090*a009);
+  a039=(a039+a090);
+  a090=-4.4675469440295157e-01;
+  a090=(a090*a012);
+  a090=(a090*a006);
+  a090=(a090*a028);
+  a090=(a090*a009);
+  a039=(a039+a090);
+  a090=(a071*a039);
+  a000=(a000+a090);
+  a090=(a045*a046);
+  a050=(a045*a050);
+  a090=(a090+a050);
+  a098=(a017*a098);
+  a090=(a090+a098);
+  a003=(a003*a077);
+  a090=(a090-a003);
+  a080=(a080*a105);
+  a090=(a090-a080);
+  a001=(a001*a038);
+  a090=(a090-a001);
+  a045=(a045*a060);
+  a090=(a090-a045);
+  a102=(a018*a102);
+  a090=(a090-a102);
+  a034=(a034*a020);
+  a090=(a090-a034);
+  a079=(a079*a021);
+  a096=(a096*a019);
+  a079=(a079+a096);
+  a096=(a057*a023);
+  a079=(a079+a096);
+  a057=(a057*a022);
+  a079=(a079+a057);
+  a040=(a040*a079);
+  a090=(a090-a040);
+  a040=(a097*a067);
+  a040=(a040*a006);
+  a040=(a040*a028);
+  a040=(a040*a009);
+  a079=(a099*a068);
+  a079=(a079*a006);
+  a079=(a079*a028);
+  a079=(a079*a009);
+  a040=(a040+a079);
+  a079=(a100*a065);
+  a079=(a079*a006);
+  a079=(a079*a028);
+  a079=(a079*a009);
+  a040=(a040+a079);
+  a079=(a101*a069);
+  a079=(a079*a006);
+  a079=(a079*a028);
+  a079=(a079*a009);
+  a040=(a040+a079);
+  a024=(a024*a040);
+  a090=(a090+a024);
+  a095=(a095*a069);
+  a095=(a095*a006);
+  a095=(a095*a009);
+  a070=(a070*a068);
+  a070=(a070*a006);
+  a070=(a070*a009);
+  a095=(a095+a070);
+  a103=(a103*a067);
+  a103=(a103*a006);
+  a103=(a103*a009);
+  a095=(a095+a103);
+  a104=(a104*a065);
+  a104=(a104*a006);
+  a104=(a104*a009);
+  a095=(a095+a104);
+  a078=(a078*a095);
+  a090=(a090+a078);
+  a107=(a107+a109);
+  a107=(a107+a111);
+  a107=(a107+a113);
+  a058=(a058*a107);
+  a090=(a090+a058);
+  a053=(2.*a053);
+  a053=(a053*a108);
+  a090=(a090+a053);
+  a018=(a018*a017);
+  a046=(a018*a046);
+  a090=(a090+a046);
+  a018=(a018*a016);
+  a090=(a090-a018);
+  a026=(a026*a083);
+  a090=(a090+a026);
+  a055=(a055*a028);
+  a055=(a055*a009);
+  a055=(a055*a074);
+  a090=(a090+a055);
+  a097=(a097*a066);
+  a097=(a097*a006);
+  a097=(a097*a028);
+  a097=(a097*a009);
+  a090=(a090+a097);
+  a099=(a099*a085);
+  a099=(a099*a006);
+  a099=(a099*a028);
+  a099=(a099*a009);
+  a090=(a090+a099);
+  a100=(a100*a054);
+  a100=(a100*a006);
+  a100=(a100*a028);
+  a100=(a100*a009);
+  a090=(a090+a100);
+  a101=(a101*a086);
+  a101=(a101*a006);
+  a101=(a101*a028);
+  a101=(a101*a009);
+  a090=(a090+a101);
+  a101=(a047*a019);
+  a009=(a049*a019);
+  a101=(a101+a009);
+  a019=(a052*a019);
+  a101=(a101+a019);
+  a094=(a094*a101);
+  a090=(a090-a094);
+  a094=(a047*a021);
+  a101=(a049*a021);
+  a094=(a094+a101);
+  a021=(a052*a021);
+  a094=(a094+a021);
+  a089=(a089*a094);
+  a090=(a090-a089);
+  a089=(a047*a022);
+  a094=(a049*a022);
+  a089=(a089+a094);
+  a022=(a052*a022);
+  a089=(a089+a022);
+  a031=(a031*a089);
+  a090=(a090-a031);
+  a047=(a047*a023);
+  a049=(a049*a023);
+  a047=(a047+a049);
+  a052=(a052*a023);
+  a047=(a047+a052);
+  a072=(a072*a047);
+  a090=(a090-a072);
+  a072=(a087*a090);
+  a000=(a000+a072);
+  if (res[0]!=0) res[0][3]=a000;
+  a035=(a035*a088);
+  a000=(a075*a039);
+  a035=(a035+a000);
+  a000=(a056*a090);
+  a035=(a035+a000);
+  if (res[0]!=0) res[0][4]=a035;
+  a037=(a037*a088);
+  a039=(a076*a039);
+  a037=(a037+a039);
+  a090=(a036*a090);
+  a037=(a037+a090);
+  if (res[0]!=0) res[0][5]=a037;
+  a071=(a071*a043);
+  a087=(a087*a044);
+  a071=(a071+a087);
+  if (res[0]!=0) res[0][6]=a071;
+  a075=(a075*a043);
+  a056=(a056*a044);
+  a075=(a075+a056);
+  if (res[0]!=0) res[0][7]=a075;
+  a076=(a076*a043);
+  a036=(a036*a044);
+  a076=(a076+a036);
+  if (res[0]!=0) res[0][8]=a076;
+  return 0;
+}
+
+/* exp_step:(x[32],t1,integ[2],b1[24],p[16],u1[3],Phi[16x16],G0[16x8],G1[16x8],Gtau[16x8],A2[8x16],gB[8],jump)->(x1[32],y1[10]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+115, *w02=w+131, *w03=w+163, *w05=w+179, w07, *w08=w+187, *w11=w+195, *w12=w+198, w13, w14;
+  casadi_real w15, w16, *w17=w+206, *w18=w+214, *w19=w+216, *w20=w+232, *w21=w+240;
+  const casadi_real **arg1=arg+13, *cr, *cs, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr08, *wr09, *wr10;
+  const casadi_real *wr11;
+  casadi_clear(w00, 16);
+  wr01 = arg[6] ? arg[6] : casadi_zeros;
+  wr02 = arg[0] ? arg[0] : casadi_zeros;
+  wr03 = wr02+0;
+  casadi_mtimes_dense(wr01, 16, 16, wr03, 1, w00, 0);
+  casadi_clear(w03, 16);
+  wr04 = arg[7] ? arg[7] : casadi_zeros;
+  wr05 = wr02+24;
+  casadi_mtimes_dense(wr04, 16, 8, wr05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<16; ++i) (*rr++) += (*cs++);
+  casadi_clear(w03, 16);
+  wr06 = arg[8] ? arg[8] : casadi_zeros;
+  w07 = arg[1] ? arg[1][0] : 0;
+  casadi_clear(w08, 8);
+  wr09 = arg[3] ? arg[3] : casadi_zeros;
+  wr10 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w11);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w08;
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  arg1[5]=w11;
+  res1[0]=w12;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w13 = 0.;
+  w14 = wr10[9];
+  w14  = (w07-w14);
+  w13  = (w13<w14);
+  w15 = 1.;
+  w15  = (w13?w15:0);
+  w13 = (! w13 );
+  w16 = 0.;
+  w14  = (w14<w16);
+  w14 = (! w14 );
+  w16 = 5.0000000000000000e-01;
+  w14  = (w14?w16:0);
+  w13  = (w13?w14:0);
+  w15 += w13;
+  wr08 = arg[11] ? arg[11] : casadi_zeros;
+  for (i=0, rr=w17, cs=wr08; i<8; ++i) (*rr++)  = (w15*(*cs++));
+  for (i=0, rr=w17, cr=w12, cs=w17; i<8; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  for (i=0, rr=w05, cr=w17, cs=wr05; i<8; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  casadi_mtimes_dense(wr06, 16, 8, w05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<16; ++i) (*rr++) += (*cs++);
+  w15 = arg[12] ? arg[12][0] : 0;
+  w13 = 5.0000000000000000e-01;
+  casadi_copy(arg[2], 2, w18);
+  for (rr=(&w14), cs=w18+0; cs!=w18+1; cs+=1) *rr++ = *cs;
+  w13 *= w14;
+  w13  = (w15+w13);
+  w13  = (w13<w07);
+  casadi_clear(w03, 16);
+  casadi_mtimes_dense(wr04, 16, 8, wr08, 1, w03, 0);
+  for (i=0, rr=w03, cs=w03; i<16; ++i) (*rr++)  = (w13?cs[i]:0);
+  w16 = 5.0000000000000000e-01;
+  w16 *= w14;
+  w15 -= w16;
+  w15  = (w15<w07);
+  w16 = 1.;
+  w15  = (w15?w16:0);
+  w16 = 1.;
+  w13  = (w13?w16:0);
+  w15 -= w13;
+  casadi_clear(w19, 16);
+  wr04 = arg[9] ? arg[9] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 16, 8, wr08, 1, w19, 0);
+  for (i=0, rr=w19, cs=w19; i<16; ++i) (*rr++)  = (w15*(*cs++));
+  for (i=0, rr=w03, cs=w19; i<16; ++i) (*rr++) += (*cs++);
+  for (i=0, rr=w00, cs=w03; i<16; ++i) (*rr++) += (*cs++);
+  for (rr=w08, cs=w00+0; cs!=w00+8; cs+=1) *rr++ = *cs;
+  casadi_copy(w08, 8, res[0]);
+  for (rr=w05, cs=w00+8; cs!=w00+16; cs+=1) *rr++ = *cs;
+  if (res[0]) casadi_copy(w05, 8, res[0]+8);
+  casadi_clear(w20, 8);
+  wr04 = arg[10] ? arg[10] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 8, 16, w00, 1, w20, 0);
+  for (i=0, rr=w20, cs=w12; i<8; ++i) (*rr++) += (*cs++);
+  if (res[0]) casadi_copy(w20, 8, res[0]+16);
+  if (res[0]) casadi_copy(w17, 8, res[0]+24);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w05;
+  arg1[3]=w20;
+  arg1[4]=wr09;
+  arg1[5]=wr10;
+  arg1[6]=w11;
+  res1[0]=w21;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w21, 9, res[1]);
+  w07 = 0.;
+  wr11 = wr09+15;
+  w15 = casadi_norm_1(3, wr11);
+  wr11 = wr09+21;
+  w13 = casadi_norm_1(3, wr11);
+  w15 += w13;
+  w07  = (w07<w15);
+  w15 = casadi_inf;
+  w07  = (w07?w15:0);
+  w15 = 1.0000000000000000e-300;
+  rr=w02;
+  for (i=0, cs=w08; i<8; ++i) *rr++ = *cs++;
+  for (i=0, cs=w05; i<8; ++i) *rr++ = *cs++;
+  for (i=0, cs=w20; i<8; ++i) *rr++ = *cs++;
+  for (i=0, cs=w17; i<8; ++i) *rr++ = *cs++;
+  w13 = casadi_norm_1(32, w02);
+  w16 = casadi_norm_1(9, w21);
+  w13 += w16;
+  w15 *= w13;
+  w07 += w15;
+  if (res[1]) res[1][9] = w07;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_in(void) { return 13;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_step_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t1";
+    case 2: return "integ";
+    case 3: return "b1";
+    case 4: return "p";
+    case 5: return "u1";
+    case 6: return "Phi";
+    case 7: return "G0";
+    case 8: return "G1";
+    case 9: return "Gtau";
+    case 10: return "A2";
+    case 11: return "gB";
+    case 12: return "jump";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x1";
+    case 1: return "y1";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s3;
+    case 2: return casadi_s6;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s8;
+    case 7: return casadi_s9;
+    case 8: return casadi_s9;
+    case 9: return casadi_s9;
+    case 10: return casadi_s10;
+    case 11: return casadi_s0;
+    case 12: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 249;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 249*sizeof(casadi_real);
+  return 0;
+}
+
+/* exp_init:(t,q[8],qd[8],b[24],p[16],u[3],gB[8])->(x0[32]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, *rr, *w0=w+76, *w1=w+84, w2, *w5=w+92, *w6=w+95, w7, w8, w9;
+  const casadi_real **arg1=arg+7, *cs, *wr0, *wr1, *wr3, *wr4, *wr6;
+  wr0 = arg[1] ? arg[1] : casadi_zeros;
+  casadi_copy(wr0, 8, res[0]);
+  wr1 = arg[2] ? arg[2] : casadi_zeros;
+  if (res[0]) casadi_copy(wr1, 8, res[0]+8);
+  w2 = arg[0] ? arg[0][0] : 0;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w5);
+  arg1[0]=(&w2);
+  arg1[1]=wr0;
+  arg1[2]=wr1;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w6;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  if (res[0]) casadi_copy(w6, 8, res[0]+16);
+  casadi_clear(w6, 8);
+  casadi_clear(w0, 8);
+  arg1[0]=(&w2);
+  arg1[1]=w6;
+  arg1[2]=w0;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w1;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w7 = 0.;
+  w8 = wr4[9];
+  w2 -= w8;
+  w7  = (w7<w2);
+  w8 = 1.;
+  w8  = (w7?w8:0);
+  w7 = (! w7 );
+  w9 = 0.;
+  w2  = (w2<w9);
+  w2 = (! w2 );
+  w9 = 5.0000000000000000e-01;
+  w2  = (w2?w9:0);
+  w7  = (w7?w2:0);
+  w8 += w7;
+  wr6 = arg[6] ? arg[6] : casadi_zeros;
+  for (i=0, rr=w6, cs=wr6; i<8; ++i) (*rr++)  = (w8*(*cs++));
+  for (i=0, rr=w1, cs=w6; i<8; ++i) (*rr++) -= (*cs++);
+  if (res[0]) casadi_copy(w1, 8, res[0]+24);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_init_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    case 6: return "gB";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 103;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 103*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[8],qd[8],b[24],p[16],u[3])->(x0[32]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w2, *w5=w+76, *w6=w+79;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr3, *wr4;
   wr0 = arg[1] ? arg[1] : casadi_zeros;
@@ -2924,7 +4290,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -3005,7 +4371,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[32],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[32x10],y1[10x10]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+135, w01, *w02=w+167, *w05=w+169, *w06=w+172, *w07=w+204, *w08=w+214, *w09=w+224, *w10=w+234, *w11=w+244, *w12=w+254;
   casadi_real *w13=w+264, *w14=w+274, *w15=w+284, *w16=w+294;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -3174,7 +4540,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[32],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[32x100],y1[10x100]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+345, *w06=w+377, *w07=w+697, *w08=w+797, *w09=w+897, *w10=w+997, *w11=w+1097, *w12=w+1197, *w13=w+1297, *w14=w+1397, *w15=w+1497;
   casadi_real *w16=w+1597;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -3192,7 +4558,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 320, res[0]);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -3208,7 +4574,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+320);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -3224,7 +4590,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+640);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -3240,7 +4606,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+960);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -3256,7 +4622,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1280);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -3272,7 +4638,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1600);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -3288,7 +4654,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1920);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -3304,7 +4670,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2240);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -3320,7 +4686,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2560);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -3336,7 +4702,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2880);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -3352,7 +4718,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[32],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[32x1000],y1[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+2157, *w06=w+2189, *w07=w+5389, *w08=w+6389, *w09=w+7389, *w10=w+8389, *w11=w+9389, *w12=w+10389, *w13=w+11389, *w14=w+12389, *w15=w+13389;
   casadi_real *w16=w+14389;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -3370,7 +4736,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 3200, res[0]);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -3386,7 +4752,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+3200);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -3402,7 +4768,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+6400);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -3418,7 +4784,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+9600);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -3434,7 +4800,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+12800);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -3450,7 +4816,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+16000);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -3466,7 +4832,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+19200);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -3482,7 +4848,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+22400);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -3498,7 +4864,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+25600);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -3514,7 +4880,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+28800);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -3530,7 +4896,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[32],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[32x1000],Y[10x1000]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+19989, *w3=w+19991, *w6=w+21991, *w8=w+37991, *w9=w+69991;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -3554,14 +4920,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 32000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -3610,19 +4976,19 @@ CASADI_SYMBOL_EXPORT const char* batch_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s8;
+    case 1: return casadi_s11;
     case 2: return casadi_s6;
-    case 3: return casadi_s9;
+    case 3: return casadi_s12;
     case 4: return casadi_s4;
-    case 5: return casadi_s10;
+    case 5: return casadi_s13;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
-    case 1: return casadi_s12;
+    case 0: return casadi_s14;
+    case 1: return casadi_s15;
     default: return 0;
   }
 }
@@ -3646,4 +5012,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3b97b317d99b80b9ff9cb868bb864c37d77aa1095f945ad5ddd51499134485a0\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"498f98877ae9b1d2e51e9b717269cc7a5b5c5aa3a033a8edd32979c9601e4e1c\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b7f7ce41dd8e6b5d0424cdac2cf74916677873db3209bcaa5d4ee919b251c14b\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"2ab1a41b4e3c9860928e50744c6b07a0c91276339f98c4863e96317b48be5c21\"}"; }

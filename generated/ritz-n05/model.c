@@ -18,20 +18,29 @@
 #endif
 
 /* Add prefix to internal symbols */
+#define casadi_clear CASADI_PREFIX(clear)
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
+#define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_mtimes_dense CASADI_PREFIX(mtimes_dense)
+#define casadi_norm_1 CASADI_PREFIX(norm_1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
+#define casadi_s12 CASADI_PREFIX(s12)
+#define casadi_s13 CASADI_PREFIX(s13)
+#define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -69,6 +78,35 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
+void casadi_clear(casadi_real* x, casadi_int n) {
+  casadi_int i;
+  if (x) {
+    for (i=0; i<n; ++i) *x++ = 0;
+  }
+}
+
+void casadi_mtimes_dense(const casadi_real* x, casadi_int nrow_x, casadi_int ncol_x,
+    const casadi_real* y, casadi_int ncol_y, casadi_real* z, casadi_int tr) {
+  casadi_int i, j, k;
+  if (tr) {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<ncol_x; ++j) {
+        for (k=0; k<nrow_x; ++k) {
+          z[j + i*ncol_x] += x[k + j*nrow_x] * y[k + i*nrow_x];
+        }
+      }
+    }
+  } else {
+    for (i=0; i<ncol_y; ++i) {
+      for (j=0; j<nrow_x; ++j) {
+        for (k=0; k<ncol_x; ++k) {
+          z[j + i*nrow_x] += x[j + k*nrow_x] * y[k + i*ncol_x];
+        }
+      }
+    }
+  }
+}
+
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -79,6 +117,19 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
+
+casadi_real casadi_norm_1(casadi_int n, const casadi_real* x) {
+  casadi_int i;
+  casadi_real ret = 0;
+  if (x) {
+    for (i=0; i<n; ++i) ret += casadi_fabs(*x++);
+  }
+  return ret;
+}
+
+#ifndef casadi_inf
+  #define casadi_inf INFINITY
+#endif
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void model_casadi_version(int* major, int* minor, int* patch) {
@@ -96,11 +147,14 @@ static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {16, 1, 1};
 static const casadi_int casadi_s5[3] = {40, 1, 1};
 static const casadi_int casadi_s6[3] = {2, 1, 1};
-static const casadi_int casadi_s7[3] = {1, 1000, 1};
-static const casadi_int casadi_s8[3] = {24, 1000, 1};
-static const casadi_int casadi_s9[3] = {3, 1000, 1};
-static const casadi_int casadi_s10[3] = {40, 1000, 1};
-static const casadi_int casadi_s11[3] = {10, 1000, 1};
+static const casadi_int casadi_s7[3] = {20, 20, 1};
+static const casadi_int casadi_s8[3] = {20, 10, 1};
+static const casadi_int casadi_s9[3] = {10, 20, 1};
+static const casadi_int casadi_s10[3] = {1, 1000, 1};
+static const casadi_int casadi_s11[3] = {24, 1000, 1};
+static const casadi_int casadi_s12[3] = {3, 1000, 1};
+static const casadi_int casadi_s13[3] = {40, 1000, 1};
+static const casadi_int casadi_s14[3] = {10, 1000, 1};
 
 static const casadi_real casadi_zeros[24000] = 
   {0.};
@@ -3383,8 +3437,1463 @@ CASADI_SYMBOL_EXPORT int step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* init:(t,q[10],qd[10],b[24],p[16],u[3])->(x0[40]) */
+/* outputs9:(i0,i1[10],i2[10],i3[10],i4[24],i5[16],i6[3])->(o0[9]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
+  casadi_real a120, a121, a122, a123, a124, a125, a126;
+  a000=arg[4]? arg[4][3] : 0;
+  a001=arg[4]? arg[4][22] : 0;
+  a002=1.4286237211936728e-01;
+  a003=arg[5]? arg[5][0] : 0;
+  a002=(a002*a003);
+  a004=arg[1]? arg[1][8] : 0;
+  a005=(a002*a004);
+  a006=arg[5]? arg[5][5] : 0;
+  a005=(a005*a006);
+  a007=arg[5]? arg[5][1] : 0;
+  a007=casadi_sq(a007);
+  a008=arg[5]? arg[5][2] : 0;
+  a008=casadi_sq(a008);
+  a009=(a007-a008);
+  a005=(a005*a009);
+  a010=3.4081245505218649e-01;
+  a010=(a010*a003);
+  a011=arg[1]? arg[1][6] : 0;
+  a012=(a010*a011);
+  a012=(a012*a006);
+  a012=(a012*a009);
+  a005=(a005+a012);
+  a012=1.9982516088048999e-01;
+  a012=(a012*a003);
+  a013=arg[1]? arg[1][7] : 0;
+  a014=(a012*a013);
+  a014=(a014*a006);
+  a014=(a014*a009);
+  a005=(a005+a014);
+  a014=1.1111093861665576e-01;
+  a014=(a014*a003);
+  a015=arg[1]? arg[1][9] : 0;
+  a016=(a014*a015);
+  a016=(a016*a006);
+  a016=(a016*a009);
+  a005=(a005+a016);
+  a016=6.1496028714886497e-01;
+  a016=(a016*a003);
+  a017=arg[1]? arg[1][5] : 0;
+  a018=(a016*a017);
+  a018=(a018*a006);
+  a018=(a018*a009);
+  a005=(a005+a018);
+  a018=(a001*a005);
+  a019=arg[4]? arg[4][16] : 0;
+  a020=arg[4]? arg[4][15] : 0;
+  a021=arg[1]? arg[1][3] : 0;
+  a022=(a002*a021);
+  a022=(a022*a006);
+  a022=(a022*a009);
+  a023=arg[1]? arg[1][1] : 0;
+  a024=(a010*a023);
+  a024=(a024*a006);
+  a024=(a024*a009);
+  a022=(a022+a024);
+  a024=arg[1]? arg[1][2] : 0;
+  a025=(a012*a024);
+  a025=(a025*a006);
+  a025=(a025*a009);
+  a022=(a022+a025);
+  a025=arg[1]? arg[1][4] : 0;
+  a026=(a014*a025);
+  a026=(a026*a006);
+  a026=(a026*a009);
+  a022=(a022+a026);
+  a026=arg[1]? arg[1][0] : 0;
+  a027=(a016*a026);
+  a027=(a027*a006);
+  a027=(a027*a009);
+  a022=(a022+a027);
+  a027=(a020*a022);
+  a028=-3.9269908169872414e-01;
+  a029=(a028*a006);
+  a030=(a029*a019);
+  a031=casadi_sq(a003);
+  a030=(a030*a031);
+  a030=(a030*a009);
+  a027=(a027+a030);
+  a030=(a019*a027);
+  a018=(a018+a030);
+  a030=arg[5]? arg[5][13] : 0;
+  a032=7.8539816339744828e-01;
+  a032=(a032*a003);
+  a033=(a032*a006);
+  a034=(a033*a009);
+  a035=(a030+a034);
+  a036=arg[4]? arg[4][18] : 0;
+  a037=(a000*a036);
+  a038=arg[4]? arg[4][6] : 0;
+  a039=arg[4]? arg[4][19] : 0;
+  a040=(a038*a039);
+  a037=(a037+a040);
+  a040=arg[4]? arg[4][9] : 0;
+  a041=arg[4]? arg[4][20] : 0;
+  a042=(a040*a041);
+  a037=(a037+a042);
+  a042=(a035*a037);
+  a018=(a018+a042);
+  a042=arg[6]? arg[6][0] : 0;
+  a043=(a000*a042);
+  a018=(a018-a043);
+  a044=arg[6]? arg[6][1] : 0;
+  a045=(a038*a044);
+  a018=(a018-a045);
+  a046=arg[6]? arg[6][2] : 0;
+  a047=(a040*a046);
+  a018=(a018-a047);
+  a048=arg[4]? arg[4][23] : 0;
+  a049=(a048*a022);
+  a018=(a018-a049);
+  a049=arg[5]? arg[5][10] : 0;
+  a050=(a000*a049);
+  a051=arg[5]? arg[5][11] : 0;
+  a052=(a038*a051);
+  a053=(a050+a052);
+  a054=arg[5]? arg[5][12] : 0;
+  a055=(a040*a054);
+  a053=(a053+a055);
+  a056=(a030*a053);
+  a018=(a018-a056);
+  a056=arg[4]? arg[4][17] : 0;
+  a057=3.9269908169872414e-01;
+  a058=(a057*a006);
+  a059=(a058*a056);
+  a059=(a059*a031);
+  a059=(a059*a009);
+  a060=(a020*a005);
+  a059=(a059-a060);
+  a060=(a056*a059);
+  a018=(a018-a060);
+  a060=-2.;
+  a061=(a060*a056);
+  a062=arg[2]? arg[2][3] : 0;
+  a063=(a002*a062);
+  a063=(a063*a006);
+  a063=(a063*a009);
+  a064=arg[2]? arg[2][1] : 0;
+  a065=(a010*a064);
+  a065=(a065*a006);
+  a065=(a065*a009);
+  a063=(a063+a065);
+  a065=arg[2]? arg[2][2] : 0;
+  a066=(a012*a065);
+  a066=(a066*a006);
+  a066=(a066*a009);
+  a063=(a063+a066);
+  a066=arg[2]? arg[2][4] : 0;
+  a067=(a014*a066);
+  a067=(a067*a006);
+  a067=(a067*a009);
+  a063=(a063+a067);
+  a067=arg[2]? arg[2][0] : 0;
+  a068=(a016*a067);
+  a068=(a068*a006);
+  a068=(a068*a009);
+  a063=(a063+a068);
+  a068=(a061*a063);
+  a018=(a018+a068);
+  a068=(2.*a019);
+  a069=arg[2]? arg[2][8] : 0;
+  a070=(a002*a069);
+  a070=(a070*a006);
+  a070=(a070*a009);
+  a071=arg[2]? arg[2][6] : 0;
+  a072=(a010*a071);
+  a072=(a072*a006);
+  a072=(a072*a009);
+  a070=(a070+a072);
+  a072=arg[2]? arg[2][7] : 0;
+  a073=(a012*a072);
+  a073=(a073*a006);
+  a073=(a073*a009);
+  a070=(a070+a073);
+  a073=arg[2]? arg[2][9] : 0;
+  a074=(a014*a073);
+  a074=(a074*a006);
+  a074=(a074*a009);
+  a070=(a070+a074);
+  a074=arg[2]? arg[2][5] : 0;
+  a075=(a016*a074);
+  a075=(a075*a006);
+  a075=(a075*a009);
+  a070=(a070+a075);
+  a075=(a068*a070);
+  a018=(a018+a075);
+  a075=-7.8539816339744828e-01;
+  a075=(a075*a003);
+  a075=(a075*a006);
+  a075=(a075*a009);
+  a053=(a075*a053);
+  a018=(a018+a053);
+  a053=(a000*a018);
+  a076=arg[4]? arg[4][4] : 0;
+  a077=(a019*a005);
+  a078=(a056*a022);
+  a077=(a077-a078);
+  a078=(a056*a077);
+  a079=(a076*a036);
+  a080=arg[4]? arg[4][7] : 0;
+  a081=(a080*a039);
+  a079=(a079+a081);
+  a081=arg[4]? arg[4][10] : 0;
+  a082=(a081*a041);
+  a079=(a079+a082);
+  a082=(a035*a079);
+  a078=(a078+a082);
+  a082=(a076*a042);
+  a078=(a078-a082);
+  a083=(a080*a044);
+  a078=(a078-a083);
+  a084=(a081*a046);
+  a078=(a078-a084);
+  a085=arg[4]? arg[4][21] : 0;
+  a086=(a085*a005);
+  a078=(a078-a086);
+  a086=(a076*a049);
+  a087=(a080*a051);
+  a088=(a086+a087);
+  a089=(a081*a054);
+  a088=(a088+a089);
+  a090=(a030*a088);
+  a078=(a078-a090);
+  a027=(a020*a027);
+  a078=(a078-a027);
+  a027=(a060*a020);
+  a070=(a027*a070);
+  a078=(a078+a070);
+  a070=(a075*a088);
+  a078=(a078+a070);
+  a057=(a057*a048);
+  a057=(a057*a006);
+  a057=(a057*a031);
+  a057=(a057*a009);
+  a078=(a078+a057);
+  a057=arg[3]? arg[3][3] : 0;
+  a070=(a002*a057);
+  a070=(a070*a006);
+  a070=(a070*a009);
+  a078=(a078+a070);
+  a070=arg[3]? arg[3][1] : 0;
+  a090=(a010*a070);
+  a090=(a090*a006);
+  a090=(a090*a009);
+  a078=(a078+a090);
+  a090=arg[3]? arg[3][2] : 0;
+  a091=(a012*a090);
+  a091=(a091*a006);
+  a091=(a091*a009);
+  a078=(a078+a091);
+  a091=arg[3]? arg[3][4] : 0;
+  a092=(a014*a091);
+  a092=(a092*a006);
+  a092=(a092*a009);
+  a078=(a078+a092);
+  a092=arg[3]? arg[3][0] : 0;
+  a093=(a016*a092);
+  a093=(a093*a006);
+  a093=(a093*a009);
+  a078=(a078+a093);
+  a093=(a076*a078);
+  a053=(a053+a093);
+  a093=arg[4]? arg[4][5] : 0;
+  a094=(a085*a022);
+  a059=(a020*a059);
+  a094=(a094+a059);
+  a036=(a093*a036);
+  a059=arg[4]? arg[4][8] : 0;
+  a039=(a059*a039);
+  a036=(a036+a039);
+  a039=arg[4]? arg[4][11] : 0;
+  a041=(a039*a041);
+  a036=(a036+a041);
+  a035=(a035*a036);
+  a094=(a094+a035);
+  a042=(a093*a042);
+  a094=(a094-a042);
+  a044=(a059*a044);
+  a094=(a094-a044);
+  a046=(a039*a046);
+  a094=(a094-a046);
+  a035=arg[5]? arg[5][8] : 0;
+  a041=0.;
+  a095=arg[0]? arg[0][0] : 0;
+  a096=arg[5]? arg[5][9] : 0;
+  a095=(a095-a096);
+  a096=(a041<a095);
+  a097=1.;
+  a097=(a096?a097:0);
+  a096=(!a096);
+  a095=(a095<a041);
+  a095=(!a095);
+  a041=5.0000000000000000e-01;
+  a095=(a095?a041:0);
+  a096=(a096?a095:0);
+  a097=(a097+a096);
+  a096=(a035*a097);
+  a094=(a094-a096);
+  a049=(a093*a049);
+  a051=(a059*a051);
+  a096=(a049+a051);
+  a054=(a039*a054);
+  a096=(a096+a054);
+  a030=(a030*a096);
+  a094=(a094-a030);
+  a077=(a019*a077);
+  a094=(a094-a077);
+  a077=(2.*a020);
+  a063=(a077*a063);
+  a094=(a094+a063);
+  a075=(a075*a096);
+  a094=(a094+a075);
+  a028=(a028*a001);
+  a028=(a028*a006);
+  a028=(a028*a031);
+  a028=(a028*a009);
+  a094=(a094+a028);
+  a028=arg[3]? arg[3][8] : 0;
+  a002=(a002*a028);
+  a002=(a002*a006);
+  a002=(a002*a009);
+  a094=(a094+a002);
+  a002=arg[3]? arg[3][6] : 0;
+  a010=(a010*a002);
+  a010=(a010*a006);
+  a010=(a010*a009);
+  a094=(a094+a010);
+  a010=arg[3]? arg[3][7] : 0;
+  a012=(a012*a010);
+  a012=(a012*a006);
+  a012=(a012*a009);
+  a094=(a094+a012);
+  a012=arg[3]? arg[3][9] : 0;
+  a014=(a014*a012);
+  a014=(a014*a006);
+  a014=(a014*a009);
+  a094=(a094+a014);
+  a014=arg[3]? arg[3][5] : 0;
+  a016=(a016*a014);
+  a016=(a016*a006);
+  a016=(a016*a009);
+  a094=(a094+a016);
+  a016=(a093*a094);
+  a053=(a053+a016);
+  if (res[0]!=0) res[0][0]=a053;
+  a053=(a038*a018);
+  a016=(a080*a078);
+  a053=(a053+a016);
+  a016=(a059*a094);
+  a053=(a053+a016);
+  if (res[0]!=0) res[0][1]=a053;
+  a018=(a040*a018);
+  a078=(a081*a078);
+  a018=(a018+a078);
+  a094=(a039*a094);
+  a018=(a018+a094);
+  if (res[0]!=0) res[0][2]=a018;
+  a018=arg[5]? arg[5][14] : 0;
+  a094=9.8174770424681035e-02;
+  a094=(a094*a003);
+  a094=(a094*a006);
+  a007=casadi_sq(a007);
+  a008=casadi_sq(a008);
+  a007=(a007-a008);
+  a094=(a094*a007);
+  a018=(a018+a094);
+  a094=(a085*a018);
+  a008=2.6179938779914941e-01;
+  a008=(a008*a006);
+  a078=(a003*a031);
+  a053=(a008*a078);
+  a053=(a053*a009);
+  a016=casadi_sq(a026);
+  a016=(a033*a016);
+  a016=(a016*a009);
+  a053=(a053+a016);
+  a075=casadi_sq(a024);
+  a075=(a033*a075);
+  a075=(a075*a009);
+  a053=(a053+a075);
+  a063=casadi_sq(a017);
+  a063=(a033*a063);
+  a063=(a063*a009);
+  a053=(a053+a063);
+  a030=casadi_sq(a013);
+  a033=(a033*a030);
+  a033=(a033*a009);
+  a053=(a053+a033);
+  a030=7.8539816339744861e-01;
+  a030=(a030*a003);
+  a095=(a030*a006);
+  a041=casadi_sq(a023);
+  a041=(a095*a041);
+  a041=(a041*a009);
+  a053=(a053+a041);
+  a098=casadi_sq(a025);
+  a098=(a095*a098);
+  a098=(a098*a009);
+  a053=(a053+a098);
+  a099=casadi_sq(a011);
+  a099=(a095*a099);
+  a099=(a099*a009);
+  a053=(a053+a099);
+  a100=casadi_sq(a015);
+  a100=(a095*a100);
+  a100=(a100*a009);
+  a053=(a053+a100);
+  a101=7.8539816339744850e-01;
+  a101=(a101*a003);
+  a102=(a101*a006);
+  a103=casadi_sq(a021);
+  a103=(a102*a103);
+  a103=(a103*a009);
+  a053=(a053+a103);
+  a104=casadi_sq(a004);
+  a104=(a102*a104);
+  a104=(a104*a009);
+  a053=(a053+a104);
+  a105=(a085*a053);
+  a094=(a094+a105);
+  a105=7.1288067718055778e-02;
+  a106=(a105*a023);
+  a106=(a106*a006);
+  a106=(a106*a031);
+  a106=(a106*a009);
+  a107=2.5459760894001406e-02;
+  a108=(a107*a024);
+  a108=(a108*a006);
+  a108=(a108*a031);
+  a108=(a108*a009);
+  a106=(a106+a108);
+  a108=1.2992319543681345e-02;
+  a109=(a108*a021);
+  a109=(a109*a006);
+  a109=(a109*a031);
+  a109=(a109*a009);
+  a106=(a106+a109);
+  a109=4.4675469440295157e-01;
+  a110=(a109*a026);
+  a110=(a110*a006);
+  a110=(a110*a031);
+  a110=(a110*a009);
+  a106=(a106+a110);
+  a110=7.8595017504388444e-03;
+  a111=(a110*a025);
+  a111=(a111*a006);
+  a111=(a111*a031);
+  a111=(a111*a009);
+  a106=(a106+a111);
+  a111=(a020*a106);
+  a016=(a016+a075);
+  a016=(a016+a041);
+  a016=(a016+a098);
+  a016=(a016+a103);
+  a103=(a019*a016);
+  a111=(a111+a103);
+  a103=(a032*a026);
+  a098=(a103*a017);
+  a098=(a098*a006);
+  a098=(a098*a009);
+  a041=(a032*a024);
+  a075=(a041*a013);
+  a075=(a075*a006);
+  a075=(a075*a009);
+  a098=(a098+a075);
+  a075=(a030*a023);
+  a112=(a075*a011);
+  a112=(a112*a006);
+  a112=(a112*a009);
+  a098=(a098+a112);
+  a112=(a030*a025);
+  a113=(a112*a015);
+  a113=(a113*a006);
+  a113=(a113*a009);
+  a098=(a098+a113);
+  a113=(a101*a021);
+  a114=(a113*a004);
+  a114=(a114*a006);
+  a114=(a114*a009);
+  a098=(a098+a114);
+  a114=(a056*a098);
+  a111=(a111+a114);
+  a114=(a056*a111);
+  a094=(a094+a114);
+  a114=(a036*a022);
+  a094=(a094+a114);
+  a114=(a001*a106);
+  a094=(a094-a114);
+  a114=(a105*a011);
+  a114=(a114*a006);
+  a114=(a114*a031);
+  a114=(a114*a009);
+  a115=(a107*a013);
+  a115=(a115*a006);
+  a115=(a115*a031);
+  a115=(a115*a009);
+  a114=(a114+a115);
+  a115=(a108*a004);
+  a115=(a115*a006);
+  a115=(a115*a031);
+  a115=(a115*a009);
+  a114=(a114+a115);
+  a115=(a109*a017);
+  a115=(a115*a006);
+  a115=(a115*a031);
+  a115=(a115*a009);
+  a114=(a114+a115);
+  a115=(a110*a015);
+  a115=(a115*a006);
+  a115=(a115*a031);
+  a115=(a115*a009);
+  a114=(a114+a115);
+  a115=(a048*a114);
+  a094=(a094-a115);
+  a115=(a020*a114);
+  a116=(a019*a098);
+  a115=(a115+a116);
+  a063=(a063+a033);
+  a063=(a063+a099);
+  a063=(a063+a100);
+  a063=(a063+a104);
+  a104=(a056*a063);
+  a115=(a115+a104);
+  a104=(a019*a115);
+  a094=(a094-a104);
+  a104=(a079*a005);
+  a094=(a094-a104);
+  a082=(a082+a083);
+  a082=(a082+a084);
+  a084=2.0000000000000009e+00;
+  a083=(a084*a011);
+  a104=2.0000000000000004e+00;
+  a100=(a104*a004);
+  a083=(a083+a100);
+  a100=(a060*a017);
+  a083=(a083+a100);
+  a100=(a060*a013);
+  a083=(a083+a100);
+  a100=-2.0000000000000004e+00;
+  a099=(a100*a015);
+  a083=(a083+a099);
+  a083=(a082*a083);
+  a094=(a094-a083);
+  a042=(a042+a044);
+  a042=(a042+a046);
+  a046=(2.*a026);
+  a044=(2.*a024);
+  a046=(a046+a044);
+  a044=(a104*a025);
+  a046=(a046+a044);
+  a044=-2.0000000000000009e+00;
+  a083=(a044*a023);
+  a046=(a046+a083);
+  a083=(a100*a021);
+  a046=(a046+a083);
+  a083=(a042*a046);
+  a094=(a094-a083);
+  a083=(a103*a067);
+  a083=(a083*a006);
+  a083=(a083*a009);
+  a099=(a041*a065);
+  a099=(a099*a006);
+  a099=(a099*a009);
+  a083=(a083+a099);
+  a099=(a032*a017);
+  a033=(a099*a074);
+  a033=(a033*a006);
+  a033=(a033*a009);
+  a116=(a083+a033);
+  a032=(a032*a013);
+  a117=(a032*a072);
+  a117=(a117*a006);
+  a117=(a117*a009);
+  a116=(a116+a117);
+  a118=(a075*a064);
+  a118=(a118*a006);
+  a118=(a118*a009);
+  a116=(a116+a118);
+  a119=(a112*a066);
+  a119=(a119*a006);
+  a119=(a119*a009);
+  a116=(a116+a119);
+  a120=(a030*a011);
+  a121=(a120*a071);
+  a121=(a121*a006);
+  a121=(a121*a009);
+  a116=(a116+a121);
+  a030=(a030*a015);
+  a122=(a030*a073);
+  a122=(a122*a006);
+  a122=(a122*a009);
+  a116=(a116+a122);
+  a123=(a113*a062);
+  a123=(a123*a006);
+  a123=(a123*a009);
+  a116=(a116+a123);
+  a101=(a101*a004);
+  a124=(a101*a069);
+  a124=(a124*a006);
+  a124=(a124*a009);
+  a116=(a116+a124);
+  a077=(a077*a116);
+  a094=(a094+a077);
+  a077=(a035*a046);
+  a077=(a077*a097);
+  a094=(a094-a077);
+  a077=-2.6179938779914941e-01;
+  a077=(a077*a085);
+  a077=(a077*a006);
+  a077=(a077*a078);
+  a077=(a077*a009);
+  a094=(a094+a077);
+  a077=(a026*a014);
+  a125=(a017*a092);
+  a077=(a077-a125);
+  a077=(a034*a077);
+  a094=(a094+a077);
+  a077=(a024*a010);
+  a125=(a013*a090);
+  a077=(a077-a125);
+  a034=(a034*a077);
+  a094=(a094+a034);
+  a095=(a095*a009);
+  a034=(a023*a002);
+  a077=(a011*a070);
+  a034=(a034-a077);
+  a034=(a095*a034);
+  a094=(a094+a034);
+  a034=(a025*a012);
+  a077=(a015*a091);
+  a034=(a034-a077);
+  a095=(a095*a034);
+  a094=(a094+a095);
+  a102=(a102*a009);
+  a095=(a021*a028);
+  a034=(a004*a057);
+  a095=(a095-a034);
+  a102=(a102*a095);
+  a094=(a094+a102);
+  a102=-1.4286237211936728e-01;
+  a102=(a102*a003);
+  a102=(a102*a006);
+  a102=(a102*a009);
+  a095=(a049*a021);
+  a034=(a051*a021);
+  a095=(a095+a034);
+  a034=(a054*a021);
+  a095=(a095+a034);
+  a034=(a086*a004);
+  a095=(a095-a034);
+  a034=(a087*a004);
+  a095=(a095-a034);
+  a034=(a089*a004);
+  a095=(a095-a034);
+  a095=(a102*a095);
+  a094=(a094+a095);
+  a095=-3.4081245505218649e-01;
+  a095=(a095*a003);
+  a095=(a095*a006);
+  a095=(a095*a009);
+  a034=(a049*a023);
+  a077=(a051*a023);
+  a034=(a034+a077);
+  a077=(a054*a023);
+  a034=(a034+a077);
+  a077=(a086*a011);
+  a034=(a034-a077);
+  a077=(a087*a011);
+  a034=(a034-a077);
+  a077=(a089*a011);
+  a034=(a034-a077);
+  a034=(a095*a034);
+  a094=(a094+a034);
+  a034=-1.9982516088048999e-01;
+  a034=(a034*a003);
+  a034=(a034*a006);
+  a034=(a034*a009);
+  a077=(a049*a024);
+  a125=(a051*a024);
+  a077=(a077+a125);
+  a125=(a054*a024);
+  a077=(a077+a125);
+  a125=(a086*a013);
+  a077=(a077-a125);
+  a125=(a087*a013);
+  a077=(a077-a125);
+  a125=(a089*a013);
+  a077=(a077-a125);
+  a077=(a034*a077);
+  a094=(a094+a077);
+  a077=-1.1111093861665576e-01;
+  a077=(a077*a003);
+  a077=(a077*a006);
+  a077=(a077*a009);
+  a125=(a049*a025);
+  a126=(a051*a025);
+  a125=(a125+a126);
+  a126=(a054*a025);
+  a125=(a125+a126);
+  a126=(a086*a015);
+  a125=(a125-a126);
+  a126=(a087*a015);
+  a125=(a125-a126);
+  a126=(a089*a015);
+  a125=(a125-a126);
+  a125=(a077*a125);
+  a094=(a094+a125);
+  a125=-6.1496028714886497e-01;
+  a125=(a125*a003);
+  a125=(a125*a006);
+  a125=(a125*a009);
+  a049=(a049*a026);
+  a051=(a051*a026);
+  a049=(a049+a051);
+  a054=(a054*a026);
+  a049=(a049+a054);
+  a086=(a086*a017);
+  a049=(a049-a086);
+  a087=(a087*a017);
+  a049=(a049-a087);
+  a089=(a089*a017);
+  a049=(a049-a089);
+  a049=(a125*a049);
+  a094=(a094+a049);
+  a000=(a000*a094);
+  a042=(a003*a042);
+  a049=arg[5]? arg[5][15] : 0;
+  a089=4.9087385212340517e-02;
+  a089=(a089*a003);
+  a089=(a089*a006);
+  a089=(a089*a007);
+  a049=(a049+a089);
+  a089=(a001*a049);
+  a042=(a042+a089);
+  a089=(a001*a053);
+  a042=(a042+a089);
+  a115=(a020*a115);
+  a042=(a042+a115);
+  a005=(a037*a005);
+  a042=(a042+a005);
+  a005=(a085*a106);
+  a042=(a042-a005);
+  a016=(a001*a016);
+  a042=(a042-a016);
+  a016=(a048*a098);
+  a042=(a042-a016);
+  a106=(a019*a106);
+  a016=(a056*a114);
+  a106=(a106+a016);
+  a008=(a008*a020);
+  a008=(a008*a078);
+  a008=(a008*a009);
+  a106=(a106+a008);
+  a008=(a056*a106);
+  a042=(a042-a008);
+  a043=(a043+a045);
+  a043=(a043+a047);
+  a047=(2.*a017);
+  a045=(2.*a013);
+  a047=(a047+a045);
+  a045=(a104*a015);
+  a047=(a047+a045);
+  a044=(a044*a011);
+  a047=(a047+a044);
+  a044=(a100*a004);
+  a047=(a047+a044);
+  a044=(a043*a047);
+  a042=(a042-a044);
+  a044=(a105*a064);
+  a044=(a044*a006);
+  a044=(a044*a031);
+  a044=(a044*a009);
+  a045=(a107*a065);
+  a045=(a045*a006);
+  a045=(a045*a031);
+  a045=(a045*a009);
+  a044=(a044+a045);
+  a045=(a108*a062);
+  a045=(a045*a006);
+  a045=(a045*a031);
+  a045=(a045*a009);
+  a044=(a044+a045);
+  a045=(a109*a067);
+  a045=(a045*a006);
+  a045=(a045*a031);
+  a045=(a045*a009);
+  a044=(a044+a045);
+  a045=(a110*a066);
+  a045=(a045*a006);
+  a045=(a045*a031);
+  a045=(a045*a009);
+  a044=(a044+a045);
+  a044=(a027*a044);
+  a042=(a042+a044);
+  a044=(a060*a019);
+  a083=(a083+a118);
+  a083=(a083+a119);
+  a083=(a083+a123);
+  a083=(a044*a083);
+  a042=(a042+a083);
+  a099=(a099*a067);
+  a099=(a099*a006);
+  a099=(a099*a009);
+  a032=(a032*a065);
+  a032=(a032*a006);
+  a032=(a032*a009);
+  a099=(a099+a032);
+  a120=(a120*a064);
+  a120=(a120*a006);
+  a120=(a120*a009);
+  a099=(a099+a120);
+  a030=(a030*a066);
+  a030=(a030*a006);
+  a030=(a030*a009);
+  a099=(a099+a030);
+  a101=(a101*a062);
+  a101=(a101*a006);
+  a101=(a101*a009);
+  a099=(a099+a101);
+  a099=(a061*a099);
+  a042=(a042+a099);
+  a068=(a068*a116);
+  a042=(a042+a068);
+  a035=(a035*a003);
+  a035=(a035*a097);
+  a042=(a042+a035);
+  a035=(a020*a056);
+  a097=(a035*a018);
+  a042=(a042+a097);
+  a035=(a035*a049);
+  a042=(a042-a035);
+  a029=(a029*a031);
+  a029=(a029*a009);
+  a036=(a029*a036);
+  a042=(a042+a036);
+  a096=(a029*a096);
+  a042=(a042-a096);
+  a096=-7.1288067718055778e-02;
+  a096=(a096*a002);
+  a096=(a096*a006);
+  a096=(a096*a031);
+  a096=(a096*a009);
+  a042=(a042+a096);
+  a096=(a050*a004);
+  a002=(a052*a004);
+  a096=(a096+a002);
+  a004=(a055*a004);
+  a096=(a096+a004);
+  a096=(a102*a096);
+  a042=(a042+a096);
+  a096=(a050*a011);
+  a004=(a052*a011);
+  a096=(a096+a004);
+  a011=(a055*a011);
+  a096=(a096+a011);
+  a096=(a095*a096);
+  a042=(a042+a096);
+  a096=(a050*a013);
+  a011=(a052*a013);
+  a096=(a096+a011);
+  a013=(a055*a013);
+  a096=(a096+a013);
+  a096=(a034*a096);
+  a042=(a042+a096);
+  a096=(a050*a015);
+  a013=(a052*a015);
+  a096=(a096+a013);
+  a015=(a055*a015);
+  a096=(a096+a015);
+  a096=(a077*a096);
+  a042=(a042+a096);
+  a096=(a050*a017);
+  a015=(a052*a017);
+  a096=(a096+a015);
+  a017=(a055*a017);
+  a096=(a096+a017);
+  a096=(a125*a096);
+  a042=(a042+a096);
+  a096=-2.5459760894001406e-02;
+  a096=(a096*a010);
+  a096=(a096*a006);
+  a096=(a096*a031);
+  a096=(a096*a009);
+  a042=(a042+a096);
+  a096=-1.2992319543681345e-02;
+  a096=(a096*a028);
+  a096=(a096*a006);
+  a096=(a096*a031);
+  a096=(a096*a009);
+  a042=(a042+a096);
+  a096=-4.4675469440295157e-01;
+  a096=(a096*a014);
+  a096=(a096*a006);
+  a096=(a096*a031);
+  a096=(a096*a009);
+  a042=(a042+a096);
+  a096=-7.8595017504388444e-03;
+  a096=(a096*a012);
+  a096=(a096*a006);
+  a096=(a096*a031);
+  a096=(a096*a009);
+  a042=(a042+a096);
+  a096=(a076*a042);
+  a000=(a000+a096);
+  a096=(a048*a049);
+  a053=(a048*a053);
+  a096=(a096+a053);
+  a106=(a019*a106);
+  a096=(a096+a106);
+  a003=(a003*a082);
+  a096=(a096-a003);
+  a085=(a085*a114);
+  a096=(a096-a085);
+  a001=(a001*a098);
+  a096=(a096-a001);
+  a048=(a048*a063);
+  a096=(a096-a048);
+  a111=(a020*a111);
+  a096=(a096-a111);
+  a037=(a037*a022);
+  a096=(a096-a037);
+  a084=(a084*a023);
+  a104=(a104*a021);
+  a084=(a084+a104);
+  a104=(a060*a026);
+  a084=(a084+a104);
+  a060=(a060*a024);
+  a084=(a084+a060);
+  a100=(a100*a025);
+  a084=(a084+a100);
+  a043=(a043*a084);
+  a096=(a096-a043);
+  a043=(a105*a071);
+  a043=(a043*a006);
+  a043=(a043*a031);
+  a043=(a043*a009);
+  a084=(a107*a072);
+  a084=(a084*a006);
+  a084=(a084*a031);
+  a084=(a084*a009);
+  a043=(a043+a084);
+  a084=(a108*a069);
+  a084=(a084*a006);
+  a084=(a084*a031);
+  a084=(a084*a009);
+  a043=(a043+a084);
+  a084=(a109*a074);
+  a084=(a084*a006);
+  a084=(a084*a031);
+  a084=(a084*a009);
+  a043=(a043+a084);
+  a084=(a110*a073);
+  a084=(a084*a006);
+  a084=(a084*a031);
+  a084=(a084*a009);
+  a043=(a043+a084);
+  a027=(a027*a043);
+  a096=(a096+a027);
+  a103=(a103*a074);
+  a103=(a103*a006);
+  a103=(a103*a009);
+  a041=(a041*a072);
+  a041=(a041*a006);
+  a041=(a041*a009);
+  a103=(a103+a041);
+  a075=(a075*a071);
+  a075=(a075*a006);
+  a075=(a075*a009);
+  a103=(a103+a075);
+  a112=(a112*a073);
+  a112=(a112*a006);
+  a112=(a112*a009);
+  a103=(a103+a112);
+  a113=(a113*a069);
+  a113=(a113*a006);
+  a113=(a113*a009);
+  a103=(a103+a113);
+  a044=(a044*a103);
+  a096=(a096+a044);
+  a033=(a033+a117);
+  a033=(a033+a121);
+  a033=(a033+a122);
+  a033=(a033+a124);
+  a061=(a061*a033);
+  a096=(a096+a061);
+  a056=(2.*a056);
+  a056=(a056*a116);
+  a096=(a096+a056);
+  a020=(a020*a019);
+  a049=(a020*a049);
+  a096=(a096+a049);
+  a020=(a020*a018);
+  a096=(a096-a020);
+  a029=(a029*a088);
+  a096=(a096+a029);
+  a058=(a058*a031);
+  a058=(a058*a009);
+  a058=(a058*a079);
+  a096=(a096+a058);
+  a105=(a105*a070);
+  a105=(a105*a006);
+  a105=(a105*a031);
+  a105=(a105*a009);
+  a096=(a096+a105);
+  a107=(a107*a090);
+  a107=(a107*a006);
+  a107=(a107*a031);
+  a107=(a107*a009);
+  a096=(a096+a107);
+  a108=(a108*a057);
+  a108=(a108*a006);
+  a108=(a108*a031);
+  a108=(a108*a009);
+  a096=(a096+a108);
+  a109=(a109*a092);
+  a109=(a109*a006);
+  a109=(a109*a031);
+  a109=(a109*a009);
+  a096=(a096+a109);
+  a110=(a110*a091);
+  a110=(a110*a006);
+  a110=(a110*a031);
+  a110=(a110*a009);
+  a096=(a096+a110);
+  a110=(a050*a021);
+  a009=(a052*a021);
+  a110=(a110+a009);
+  a021=(a055*a021);
+  a110=(a110+a021);
+  a102=(a102*a110);
+  a096=(a096-a102);
+  a102=(a050*a023);
+  a110=(a052*a023);
+  a102=(a102+a110);
+  a023=(a055*a023);
+  a102=(a102+a023);
+  a095=(a095*a102);
+  a096=(a096-a095);
+  a095=(a050*a024);
+  a102=(a052*a024);
+  a095=(a095+a102);
+  a024=(a055*a024);
+  a095=(a095+a024);
+  a034=(a034*a095);
+  a096=(a096-a034);
+  a034=(a050*a025);
+  a095=(a052*a025);
+  a034=(a034+a095);
+  a025=(a055*a025);
+  a034=(a034+a025);
+  a077=(a077*a034);
+  a096=(a096-a077);
+  a050=(a050*a026);
+  a052=(a052*a026);
+  a050=(a050+a052);
+  a055=(a055*a026);
+  a050=(a050+a055);
+  a125=(a125*a050);
+  a096=(a096-a125);
+  a125=(a093*a096);
+  a000=(a000+a125);
+  if (res[0]!=0) res[0][3]=a000;
+  a038=(a038*a094);
+  a000=(a080*a042);
+  a038=(a038+a000);
+  a000=(a059*a096);
+  a038=(a038+a000);
+  if (res[0]!=0) res[0][4]=a038;
+  a040=(a040*a094);
+  a042=(a081*a042);
+  a040=(a040+a042);
+  a096=(a039*a096);
+  a040=(a040+a096);
+  if (res[0]!=0) res[0][5]=a040;
+  a076=(a076*a046);
+  a093=(a093*a047);
+  a076=(a076+a093);
+  if (res[0]!=0) res[0][6]=a076;
+  a080=(a080*a046);
+  a059=(a059*a047);
+  a080=(a080+a059);
+  if (res[0]!=0) res[0][7]=a080;
+  a081=(a081*a046);
+  a039=(a039*a047);
+  a081=(a081+a039);
+  if (res[0]!=0) res[0][8]=a081;
+  return 0;
+}
+
+/* exp_step:(x[40],t1,integ[2],b1[24],p[16],u1[3],Phi[20x20],G0[20x10],G1[20x10],Gtau[20x10],A2[10x20],gB[10],jump)->(x1[40],y1[10]) */
 static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+2, *rr, *w00=w+127, *w02=w+147, *w03=w+187, *w05=w+207, w07, *w08=w+217, *w11=w+227, *w12=w+230, w13, w14;
+  casadi_real w15, w16, *w17=w+240, *w18=w+250, *w19=w+252, *w20=w+272, *w21=w+282;
+  const casadi_real **arg1=arg+13, *cr, *cs, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr08, *wr09, *wr10;
+  const casadi_real *wr11;
+  casadi_clear(w00, 20);
+  wr01 = arg[6] ? arg[6] : casadi_zeros;
+  wr02 = arg[0] ? arg[0] : casadi_zeros;
+  wr03 = wr02+0;
+  casadi_mtimes_dense(wr01, 20, 20, wr03, 1, w00, 0);
+  casadi_clear(w03, 20);
+  wr04 = arg[7] ? arg[7] : casadi_zeros;
+  wr05 = wr02+30;
+  casadi_mtimes_dense(wr04, 20, 10, wr05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<20; ++i) (*rr++) += (*cs++);
+  casadi_clear(w03, 20);
+  wr06 = arg[8] ? arg[8] : casadi_zeros;
+  w07 = arg[1] ? arg[1][0] : 0;
+  casadi_clear(w08, 10);
+  wr09 = arg[3] ? arg[3] : casadi_zeros;
+  wr10 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w11);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w08;
+  arg1[3]=wr09;
+  arg1[4]=wr10;
+  arg1[5]=w11;
+  res1[0]=w12;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w13 = 0.;
+  w14 = wr10[9];
+  w14  = (w07-w14);
+  w13  = (w13<w14);
+  w15 = 1.;
+  w15  = (w13?w15:0);
+  w13 = (! w13 );
+  w16 = 0.;
+  w14  = (w14<w16);
+  w14 = (! w14 );
+  w16 = 5.0000000000000000e-01;
+  w14  = (w14?w16:0);
+  w13  = (w13?w14:0);
+  w15 += w13;
+  wr08 = arg[11] ? arg[11] : casadi_zeros;
+  for (i=0, rr=w17, cs=wr08; i<10; ++i) (*rr++)  = (w15*(*cs++));
+  for (i=0, rr=w17, cr=w12, cs=w17; i<10; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  for (i=0, rr=w05, cr=w17, cs=wr05; i<10; ++i) (*rr++)  = ((*cr++)-(*cs++));
+  casadi_mtimes_dense(wr06, 20, 10, w05, 1, w03, 0);
+  for (i=0, rr=w00, cs=w03; i<20; ++i) (*rr++) += (*cs++);
+  w15 = arg[12] ? arg[12][0] : 0;
+  w13 = 5.0000000000000000e-01;
+  casadi_copy(arg[2], 2, w18);
+  for (rr=(&w14), cs=w18+0; cs!=w18+1; cs+=1) *rr++ = *cs;
+  w13 *= w14;
+  w13  = (w15+w13);
+  w13  = (w13<w07);
+  casadi_clear(w03, 20);
+  casadi_mtimes_dense(wr04, 20, 10, wr08, 1, w03, 0);
+  for (i=0, rr=w03, cs=w03; i<20; ++i) (*rr++)  = (w13?cs[i]:0);
+  w16 = 5.0000000000000000e-01;
+  w16 *= w14;
+  w15 -= w16;
+  w15  = (w15<w07);
+  w16 = 1.;
+  w15  = (w15?w16:0);
+  w16 = 1.;
+  w13  = (w13?w16:0);
+  w15 -= w13;
+  casadi_clear(w19, 20);
+  wr04 = arg[9] ? arg[9] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 20, 10, wr08, 1, w19, 0);
+  for (i=0, rr=w19, cs=w19; i<20; ++i) (*rr++)  = (w15*(*cs++));
+  for (i=0, rr=w03, cs=w19; i<20; ++i) (*rr++) += (*cs++);
+  for (i=0, rr=w00, cs=w03; i<20; ++i) (*rr++) += (*cs++);
+  for (rr=w08, cs=w00+0; cs!=w00+10; cs+=1) *rr++ = *cs;
+  casadi_copy(w08, 10, res[0]);
+  for (rr=w05, cs=w00+10; cs!=w00+20; cs+=1) *rr++ = *cs;
+  if (res[0]) casadi_copy(w05, 10, res[0]+10);
+  casadi_clear(w20, 10);
+  wr04 = arg[10] ? arg[10] : casadi_zeros;
+  casadi_mtimes_dense(wr04, 10, 20, w00, 1, w20, 0);
+  for (i=0, rr=w20, cs=w12; i<10; ++i) (*rr++) += (*cs++);
+  if (res[0]) casadi_copy(w20, 10, res[0]+20);
+  if (res[0]) casadi_copy(w17, 10, res[0]+30);
+  arg1[0]=(&w07);
+  arg1[1]=w08;
+  arg1[2]=w05;
+  arg1[3]=w20;
+  arg1[4]=wr09;
+  arg1[5]=wr10;
+  arg1[6]=w11;
+  res1[0]=w21;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w21, 9, res[1]);
+  w07 = 0.;
+  wr11 = wr09+15;
+  w15 = casadi_norm_1(3, wr11);
+  wr11 = wr09+21;
+  w13 = casadi_norm_1(3, wr11);
+  w15 += w13;
+  w07  = (w07<w15);
+  w15 = casadi_inf;
+  w07  = (w07?w15:0);
+  w15 = 1.0000000000000000e-300;
+  rr=w02;
+  for (i=0, cs=w08; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w05; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w20; i<10; ++i) *rr++ = *cs++;
+  for (i=0, cs=w17; i<10; ++i) *rr++ = *cs++;
+  w13 = casadi_norm_1(40, w02);
+  w16 = casadi_norm_1(9, w21);
+  w13 += w16;
+  w15 *= w13;
+  w07 += w15;
+  if (res[1]) res[1][9] = w07;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_step_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_in(void) { return 13;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_step_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_step_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "x";
+    case 1: return "t1";
+    case 2: return "integ";
+    case 3: return "b1";
+    case 4: return "p";
+    case 5: return "u1";
+    case 6: return "Phi";
+    case 7: return "G0";
+    case 8: return "G1";
+    case 9: return "Gtau";
+    case 10: return "A2";
+    case 11: return "gB";
+    case 12: return "jump";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_step_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x1";
+    case 1: return "y1";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s3;
+    case 2: return casadi_s6;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s7;
+    case 7: return casadi_s8;
+    case 8: return casadi_s8;
+    case 9: return casadi_s8;
+    case 10: return casadi_s9;
+    case 11: return casadi_s0;
+    case 12: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    case 1: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 291;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 291*sizeof(casadi_real);
+  return 0;
+}
+
+/* exp_init:(t,q[10],qd[10],b[24],p[16],u[3],gB[10])->(x0[40]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real **res1=res+1, *rr, *w0=w+85, *w1=w+95, w2, *w5=w+105, *w6=w+108, w7, w8, w9;
+  const casadi_real **arg1=arg+7, *cs, *wr0, *wr1, *wr3, *wr4, *wr6;
+  wr0 = arg[1] ? arg[1] : casadi_zeros;
+  casadi_copy(wr0, 10, res[0]);
+  wr1 = arg[2] ? arg[2] : casadi_zeros;
+  if (res[0]) casadi_copy(wr1, 10, res[0]+10);
+  w2 = arg[0] ? arg[0][0] : 0;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  casadi_copy(arg[5], 3, w5);
+  arg1[0]=(&w2);
+  arg1[1]=wr0;
+  arg1[2]=wr1;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w6;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  if (res[0]) casadi_copy(w6, 10, res[0]+20);
+  casadi_clear(w6, 10);
+  casadi_clear(w0, 10);
+  arg1[0]=(&w2);
+  arg1[1]=w6;
+  arg1[2]=w0;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=w5;
+  res1[0]=w1;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  w7 = 0.;
+  w8 = wr4[9];
+  w2 -= w8;
+  w7  = (w7<w2);
+  w8 = 1.;
+  w8  = (w7?w8:0);
+  w7 = (! w7 );
+  w9 = 0.;
+  w2  = (w2<w9);
+  w2 = (! w2 );
+  w9 = 5.0000000000000000e-01;
+  w2  = (w2?w9:0);
+  w7  = (w7?w2:0);
+  w8 += w7;
+  wr6 = arg[6] ? arg[6] : casadi_zeros;
+  for (i=0, rr=w6, cs=wr6; i<10; ++i) (*rr++)  = (w8*(*cs++));
+  for (i=0, rr=w1, cs=w6; i<10; ++i) (*rr++) -= (*cs++);
+  if (res[0]) casadi_copy(w1, 10, res[0]+30);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f5(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_init_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_init_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_init_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    case 6: return "gB";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_init_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "x0";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    case 6: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13;
+  if (sz_res) *sz_res = 2;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 118;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 118*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[10],qd[10],b[24],p[16],u[3])->(x0[40]) */
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w2, *w5=w+85, *w6=w+88;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr3, *wr4;
   wr0 = arg[1] ? arg[1] : casadi_zeros;
@@ -3409,7 +4918,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f3(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -3490,7 +4999,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[40],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[40x10],y1[10x10]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+151, w01, *w02=w+191, *w05=w+193, *w06=w+196, *w07=w+236, *w08=w+246, *w09=w+256, *w10=w+266, *w11=w+276, *w12=w+286;
   casadi_real *w13=w+296, *w14=w+306, *w15=w+316, *w16=w+326;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -3659,7 +5168,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[40],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[40x100],y1[10x100]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+377, *w06=w+417, *w07=w+817, *w08=w+917, *w09=w+1017, *w10=w+1117, *w11=w+1217, *w12=w+1317, *w13=w+1417, *w14=w+1517, *w15=w+1617;
   casadi_real *w16=w+1717;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -3677,7 +5186,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 400, res[0]);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -3693,7 +5202,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+400);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -3709,7 +5218,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+800);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -3725,7 +5234,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+1200);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -3741,7 +5250,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+1600);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -3757,7 +5266,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+2000);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -3773,7 +5282,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+2400);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -3789,7 +5298,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+2800);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -3805,7 +5314,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+3200);
   casadi_copy(w06+360, 40, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -3821,7 +5330,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 400, res[0]+3600);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -3837,7 +5346,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[40],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[40x1000],y1[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+2277, *w06=w+2317, *w07=w+6317, *w08=w+7317, *w09=w+8317, *w10=w+9317, *w11=w+10317, *w12=w+11317, *w13=w+12317, *w14=w+13317, *w15=w+14317;
   casadi_real *w16=w+15317;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -3855,7 +5364,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 4000, res[0]);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -3871,7 +5380,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+4000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -3887,7 +5396,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+8000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -3903,7 +5412,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+12000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -3919,7 +5428,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+16000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -3935,7 +5444,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+20000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -3951,7 +5460,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+24000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -3967,7 +5476,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+28000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -3983,7 +5492,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+32000);
   casadi_copy(w06+3960, 40, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -3999,7 +5508,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 4000, res[0]+36000);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -4015,7 +5524,7 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[40],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[40x1000],Y[10x1000]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+20917, *w3=w+20919, *w6=w+22919, *w8=w+38919, *w9=w+78919;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -4039,14 +5548,14 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f5(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 40000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -4095,19 +5604,19 @@ CASADI_SYMBOL_EXPORT const char* batch_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s7;
+    case 1: return casadi_s10;
     case 2: return casadi_s6;
-    case 3: return casadi_s8;
+    case 3: return casadi_s11;
     case 4: return casadi_s4;
-    case 5: return casadi_s9;
+    case 5: return casadi_s12;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
-    case 1: return casadi_s11;
+    case 0: return casadi_s13;
+    case 1: return casadi_s14;
     default: return 0;
   }
 }
@@ -4131,4 +5640,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2ee9e92ab845a773ac06b07d7b66bc47ca7f9d3232d77d53280a19e884f16820\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"d382e257cad43bcc74fb67258c027517ed53ce19fabc577765e1adf018cbf3f1\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d3c71b6ade995b47f62bce860abc0ef2b7a880ff4c3d15da233d3ae8a6652570\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"ffb413982e1cb40a531bdd141469c68ff58d89bba2d2fe39382a74c2a9b7d7f3\"}"; }

@@ -415,10 +415,21 @@ class Model:
 
     # ------------------------------------------------------------------ stepping
     def stepper(
-        self, p=None, dt: float = 1e-3, rho_inf: float = 0.9, t0: float = 0.0, q0=None, qd0=None, b0=None, u0=None
+        self,
+        p=None,
+        dt: float = 1e-3,
+        rho_inf: float = 0.9,
+        t0: float = 0.0,
+        q0=None,
+        qd0=None,
+        b0=None,
+        u0=None,
+        integrator: str = "generalised-alpha",
     ) -> Stepper:
-        """A single-step integrator for haptic loops (generalised-alpha, fixed step ``dt`` [s])."""
-        return Stepper(self, self._p(p), dt, rho_inf, t0, q0, qd0, b0, u0)
+        """A single-step integrator for haptic loops, fixed step ``dt`` [s]: ``"generalised-alpha"``
+        (any base), or ``"exponential"``, exact for a base that does not rotate
+        (:mod:`needlegen.runtime.exponential`; its matrices are set up here, once)."""
+        return Stepper(self, self._p(p), dt, rho_inf, t0, q0, qd0, b0, u0, integrator)
 
     def initial_state(self, t0, q0, qd0, b0, p, u0) -> np.ndarray:
         return self._call("init", float(t0), q0, qd0, b0, p, u0)[0].ravel()

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import ConcurrentUseError, DivergenceError, ParameterError
+from ..errors import CaseError, ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
 
 if TYPE_CHECKING:
@@ -37,7 +37,7 @@ class Stepper:
     :class:`~needlegen.errors.ConcurrentUseError`.
     """
 
-    def __init__(self, model: Model, p, dt, rho_inf, t0, q0, qd0, b0, u0):
+    def __init__(self, model: Model, p, dt, rho_inf, t0, q0, qd0, b0, u0, integrator: str = "generalised-alpha"):
         nf = model.nf
         if not dt > 0:
             raise ParameterError(f"time step dt must be > 0 s, got {dt}")
@@ -52,9 +52,21 @@ class Stepper:
         u0 = np.zeros(3) if u0 is None else np.asarray(u0, float)
         q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
         qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
-        f = model.new_cfunction("step")
+        if integrator not in ("generalised-alpha", "exponential"):
+            raise ParameterError(f"integrator must be 'generalised-alpha' or 'exponential', got {integrator!r}")
+        self.integrator = integrator
+        exponential = integrator == "exponential"
+        f = model.new_cfunction("exp_step" if exponential else "step")
         self._f = f
-        f.set("x", model.initial_state(t0, q0, qd0, b0, p, u0))
+        if exponential:
+            from .exponential import exponential_setup
+
+            setup = exponential_setup(model, p, dt, t0, b0)
+            for name, v in setup.inputs().items():
+                f.set_matrix(name, v)
+            f.set("x", model._call("exp_init", float(t0), q0, qd0, b0, p, u0, setup.gB)[0].ravel())
+        else:
+            f.set("x", model.initial_state(t0, q0, qd0, b0, p, u0))
         f.set("integ", (dt, rho_inf))
         f.set("b1", b0)
         f.set("p", p)
@@ -107,6 +119,11 @@ class Stepper:
         # the checks of needlegen.runtime.divergence: NaN or inf anywhere makes the health value
         # y[9] NaN; the runaway is checked every 64 steps (it costs as much as the step)
         if not y[9] <= RESIDUAL_TOL or (not k & 63 and math.hypot(y[6], y[7], y[8]) > self._runaway):
+            if self.integrator == "exponential" and (np.any(self.b[15:18] != 0.0) or np.any(self.b[21:24] != 0.0)):
+                raise CaseError(
+                    f"step to t = {t1:.6g} s: the base rotates (omega or alpha is not zero), which the exponential "
+                    "step does not model; use integrator='generalised-alpha'"
+                )
             raise DivergenceError(
                 f"step to t = {t1:.6g} s failed: y = {one_line(y)}; state before "
                 f"x = {one_line(self.x)}; reduce dt or check the loads"

@@ -8,7 +8,8 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
 
     name = "my-case"
     description = "..."
-    [time]      t_end, dt, output_dt, rho_inf, breakpoints (times of discontinuities)
+    [time]      t_end, dt, output_dt, rho_inf, breakpoints (times of discontinuities),
+                integrator ("generalised-alpha", "exponential", "auto")
     [params]    values of model parameters (names of needlegen.spec.parameters, and loads.params)
     [base]      position = [3 formulas of t] (m, in F); euler_zyx = [3 formulas of t] (rad)
     [[loads.tip]]           frame = "f" | "F"; force = [3 formulas] (N)
@@ -70,6 +71,7 @@ class Case:
     extra_params: tuple[Parameter, ...] = ()
     breakpoints: tuple[float, ...] | None = None  #: None: the standard step time t_B
     loads: tuple[Load, ...] = ()  #: load plugins other than the formula loads
+    integrator: str = "generalised-alpha"  #: "generalised-alpha", "exponential" or "auto" (simulate)
 
     def __post_init__(self) -> None:
         # the name becomes the output file name (<out>/<name>.csv): a plain file name only
@@ -84,6 +86,11 @@ class Case:
                 raise CaseError(f"case {self.name!r}: {k} must be a positive number of seconds, got {v!r}")
         if not 0.0 <= self.rho_inf <= 1.0:
             raise CaseError(f"case {self.name!r}: rho_inf must lie in [0, 1], got {self.rho_inf}")
+        if self.integrator not in ("auto", "generalised-alpha", "exponential"):
+            raise CaseError(
+                f"case {self.name!r}: integrator must be 'auto', 'generalised-alpha' or 'exponential', "
+                f"got {self.integrator!r}"
+            )
         ratio = self.output_dt / self.dt
         steps = self.t_end / self.dt
         if not (ratio < MAX_STEPS and steps < MAX_STEPS):
@@ -152,7 +159,7 @@ def builtin(name: str) -> Case:
 
 
 _TOP = {"name", "description", "time", "params", "base", "loads"}
-_TIME = {"t_end", "dt", "output_dt", "rho_inf", "breakpoints"}
+_TIME = {"t_end", "dt", "output_dt", "rho_inf", "breakpoints", "integrator"}
 _BASE = {"position", "euler_zyx"}
 _LPARAM = {"value", "unit", "doc"}
 
@@ -201,6 +208,10 @@ def parse_case(d: dict, source: str = "case") -> Case:
     for k in ("t_end", "dt", "output_dt", "rho_inf"):
         if k in time:
             kw[k] = _num(time[k], f"{source} [time] {k}")
+    if "integrator" in time:
+        if not isinstance(time["integrator"], str):
+            raise CaseError(f"{source} [time] integrator must be text ('auto', 'generalised-alpha', 'exponential')")
+        kw["integrator"] = time["integrator"]
     if "breakpoints" in time:
         if not isinstance(time["breakpoints"], list):
             raise CaseError(f"{source} [time] breakpoints must be a list of times")
@@ -320,7 +331,7 @@ def case_to_toml(case: Case) -> str:
     import tomli_w
 
     d: dict = {"name": case.name, "description": case.description}
-    time: dict[str, float | list[float]] = {
+    time: dict[str, float | list[float] | str] = {
         "t_end": case.t_end,
         "dt": case.dt,
         "output_dt": case.output_dt,
@@ -328,6 +339,8 @@ def case_to_toml(case: Case) -> str:
     }
     if case.breakpoints is not None:
         time["breakpoints"] = list(case.breakpoints)
+    if case.integrator != "generalised-alpha":
+        time["integrator"] = case.integrator
     d["time"] = time
     d["params"] = dict(case.params)
     d["base"] = {"position": list(case.position), "euler_zyx": list(case.euler_zyx)}

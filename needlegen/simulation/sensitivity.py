@@ -113,6 +113,7 @@ def simulate_sensitivities(
     K = len(wrt)
     sm = model.sensitivity_model(K)
     run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "sens_step")
+    _generalised_alpha_only(run.case)
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     nf = sm.nf
@@ -217,6 +218,7 @@ def misfit_gradient(
     """
     sm = model if model.spec.sensitivity_directions else model.sensitivity_model(1)
     run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "step", "all")
+    _generalised_alpha_only(run.case)
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     columns = _columns(sm)
@@ -329,3 +331,14 @@ class MisfitResult:
     def __getitem__(self, i: int):
         warnings.warn("indexing misfit_gradient's result is deprecated; use .J, .gradient, .q0", DeprecationWarning, 2)
         return self._legacy()[i]
+
+
+def _generalised_alpha_only(case: Case) -> None:
+    """Sensitivities and the adjoint are those of the generalised-alpha scheme (for every case,
+    "auto" included); a case that asks for the exponential step is refused rather than differentiated
+    through another scheme than the one it names."""
+    if case.integrator == "exponential":
+        raise CaseError(
+            f"case {case.name!r} asks for the exponential step; sensitivities and the adjoint are those of the "
+            "generalised-alpha scheme so far: set integrator = 'generalised-alpha' (or 'auto')"
+        )

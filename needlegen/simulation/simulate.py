@@ -15,7 +15,10 @@ if TYPE_CHECKING:
     from .cases import Case
     from .trajectory import Trajectory
 
-__all__ = ["simulate", "simulate_reference"]
+__all__ = ["INTEGRATORS", "simulate", "simulate_reference", "resolve_integrator"]
+
+#: the fixed-step integrators of simulate (``Case.integrator``, ``--integrator``)
+INTEGRATORS = ("auto", "generalised-alpha", "exponential")
 
 
 def simulate(
@@ -32,16 +35,22 @@ def simulate(
     inputs: np.ndarray | None = None,
     trajectory: Trajectory | None = None,
     progress: Callable[[int, int], None] | None = None,
+    integrator: str | None = None,
 ) -> SimulationResult:
-    """Fixed-step generalised-alpha simulation of ``case`` (compiled batches of steps).
+    """Fixed-step simulation of ``case`` (compiled batches of steps).
 
     ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
     ``trajectory``: a :class:`~needlegen.simulation.trajectory.Trajectory` replacing the case's base motion.
+    ``integrator`` (default: the case's): ``"generalised-alpha"`` (compiled batches of steps, any
+    base), ``"exponential"`` (exact for a base that does not rotate, any step;
+    :mod:`needlegen.runtime.exponential`) or ``"auto"`` (exponential where it applies).
     ``progress(done, total)``: called with the steps done after every batch of steps.
     Raises :class:`DivergenceError` naming the time and state if a step fails; a run that would
     not fit in memory is refused before it starts (:func:`~needlegen.simulation.run.check_size`).
     """
     run = prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    if resolve_integrator(model, run.traj, integrator or run.case.integrator) == "exponential":
+        return _simulate_exponential(model, run, progress)
     case, p, every, times, nf = run.case, run.p, run.every, run.times, model.nf
     b0 = run.traj.kinematics(times[:1])[0]
     u0 = run.U[0]
@@ -66,6 +75,67 @@ def simulate(
         qd=Xs[:, nf : 2 * nf],
         info={"dt": dt, "rho_inf": rho, "steps": n, "max_residual": max_res, "method": "generalised-alpha"},
         outputs={name: Ys[:, 10 + j] for j, name in enumerate(model.output_names)},
+    )
+
+
+def resolve_integrator(model: Model, traj: Trajectory, name: str) -> str:
+    """The integrator a run uses: ``name``, checked against the model and the base motion; ``"auto"``:
+    the exponential step where it applies (a model without load plugins, a base that does not rotate)."""
+    from ..errors import CaseError
+    from ..runtime.exponential import supports_exponential
+
+    if name not in INTEGRATORS:
+        raise CaseError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {name!r}")
+    fits = supports_exponential(model) and not traj.rotates
+    if name == "auto":
+        return "exponential" if fits else "generalised-alpha"
+    if name == "exponential" and not fits:
+        why = "its base rotates" if traj.rotates else f"model {model.model_id} has load plugins or nonlinear equations"
+        raise CaseError(
+            f"the exponential step is for linear models on a base that does not rotate; {why}: use "
+            "integrator='generalised-alpha' (or 'auto')"
+        )
+    return name
+
+
+def _simulate_exponential(model: Model, run, progress) -> SimulationResult:
+    """The run stepped by the compiled exponential step (one ctypes call a step)."""
+    times, every, p, nf = run.times, run.every, run.p, model.nf
+    block = 1 << 14
+    B = run.traj.kinematics(times[: min(run.n, block) + 1])
+    st = model.stepper(p, run.dt, run.rho, times[0], run.q0, run.qd0, B[0], run.U[0], integrator="exponential")
+    rows = run.n // every + 1
+    X, Y = np.empty((rows, st.x.size)), np.empty((rows, st.y.size))
+    X[0] = st.x
+    Y[0] = 0.0
+    Y[0, :9], Y[0, 10:] = _initial_outputs(model, times[0], st.x, B[0], p, run.U[0])
+    b, u, U = st.b, st.u, run.U
+    k0 = 0  # B holds the kinematics of steps k0 .. k0 + len(B) - 1
+    for k in range(1, run.n + 1):
+        if k - k0 >= len(B):
+            k0 = k
+            B = run.traj.kinematics(times[k : min(run.n, k + block - 1) + 1])
+            if progress is not None:
+                progress(k - 1, run.n)
+        b[:] = B[k - k0]
+        u[:] = U[k]
+        y = st.step()
+        if not k % every:
+            Y[k // every] = y
+            X[k // every] = st.x
+    if progress is not None:
+        progress(run.n, run.n)
+    return SimulationResult(
+        case=run.case.name,
+        model_id=model.model_id,
+        t=times[::every],
+        F=Y[:, :3],
+        M=Y[:, 3:6],
+        tip=Y[:, 6:9],
+        q=X[:, :nf],
+        qd=X[:, nf : 2 * nf],
+        info={"dt": run.dt, "steps": run.n, "max_residual": 0.0, "method": "exponential"},
+        outputs={name: Y[:, 10 + j] for j, name in enumerate(model.output_names)},
     )
 
 

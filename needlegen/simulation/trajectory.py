@@ -77,6 +77,8 @@ class Trajectory:
         b = ca.vertcat(R, ca.reshape(A.T, 9, 1), Rd, w, Rdd, al)
         self.function = ca.Function("base_kinematics", [t], [ca.densify(b)], ["t"], ["b"])
         self.description = description
+        #: whether the orientation changes with time (the exponential step needs it constant)
+        self.rotates = bool(ca.depends_on(ca.vec(A), t))
 
     # ------------------------------------------------------------------ builders
     @classmethod

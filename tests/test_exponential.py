@@ -1,0 +1,110 @@
+"""The exponential step (exact discretisation for a base that does not rotate; runtime/exponential.py).
+
+Exactness against the closed-form modal solution of M qdd + C qd + K q = f (Rayleigh damping
+decouples the modes) for a tip step whose time falls between steps and for a constant base
+acceleration; independence of the step (12+12 modes and 8 elements at dt = 1 ms); second order
+of the first-order hold for a smoothly moving base; the Stepper equal to simulate; refusals."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.linalg import eigh
+
+import needlegen as ng
+from needlegen.simulation.trajectory import Trajectory
+
+
+def _modal_step_response(model, p, f, tau):
+    """q(tau) [m] (len(tau), nf) of M qdd + C qd + K q = f H(tau), at rest at tau = 0 (closed form)."""
+    M, C, K = model.elastic_matrices(p)
+    w2, V = eigh(K, M)  # M-orthonormal modes
+    c = np.diag(V.T @ C @ V)
+    off = V.T @ C @ V - np.diag(c)
+    assert np.max(np.abs(off)) < 1e-8 * np.max(np.abs(c))  # Rayleigh damping: the modes decouple
+    F = V.T @ f
+    disc = np.sqrt((c**2 - 4 * w2).astype(complex))
+    lp, lm = (-c + disc) / 2, (-c - disc) / 2  # roots of s^2 + c s + w^2
+    tau = np.asarray(tau)[:, None]
+    eta = (F / w2) * (1 + (lm * np.exp(lp * tau) - lp * np.exp(lm * tau)) / (lp - lm))
+    eta = np.where(tau > 0, eta.real, 0.0)
+    return eta @ V.T
+
+
+def _force(model, p, t, b=None, u=(0.0, 0.0, 0.0)):
+    z = np.zeros(model.nf)
+    return -model.residual(t, z, z, z, b, p, u)
+
+
+def test_a_tip_step_between_steps_is_exact(model4):
+    p = model4.parameters(F_B=0.05, t_B=0.10037)  # t_B between the steps of dt = 1 ms
+    case = ng.Case(name="step", t_end=0.4, dt=1e-3, output_dt=1e-3)
+    res = model4.simulate(case, params={"F_B": 0.05, "t_B": 0.10037}, integrator="exponential")
+    fB = _force(model4, p, 1.0) - _force(model4, p, 0.0)
+    q = _modal_step_response(model4, p, fB, res.t - 0.10037)
+    scale = np.max(np.abs(q))
+    assert np.max(np.abs(res.q - q)) < 1e-10 * scale
+    # the force at the handle from the exact state: the reaction of the closed form
+    assert res.info["method"] == "exponential"
+
+
+def test_a_constant_base_acceleration_is_exact(model4):
+    a = (0.0, 0.3, -2.0)
+    traj = Trajectory.constant_acceleration(a)
+    case = ng.Case(name="accel", t_end=0.3, dt=1e-3, output_dt=1e-3, params={"F_B": 0.0})
+    res = model4.simulate(case, trajectory=traj, integrator="exponential")
+    p = model4.parameters({"F_B": 0.0})
+    f = _force(model4, p, 0.0, traj.at(0.1))  # constant from t = 0
+    q = _modal_step_response(model4, p, f, res.t + 1e-300)
+    assert np.max(np.abs(res.q - q)) < 1e-10 * np.max(np.abs(q))
+
+
+@pytest.mark.parametrize("spec", [dict(modes=12), pytest.param(dict(basis="fem", elements=8), marks=pytest.mark.slow)])
+def test_the_answer_does_not_depend_on_the_step(spec):
+    m = ng.load(**spec)
+    case = ng.cases.paper_fixed(F_B=0.05, t_B=0.2003).with_time(t_end=0.6, output_dt=1e-2)
+    coarse = m.simulate(case, dt=1e-3, integrator="exponential")
+    fine = m.simulate(case, dt=1e-4, integrator="exponential")
+    for col in ("Fz", "tip_z", "My"):
+        a, b = coarse.column(col), fine.column(col)
+        assert np.max(np.abs(a - b)) < 1e-9 * np.max(np.abs(b)), col
+    assert np.all(np.isfinite(coarse.q)) and np.max(np.abs(coarse.q)) < 1.0  # A-stable at 1 ms
+
+
+@pytest.mark.slow
+def test_a_moving_base_converges_at_second_order_and_is_right_at_one_millisecond(model4):
+    case = ng.cases.paper_moving(F_B=0.05).with_time(t_end=1.5, output_dt=1e-2)
+    ref = model4.simulate_reference(case, output_dt=1e-2, t_end=1.5)
+    peak = np.max(np.abs(ref.column("Fz")))
+    errs = []
+    for dt in (2e-3, 1e-3, 5e-4):
+        r = model4.simulate(case, dt=dt, integrator="exponential")
+        errs.append(np.max(np.abs(r.column("Fz") - ref.column("Fz"))) / peak)
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(orders > 1.8), (errs, orders)
+    assert errs[1] < 1e-3  # within 0.1 % at dt = 1 ms
+
+
+def test_the_stepper_equals_simulate(model4):
+    case = ng.cases.paper_fixed(F_B=0.05, t_B=0.0504).with_time(t_end=0.1, output_dt=1e-3)
+    res = model4.simulate(case, dt=1e-3, integrator="exponential")
+    st = model4.stepper(model4.parameters(case.params), dt=1e-3, integrator="exponential")
+    Fz = [st.step()[2] for _ in range(100)]
+    np.testing.assert_array_equal(Fz, res.column("Fz")[1:])
+
+
+def test_the_exponential_step_is_refused_where_it_does_not_apply(model4, tmp_path):
+    rot = ng.Case(name="rot", t_end=0.1, euler_zyx=("0", "0.3*sin(2*pi*t)", "0"))
+    with pytest.raises(ng.CaseError, match="base rotates"):
+        model4.simulate(rot, integrator="exponential")
+    assert model4.simulate(rot, integrator="auto").info["method"] == "generalised-alpha"
+    assert (
+        model4.simulate(ng.cases.paper_fixed().with_time(t_end=0.1), integrator="auto").info["method"] == "exponential"
+    )
+    st = model4.stepper(integrator="exponential")
+    b = ng.identity_base()
+    b[16] = 1.0  # omega_y (b: R, A, Rd, omega, Rdd, alpha)
+    with pytest.raises(ng.CaseError, match="base rotates"):
+        st.step(b)
+    with pytest.raises(ng.CaseError, match="integrator must be"):
+        model4.simulate(ng.cases.paper_fixed(), integrator="rk4")
