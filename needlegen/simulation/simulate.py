@@ -51,7 +51,7 @@ def simulate(
     run = prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
     if resolve_integrator(model, run.traj, integrator or run.case.integrator) == "exponential":
         return _simulate_exponential(model, run, progress)
-    case, p, every, times, nf = run.case, run.p, run.every, run.times, model.nf
+    p, times = run.p, run.times
     b0 = run.traj.kinematics(times[:1])[0]
     u0 = run.U[0]
     x0 = model.initial_state(times[0], run.q0, run.qd0, b0, p, u0)
@@ -63,18 +63,24 @@ def simulate(
     Ys[0] = 0.0
     Ys[0, :9], Ys[0, 10:] = _initial_outputs(model, times[0], x0, b0, p, u0)
     max_res = float(kept["max_residual"][0])
-    dt, n, rho = run.dt, run.n, run.rho
+    info = {"dt": run.dt, "rho_inf": run.rho, "steps": run.n, "max_residual": max_res, "method": "generalised-alpha"}
+    return _result(model, run, Xs, Ys, info)
+
+
+def _result(model: Model, run, X: np.ndarray, Y: np.ndarray, info: dict) -> SimulationResult:
+    """The result of a run from its kept states X and outputs y (rows at the output samples)."""
+    nf = model.nf
     return SimulationResult(
-        case=case.name,
+        case=run.case.name,
         model_id=model.model_id,
-        t=times[::every],
-        F=Ys[:, :3],
-        M=Ys[:, 3:6],
-        tip=Ys[:, 6:9],
-        q=Xs[:, :nf],
-        qd=Xs[:, nf : 2 * nf],
-        info={"dt": dt, "rho_inf": rho, "steps": n, "max_residual": max_res, "method": "generalised-alpha"},
-        outputs={name: Ys[:, 10 + j] for j, name in enumerate(model.output_names)},
+        t=run.times[:: run.every],
+        F=Y[:, :3],
+        M=Y[:, 3:6],
+        tip=Y[:, 6:9],
+        q=X[:, :nf],
+        qd=X[:, nf : 2 * nf],
+        info=info,
+        outputs={name: Y[:, 10 + j] for j, name in enumerate(model.output_names)},
     )
 
 
@@ -100,7 +106,7 @@ def resolve_integrator(model: Model, traj: Trajectory, name: str) -> str:
 
 def _simulate_exponential(model: Model, run, progress) -> SimulationResult:
     """The run stepped by the compiled exponential step (one ctypes call a step)."""
-    times, every, p, nf = run.times, run.every, run.p, model.nf
+    times, every, p = run.times, run.every, run.p
     block = 1 << 14
     B = run.traj.kinematics(times[: min(run.n, block) + 1])
     st = model.stepper(p, run.dt, run.rho, times[0], run.q0, run.qd0, B[0], run.U[0], integrator="exponential")
@@ -125,18 +131,7 @@ def _simulate_exponential(model: Model, run, progress) -> SimulationResult:
             X[k // every] = st.x
     if progress is not None:
         progress(run.n, run.n)
-    return SimulationResult(
-        case=run.case.name,
-        model_id=model.model_id,
-        t=times[::every],
-        F=Y[:, :3],
-        M=Y[:, 3:6],
-        tip=Y[:, 6:9],
-        q=X[:, :nf],
-        qd=X[:, nf : 2 * nf],
-        info={"dt": run.dt, "steps": run.n, "max_residual": 0.0, "method": "exponential"},
-        outputs={name: Y[:, 10 + j] for j, name in enumerate(model.output_names)},
-    )
+    return _result(model, run, X, Y, {"dt": run.dt, "steps": run.n, "max_residual": 0.0, "method": "exponential"})
 
 
 def _initial_outputs(model: Model, t0: float, x0: np.ndarray, b0, p, u0) -> tuple[np.ndarray, np.ndarray]:
