@@ -15386,4 +15386,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"bf84f7a0d70cdaecd819024e2a805f0021f4d70c370b91663917e49a670e9950\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"b5493cba7915bf14dcfabb3c5de5ea4e3635d343ff0f4971e3e819bf64da84b1\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f762debc29b4a3130a855db4040c12b7584bd619e3d2d0f25b98795c9bbb3af8\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"b5493cba7915bf14dcfabb3c5de5ea4e3635d343ff0f4971e3e819bf64da84b1\"}"; }

@@ -28693,4 +28693,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e4bd34e7a73e515f797dff294c26b4172852abfd31aa2728829b55419763e956\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"fa3d4b4842efca602968e729f52adaca7ed69666a9632e231598ac6c6467bec5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e79aa6108cdaa0af1e98051292225c52fd07eef55063f22090cf90c703cf5147\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"fa3d4b4842efca602968e729f52adaca7ed69666a9632e231598ac6c6467bec5\"}"; }

@@ -3221,4 +3221,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4a09843cf41ce35cfd432d866915cde8f4c38104eff6fac9eeefea4173ad234a\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"22ac19f5a0de9d15ef408d577e9f9156b2e6fb8d4cd79d9ef0fe4044be8f77af\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2c5a15b499a1d0ece0d35a5cf08fbe85bac5fab38525488165a64b4012e22dfd\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"22ac19f5a0de9d15ef408d577e9f9156b2e6fb8d4cd79d9ef0fe4044be8f77af\"}"; }

@@ -3744,4 +3744,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5f70ca4a9cea1904f19f3aa367a59b7892e3a0e114dbce9c0624fb5cd18f72e9\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"784be1420d9c9fe45a24f24ddcd6025a22486beeb1be293a24e1633ee2f21aca\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d09b77061d85817b174ab9e63ed2097e21f71a1a37b725c71df7724e9e78426a\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"784be1420d9c9fe45a24f24ddcd6025a22486beeb1be293a24e1633ee2f21aca\"}"; }

@@ -5012,4 +5012,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b7f7ce41dd8e6b5d0424cdac2cf74916677873db3209bcaa5d4ee919b251c14b\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"2ab1a41b4e3c9860928e50744c6b07a0c91276339f98c4863e96317b48be5c21\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"86ab2eef9f9c256b28158ce912f0dc23fd16a303f352e315f494086ee67f50ba\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"2ab1a41b4e3c9860928e50744c6b07a0c91276339f98c4863e96317b48be5c21\"}"; }

@@ -5640,4 +5640,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d3c71b6ade995b47f62bce860abc0ef2b7a880ff4c3d15da233d3ae8a6652570\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"ffb413982e1cb40a531bdd141469c68ff58d89bba2d2fe39382a74c2a9b7d7f3\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ce87968bcdf35f78db39b38e8e63fbb7e295af0600464c33ca794c3120ed6601\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"ffb413982e1cb40a531bdd141469c68ff58d89bba2d2fe39382a74c2a9b7d7f3\"}"; }

@@ -7542,4 +7542,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7badb665e4e249afc411e1dcd5375379b5d15d95f128920bff60fbca3b3b8233\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"9ed2bca0f5a037b99d84139e1aa38d01a6ef8298eeea28bf5976fbc8b44795ac\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dbdb63414a9c0923162fc30337ae57aa304d0d1c5b0bd6fccb19cd14202a6af2\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"9ed2bca0f5a037b99d84139e1aa38d01a6ef8298eeea28bf5976fbc8b44795ac\"}"; }

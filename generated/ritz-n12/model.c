@@ -10079,4 +10079,4 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"487fc2cb4b2b688143f78bd55adb33e9d394d06977b7daccddb599b3679d2284\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"7f25cfe4cff43df3632b21848edd4786a56fd85f535d3acb996f1b93c0f79ff0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5501098d665693028f444b3310a1807c87b9d08263f6e3d0c18c81cebe6f5be9\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"7f25cfe4cff43df3632b21848edd4786a56fd85f535d3acb996f1b93c0f79ff0\"}"; }

@@ -110,9 +110,10 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
     t_B = float(p[model.params.index["t_B"]])
     # the jump of g = M^-1 f at t_B: the tip step's (the forcing at rest just after and before it)
     gB = model.acceleration(t_B + 1.0, z, z, b0, p) - model.acceleration(t_B - 1.0, z, z, b0, p)
-    # the step (t_{k-1}, t_k] that contains t_B: k = the first grid index with t_k > t_B
-    k = max(1, math.floor((t_B - t0) / h) + 1)
-    if t0 + (k - 1) * h > t_B:  # rounding of the floor
+    # the step (t_{k-1}, t_k] that contains t_B: k = the first grid index with t_k > t_B (k <= 0:
+    # the jump came before the run, every step takes all of it); the loops mend the floor's rounding
+    k = math.floor((t_B - t0) / h) + 1
+    while t0 + (k - 1) * h > t_B:
         k -= 1
     while t0 + k * h <= t_B:
         k += 1

@@ -28,7 +28,7 @@ from ..spec.model import ModelSpec
 from ..spec.parameters import Parameter, ParameterTable
 from ..store.build import compile_model, find_library, library_path, verify_library
 from ..store.files import CASADI_FILE
-from ..store.folders import expected_identity, model_status, models_root, read_metadata
+from ..store.folders import model_status, models_root, read_verified
 from ..store.hashing import IDENTITY_SYMBOL, generator_hash
 from ..store.locks import model_lock
 from .cfunction import CFunction
@@ -51,7 +51,7 @@ def _base(b) -> np.ndarray:
 
 def open_library(lib: Path, meta: dict, want: str) -> ctypes.CDLL:
     """Load the shared library ``lib`` and check that it was built for the model of ``meta``: its
-    identity must be ``want`` (:func:`~needlegen.store.folders.expected_identity`).
+    identity must be ``want`` (:func:`~needlegen.store.folders.read_verified`).
 
     Every model library exports :data:`~needlegen.store.hashing.IDENTITY_SYMBOL`, which returns
     the model id and the digest of the metadata it was generated with; a library of another model
@@ -94,7 +94,8 @@ class Model:
 
     def __init__(self, path: Path | str, allow_stale: bool = False, build: bool = True):
         self.path = Path(path)
-        self.meta = read_metadata(self.path)  # raises CorruptModelError: unreadable, or edited after generation
+        # raises CorruptModelError: unreadable, or edited after generation
+        self.meta, identity = read_verified(self.path)
         src = self.path / "model.c"
         sha = self.meta["c_sha256"]
         try:
@@ -141,7 +142,7 @@ class Model:
         problem = verify_library(lib, sha)
         if problem:
             raise CorruptModelError(f"{problem}; delete {lib} (it is rebuilt from the model's C files on next use)")
-        self._cdll = open_library(lib, self.meta, expected_identity(self.path, self.meta))
+        self._cdll = open_library(lib, self.meta, identity)
         self._ext: dict[str, ca.Function] = {}
         self._local = threading.local()  # per-thread ctypes buffers (see cfunction)
         self._casadi: dict[str, ca.Function] = {}

@@ -103,7 +103,7 @@ def check_size(model: Model, name: str, n: int, every: int, dt: float, step: str
 def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, step: str = "step", keep="samples"):
     """The case (or a default one), its parameter vector and time grid, checked against ``model``
     (and the run's size against the memory available, for the step function ``step``)."""
-    from .cases import Case
+    from .cases import MAX_STEPS, Case
 
     case = case or Case(name="custom")
     need = case.model_spec(model.spec.shaft)
@@ -121,8 +121,8 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, st
     dt = float(dt if dt is not None else case.dt)
     output_dt = float(output_dt if output_dt is not None else case.output_dt)
     t_end = float(t_end if t_end is not None else case.t_end)
-    if not (t_end / dt < 1e15 and output_dt / dt < 1e15):
-        raise CaseError(f"t_end / dt = {t_end / dt:.3g} steps; at most 1e15 are possible: take a larger dt")
+    if not (t_end / dt < MAX_STEPS and output_dt / dt < MAX_STEPS):
+        raise CaseError(f"t_end / dt = {t_end / dt:.3g} steps; at most {MAX_STEPS:.0e} are possible: take a larger dt")
     n = int(round(t_end / dt))
     every = int(round(output_dt / dt))
     if every < 1 or abs(every * dt - output_dt) > 1e-9 * output_dt:

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from ..errors import CorruptModelError
 
-__all__ = ["models_root", "ModelStatus", "model_status", "list_models", "read_metadata", "expected_identity"]
+__all__ = ["models_root", "ModelStatus", "model_status", "list_models", "read_metadata", "read_verified"]
 
 _REPO_GENERATED = Path(__file__).resolve().parents[2] / "generated"
 
@@ -33,11 +33,12 @@ _REQUIRED = ("model_id", "spec", "spec_hash", "generator_hash", "c_sha256", "fun
 
 def read_metadata(model_dir: Path, verify: bool = True) -> dict:
     """A model folder's metadata, checked: valid JSON with every key, and (``verify``) matching the
-    C files, whose digest it records, and whose identity records the digest of the metadata
-    (:func:`~needlegen.store.hashing.identity_text`). Raises :class:`CorruptModelError` naming the fix."""
-    from .hashing import c_string_literal, sources_digest
+    C files (:func:`read_verified`). Raises :class:`CorruptModelError` naming the fix."""
+    return read_verified(model_dir)[0] if verify else _read_json(Path(model_dir))
 
-    model_dir = Path(model_dir)
+
+def _read_json(model_dir: Path) -> dict:
+    """metadata.json as a dict with every required key (not yet checked against the C files)."""
     path = model_dir / "metadata.json"
     fix = "regenerate the model with `needlegen generate ... --force`"
     try:
@@ -57,42 +58,47 @@ def read_metadata(model_dir: Path, verify: bool = True) -> dict:
     for key in _REQUIRED:
         if key not in meta:
             raise CorruptModelError(f"{path} lacks the key {key!r}; {fix}")
-    if not verify:
-        return meta
+    return meta
+
+
+def read_verified(model_dir: Path) -> tuple[dict, str]:
+    """(metadata, identity) of a model folder whose metadata and C files match each other: its
+    ``model_id`` is the folder's name, the C files have the digest it records, and model.c carries
+    the identity (:func:`~needlegen.store.hashing.identity_text`) that the metadata and the rest of
+    the C make, which the library must return too. The C files are read once."""
+    from .hashing import C_FILES, body_digest, c_string_literal, digest_of_texts, identity_text
+
+    model_dir = Path(model_dir)
+    meta = _read_json(model_dir)
+    fix = f"regenerate the model with `needlegen generate {_cli_args(meta)} --force`"
     if meta["model_id"] != model_dir.name:
         raise CorruptModelError(
             f"{model_dir} holds model {meta['model_id']!r}, not {model_dir.name!r} (a folder copied or renamed); "
             f"delete it and {fix.replace('regenerate', 'generate')}"
         )
-    sha = sources_digest(model_dir)  # raises CorruptModelError naming a missing file
-    if sha != meta["c_sha256"]:
+    texts = {}
+    for name in C_FILES:
+        f = model_dir / name
+        if not f.exists():
+            raise CorruptModelError(f"{f} is missing; regenerate the model with `needlegen generate ... --force`")
+        try:
+            texts[name] = f.read_bytes().decode("utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise CorruptModelError(f"{f} cannot be read ({exc}); {fix}") from None
+    if digest_of_texts(texts) != meta["c_sha256"]:
         raise CorruptModelError(
             f"the C files in {model_dir} do not match the hash recorded in its metadata (edited or truncated); {fix}"
         )
-    literal = f'"{c_string_literal(expected_identity(model_dir, meta))}"'.encode()
-    if literal not in (model_dir / "model.c").read_bytes():
+    try:
+        identity = identity_text(str(meta["model_id"]), meta, body_digest(texts))
+    except (TypeError, ValueError) as exc:
+        raise CorruptModelError(f"{model_dir}/metadata.json holds values that are not plain JSON ({exc})") from None
+    if f'"{c_string_literal(identity)}"' not in texts[next(iter(C_FILES))]:
         raise CorruptModelError(
             f"{model_dir}: metadata.json or the C files were edited after generation (they do not match the "
             f"identity in model.c); {fix}"
         )
-    return meta
-
-
-def expected_identity(model_dir: Path, meta: dict) -> str:
-    """The identity (:func:`~needlegen.store.hashing.identity_text`) that this folder's metadata and C
-    text make: what model.c and the library must carry."""
-    from .hashing import C_FILES, body_digest, identity_text
-
-    texts = {}
-    for name in C_FILES:
-        try:
-            texts[name] = (Path(model_dir) / name).read_bytes().decode("utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise CorruptModelError(f"{Path(model_dir) / name} cannot be read ({exc}); regenerate the model") from None
-    try:
-        return identity_text(str(meta["model_id"]), meta, body_digest(texts))
-    except (TypeError, ValueError) as exc:
-        raise CorruptModelError(f"{model_dir}/metadata.json holds values that are not plain JSON ({exc})") from None
+    return meta, identity
 
 
 def _cli_args(meta: dict) -> str:
