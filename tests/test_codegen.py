@@ -204,9 +204,9 @@ def test_generator_hash_covers_every_file_of_the_generating_packages(tmp_path):
     from needlegen.store.hashing import GENERATING_PACKAGES, generator_files, generator_hash
 
     pkg = REPO / "needlegen"
-    walked = {f for sub in GENERATING_PACKAGES for f in (pkg / sub).rglob("*.py")}
+    walked = {f for sub in GENERATING_PACKAGES for ext in ("*.py", "*.c") for f in (pkg / sub).rglob(ext)}
     assert set(generator_files()) == walked
-    assert {"codegen/pipeline.py", "symbolic/fem.py", "shafts/ritz.py", "loads/standard.py"} <= {
+    assert {"codegen/pipeline.py", "symbolic/fem.py", "shafts/ritz.py", "loads/standard.py", "codegen/c/drivers.c"} <= {
         f.relative_to(pkg).as_posix() for f in walked
     }
     # a plugin from outside the package enters the hash through its source

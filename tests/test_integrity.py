@@ -209,14 +209,14 @@ def test_a_stepper_refuses_a_second_thread_while_it_steps(model4):
     st = model4.stepper()
     st.step()
     inside, leave = threading.Event(), threading.Event()
-    compiled = st._fn
+    compiled = st._tick_fn
 
     def slow_step(*args):  # the compiled step, held open until the main thread has tried its own
         inside.set()
         leave.wait(10)
         return compiled(*args)
 
-    st._fn = slow_step
+    st._tick_fn = slow_step
     first = threading.Thread(target=st.step)
     first.start()
     assert inside.wait(10)
@@ -226,6 +226,6 @@ def test_a_stepper_refuses_a_second_thread_while_it_steps(model4):
     finally:
         leave.set()
         first.join()
-    st._fn = compiled
-    st.step()
-    assert st._k == 3
+    st._tick_fn = compiled
+    st.tick(substeps=2)
+    assert st.k == 4

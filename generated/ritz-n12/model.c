@@ -18,11 +18,9 @@
 #endif
 
 /* Add prefix to internal symbols */
-#define casadi_clear CASADI_PREFIX(clear)
 #define casadi_copy CASADI_PREFIX(copy)
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
-#define casadi_f10 CASADI_PREFIX(f10)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -30,17 +28,12 @@
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_f8 CASADI_PREFIX(f8)
-#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
-#define casadi_mtimes_dense CASADI_PREFIX(mtimes_dense)
-#define casadi_norm_1 CASADI_PREFIX(norm_1)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s10 CASADI_PREFIX(s10)
 #define casadi_s11 CASADI_PREFIX(s11)
 #define casadi_s12 CASADI_PREFIX(s12)
-#define casadi_s13 CASADI_PREFIX(s13)
-#define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -78,35 +71,6 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_clear(casadi_real* x, casadi_int n) {
-  casadi_int i;
-  if (x) {
-    for (i=0; i<n; ++i) *x++ = 0;
-  }
-}
-
-void casadi_mtimes_dense(const casadi_real* x, casadi_int nrow_x, casadi_int ncol_x,
-    const casadi_real* y, casadi_int ncol_y, casadi_real* z, casadi_int tr) {
-  casadi_int i, j, k;
-  if (tr) {
-    for (i=0; i<ncol_y; ++i) {
-      for (j=0; j<ncol_x; ++j) {
-        for (k=0; k<nrow_x; ++k) {
-          z[j + i*ncol_x] += x[k + j*nrow_x] * y[k + i*nrow_x];
-        }
-      }
-    }
-  } else {
-    for (i=0; i<ncol_y; ++i) {
-      for (j=0; j<nrow_x; ++j) {
-        for (k=0; k<ncol_x; ++k) {
-          z[j + i*nrow_x] += x[j + k*nrow_x] * y[k + i*ncol_x];
-        }
-      }
-    }
-  }
-}
-
 void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
@@ -117,19 +81,6 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
     }
   }
 }
-
-casadi_real casadi_norm_1(casadi_int n, const casadi_real* x) {
-  casadi_int i;
-  casadi_real ret = 0;
-  if (x) {
-    for (i=0; i<n; ++i) ret += casadi_fabs(*x++);
-  }
-  return ret;
-}
-
-#ifndef casadi_inf
-  #define casadi_inf INFINITY
-#endif
 
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void model_casadi_version(int* major, int* minor, int* patch) {
@@ -147,14 +98,12 @@ static const casadi_int casadi_s3[3] = {16, 1, 1};
 static const casadi_int casadi_s4[3] = {96, 1, 1};
 static const casadi_int casadi_s5[3] = {2, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
-static const casadi_int casadi_s7[3] = {48, 48, 1};
-static const casadi_int casadi_s8[3] = {48, 24, 1};
-static const casadi_int casadi_s9[3] = {24, 48, 1};
-static const casadi_int casadi_s10[3] = {1, 1000, 1};
-static const casadi_int casadi_s11[3] = {24, 1000, 1};
-static const casadi_int casadi_s12[3] = {3, 1000, 1};
-static const casadi_int casadi_s13[3] = {96, 1000, 1};
-static const casadi_int casadi_s14[3] = {10, 1000, 1};
+static const casadi_int casadi_s7[3] = {9, 1, 1};
+static const casadi_int casadi_s8[3] = {1, 1000, 1};
+static const casadi_int casadi_s9[3] = {24, 1000, 1};
+static const casadi_int casadi_s10[3] = {3, 1000, 1};
+static const casadi_int casadi_s11[3] = {96, 1000, 1};
+static const casadi_int casadi_s12[3] = {10, 1000, 1};
 
 static const casadi_real casadi_zeros[24000] = 
   {0.};
@@ -6855,8 +6804,8 @@ CASADI_SYMBOL_EXPORT int step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
   return 0;
 }
 
-/* outputs9:(i0,i1[24],i2[24],i3[24],i4[24],i5[16],i6[3])->(o0[9]) */
-static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+/* exp_out:(t,q[24],qd[24],qdd[24],b[24],p[16],u[3])->(y[9]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -8977,362 +8926,91 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* exp_step:(x[96],t1,integ[2],b1[24],p[16],u1[3],Phi[48x48],G0[48x24],G1[48x24],Gtau[48x24],A2[24x48],gB[24],jump)->(x1[96],y1[10]) */
-static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+2, *rr, *w00=w+222, *w02=w+270, *w03=w+366, *w05=w+414, w07, *w08=w+438, *w11=w+462, *w12=w+465, w13, w14;
-  casadi_real w15, w16, *w17=w+489, *w18=w+513, *w19=w+515, *w20=w+563, *w21=w+587;
-  const casadi_real **arg1=arg+13, *cr, *cs, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr08, *wr09, *wr10;
-  const casadi_real *wr11;
-  casadi_clear(w00, 48);
-  wr01 = arg[6] ? arg[6] : casadi_zeros;
-  wr02 = arg[0] ? arg[0] : casadi_zeros;
-  wr03 = wr02+0;
-  casadi_mtimes_dense(wr01, 48, 48, wr03, 1, w00, 0);
-  casadi_clear(w03, 48);
-  wr04 = arg[7] ? arg[7] : casadi_zeros;
-  wr05 = wr02+72;
-  casadi_mtimes_dense(wr04, 48, 24, wr05, 1, w03, 0);
-  for (i=0, rr=w00, cs=w03; i<48; ++i) (*rr++) += (*cs++);
-  casadi_clear(w03, 48);
-  wr06 = arg[8] ? arg[8] : casadi_zeros;
-  w07 = arg[1] ? arg[1][0] : 0;
-  casadi_clear(w08, 24);
-  wr09 = arg[3] ? arg[3] : casadi_zeros;
-  wr10 = arg[4] ? arg[4] : casadi_zeros;
-  casadi_copy(arg[5], 3, w11);
-  arg1[0]=(&w07);
-  arg1[1]=w08;
-  arg1[2]=w08;
-  arg1[3]=wr09;
-  arg1[4]=wr10;
-  arg1[5]=w11;
-  res1[0]=w12;
-  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  w13 = 0.;
-  w14 = wr10[9];
-  w14  = (w07-w14);
-  w13  = (w13<w14);
-  w15 = 1.;
-  w15  = (w13?w15:0);
-  w13 = (! w13 );
-  w16 = 0.;
-  w14  = (w14<w16);
-  w14 = (! w14 );
-  w16 = 5.0000000000000000e-01;
-  w14  = (w14?w16:0);
-  w13  = (w13?w14:0);
-  w15 += w13;
-  wr08 = arg[11] ? arg[11] : casadi_zeros;
-  for (i=0, rr=w17, cs=wr08; i<24; ++i) (*rr++)  = (w15*(*cs++));
-  for (i=0, rr=w17, cr=w12, cs=w17; i<24; ++i) (*rr++)  = ((*cr++)-(*cs++));
-  for (i=0, rr=w05, cr=w17, cs=wr05; i<24; ++i) (*rr++)  = ((*cr++)-(*cs++));
-  casadi_mtimes_dense(wr06, 48, 24, w05, 1, w03, 0);
-  for (i=0, rr=w00, cs=w03; i<48; ++i) (*rr++) += (*cs++);
-  w15 = arg[12] ? arg[12][0] : 0;
-  w13 = 5.0000000000000000e-01;
-  casadi_copy(arg[2], 2, w18);
-  for (rr=(&w14), cs=w18+0; cs!=w18+1; cs+=1) *rr++ = *cs;
-  w13 *= w14;
-  w13  = (w15+w13);
-  w13  = (w13<w07);
-  casadi_clear(w03, 48);
-  casadi_mtimes_dense(wr04, 48, 24, wr08, 1, w03, 0);
-  for (i=0, rr=w03, cs=w03; i<48; ++i) (*rr++)  = (w13?cs[i]:0);
-  w16 = 5.0000000000000000e-01;
-  w16 *= w14;
-  w15 -= w16;
-  w15  = (w15<w07);
-  w16 = 1.;
-  w15  = (w15?w16:0);
-  w16 = 1.;
-  w13  = (w13?w16:0);
-  w15 -= w13;
-  casadi_clear(w19, 48);
-  wr04 = arg[9] ? arg[9] : casadi_zeros;
-  casadi_mtimes_dense(wr04, 48, 24, wr08, 1, w19, 0);
-  for (i=0, rr=w19, cs=w19; i<48; ++i) (*rr++)  = (w15*(*cs++));
-  for (i=0, rr=w03, cs=w19; i<48; ++i) (*rr++) += (*cs++);
-  for (i=0, rr=w00, cs=w03; i<48; ++i) (*rr++) += (*cs++);
-  for (rr=w08, cs=w00+0; cs!=w00+24; cs+=1) *rr++ = *cs;
-  casadi_copy(w08, 24, res[0]);
-  for (rr=w05, cs=w00+24; cs!=w00+48; cs+=1) *rr++ = *cs;
-  if (res[0]) casadi_copy(w05, 24, res[0]+24);
-  casadi_clear(w20, 24);
-  wr04 = arg[10] ? arg[10] : casadi_zeros;
-  casadi_mtimes_dense(wr04, 24, 48, w00, 1, w20, 0);
-  for (i=0, rr=w20, cs=w12; i<24; ++i) (*rr++) += (*cs++);
-  if (res[0]) casadi_copy(w20, 24, res[0]+48);
-  if (res[0]) casadi_copy(w17, 24, res[0]+72);
-  arg1[0]=(&w07);
-  arg1[1]=w08;
-  arg1[2]=w05;
-  arg1[3]=w20;
-  arg1[4]=wr09;
-  arg1[5]=wr10;
-  arg1[6]=w11;
-  res1[0]=w21;
-  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
-  casadi_copy(w21, 9, res[1]);
-  w07 = 0.;
-  wr11 = wr09+15;
-  w15 = casadi_norm_1(3, wr11);
-  wr11 = wr09+21;
-  w13 = casadi_norm_1(3, wr11);
-  w15 += w13;
-  w07  = (w07<w15);
-  w15 = casadi_inf;
-  w07  = (w07?w15:0);
-  w15 = 1.0000000000000000e-300;
-  rr=w02;
-  for (i=0, cs=w08; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w05; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w20; i<24; ++i) *rr++ = *cs++;
-  for (i=0, cs=w17; i<24; ++i) *rr++ = *cs++;
-  w13 = casadi_norm_1(96, w02);
-  w16 = casadi_norm_1(9, w21);
-  w13 += w16;
-  w15 *= w13;
-  w07 += w15;
-  if (res[1]) res[1][9] = w07;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int exp_step(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+CASADI_SYMBOL_EXPORT int exp_out(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
   return casadi_f3(arg, res, iw, w, mem);
 }
 
-CASADI_SYMBOL_EXPORT int exp_step_checkout(void) {
+CASADI_SYMBOL_EXPORT int exp_out_checkout(void) {
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT void exp_step_release(int mem) {
+CASADI_SYMBOL_EXPORT void exp_out_release(int mem) {
 }
 
-CASADI_SYMBOL_EXPORT void exp_step_incref(void) {
+CASADI_SYMBOL_EXPORT void exp_out_incref(void) {
 }
 
-CASADI_SYMBOL_EXPORT void exp_step_decref(void) {
+CASADI_SYMBOL_EXPORT void exp_out_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int exp_step_n_in(void) { return 13;}
+CASADI_SYMBOL_EXPORT casadi_int exp_out_n_in(void) { return 7;}
 
-CASADI_SYMBOL_EXPORT casadi_int exp_step_n_out(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int exp_out_n_out(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_real exp_step_default_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT casadi_real exp_out_default_in(casadi_int i) {
   switch (i) {
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* exp_step_name_in(casadi_int i) {
-  switch (i) {
-    case 0: return "x";
-    case 1: return "t1";
-    case 2: return "integ";
-    case 3: return "b1";
-    case 4: return "p";
-    case 5: return "u1";
-    case 6: return "Phi";
-    case 7: return "G0";
-    case 8: return "G1";
-    case 9: return "Gtau";
-    case 10: return "A2";
-    case 11: return "gB";
-    case 12: return "jump";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* exp_step_name_out(casadi_int i) {
-  switch (i) {
-    case 0: return "x1";
-    case 1: return "y1";
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_in(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s4;
-    case 1: return casadi_s2;
-    case 2: return casadi_s5;
-    case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
-    case 6: return casadi_s7;
-    case 7: return casadi_s8;
-    case 8: return casadi_s8;
-    case 9: return casadi_s8;
-    case 10: return casadi_s9;
-    case 11: return casadi_s0;
-    case 12: return casadi_s2;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const casadi_int* exp_step_sparsity_out(casadi_int i) {
-  switch (i) {
-    case 0: return casadi_s4;
-    case 1: return casadi_s6;
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT int exp_step_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 20;
-  if (sz_res) *sz_res = 3;
-  if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 596;
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int exp_step_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 20*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
-  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 596*sizeof(casadi_real);
-  return 0;
-}
-
-/* exp_init:(t,q[24],qd[24],b[24],p[16],u[3],gB[24])->(x0[96]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_int i;
-  casadi_real **res1=res+1, *rr, *w0=w+154, *w1=w+178, w2, *w5=w+202, *w6=w+205, w7, w8, w9;
-  const casadi_real **arg1=arg+7, *cs, *wr0, *wr1, *wr3, *wr4, *wr6;
-  wr0 = arg[1] ? arg[1] : casadi_zeros;
-  casadi_copy(wr0, 24, res[0]);
-  wr1 = arg[2] ? arg[2] : casadi_zeros;
-  if (res[0]) casadi_copy(wr1, 24, res[0]+24);
-  w2 = arg[0] ? arg[0][0] : 0;
-  wr3 = arg[3] ? arg[3] : casadi_zeros;
-  wr4 = arg[4] ? arg[4] : casadi_zeros;
-  casadi_copy(arg[5], 3, w5);
-  arg1[0]=(&w2);
-  arg1[1]=wr0;
-  arg1[2]=wr1;
-  arg1[3]=wr3;
-  arg1[4]=wr4;
-  arg1[5]=w5;
-  res1[0]=w6;
-  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  if (res[0]) casadi_copy(w6, 24, res[0]+48);
-  casadi_clear(w6, 24);
-  casadi_clear(w0, 24);
-  arg1[0]=(&w2);
-  arg1[1]=w6;
-  arg1[2]=w0;
-  arg1[3]=wr3;
-  arg1[4]=wr4;
-  arg1[5]=w5;
-  res1[0]=w1;
-  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  w7 = 0.;
-  w8 = wr4[9];
-  w2 -= w8;
-  w7  = (w7<w2);
-  w8 = 1.;
-  w8  = (w7?w8:0);
-  w7 = (! w7 );
-  w9 = 0.;
-  w2  = (w2<w9);
-  w2 = (! w2 );
-  w9 = 5.0000000000000000e-01;
-  w2  = (w2?w9:0);
-  w7  = (w7?w2:0);
-  w8 += w7;
-  wr6 = arg[6] ? arg[6] : casadi_zeros;
-  for (i=0, rr=w6, cs=wr6; i<24; ++i) (*rr++)  = (w8*(*cs++));
-  for (i=0, rr=w1, cs=w6; i<24; ++i) (*rr++) -= (*cs++);
-  if (res[0]) casadi_copy(w1, 24, res[0]+72);
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT int exp_init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
-}
-
-CASADI_SYMBOL_EXPORT int exp_init_checkout(void) {
-  return 0;
-}
-
-CASADI_SYMBOL_EXPORT void exp_init_release(int mem) {
-}
-
-CASADI_SYMBOL_EXPORT void exp_init_incref(void) {
-}
-
-CASADI_SYMBOL_EXPORT void exp_init_decref(void) {
-}
-
-CASADI_SYMBOL_EXPORT casadi_int exp_init_n_in(void) { return 7;}
-
-CASADI_SYMBOL_EXPORT casadi_int exp_init_n_out(void) { return 1;}
-
-CASADI_SYMBOL_EXPORT casadi_real exp_init_default_in(casadi_int i) {
-  switch (i) {
-    default: return 0;
-  }
-}
-
-CASADI_SYMBOL_EXPORT const char* exp_init_name_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* exp_out_name_in(casadi_int i) {
   switch (i) {
     case 0: return "t";
     case 1: return "q";
     case 2: return "qd";
-    case 3: return "b";
-    case 4: return "p";
-    case 5: return "u";
-    case 6: return "gB";
+    case 3: return "qdd";
+    case 4: return "b";
+    case 5: return "p";
+    case 6: return "u";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const char* exp_init_name_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
   switch (i) {
-    case 0: return "x0";
+    case 0: return "y";
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_in(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s2;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
-    case 6: return casadi_s0;
+    case 4: return casadi_s0;
+    case 5: return casadi_s3;
+    case 6: return casadi_s1;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT const casadi_int* exp_init_sparsity_out(casadi_int i) {
+CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s4;
+    case 0: return casadi_s7;
     default: return 0;
   }
 }
 
-CASADI_SYMBOL_EXPORT int exp_init_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 13;
-  if (sz_res) *sz_res = 2;
+CASADI_SYMBOL_EXPORT int exp_out_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7;
+  if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 229;
+  if (sz_w) *sz_w = 0;
   return 0;
 }
 
-CASADI_SYMBOL_EXPORT int exp_init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 13*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 2*sizeof(casadi_real*);
+CASADI_SYMBOL_EXPORT int exp_out_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 7*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 229*sizeof(casadi_real);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;
 }
 
 /* init:(t,q[24],qd[24],b[24],p[16],u[3])->(x0[96]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w2, *w5=w+154, *w6=w+157;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr3, *wr4;
   wr0 = arg[1] ? arg[1] : casadi_zeros;
@@ -9357,7 +9035,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f4(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -9438,7 +9116,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[96],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[96x10],y1[10x10]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+267, w01, *w02=w+363, *w05=w+365, *w06=w+368, *w07=w+464, *w08=w+474, *w09=w+484, *w10=w+494, *w11=w+504, *w12=w+514;
   casadi_real *w13=w+524, *w14=w+534, *w15=w+544, *w16=w+554;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -9607,7 +9285,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* step_acc10_acc10:(x[96],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[96x100],y1[10x100]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+605, *w06=w+701, *w07=w+1661, *w08=w+1761, *w09=w+1861, *w10=w+1961, *w11=w+2061, *w12=w+2161, *w13=w+2261, *w14=w+2361, *w15=w+2461;
   casadi_real *w16=w+2561;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -9625,7 +9303,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 960, res[0]);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -9641,7 +9319,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+960);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -9657,7 +9335,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+1920);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -9673,7 +9351,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+2880);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -9689,7 +9367,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+3840);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -9705,7 +9383,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+4800);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -9721,7 +9399,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+5760);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -9737,7 +9415,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+6720);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -9753,7 +9431,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+7680);
   casadi_copy(w06+864, 96, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -9769,7 +9447,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 960, res[0]+8640);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -9785,7 +9463,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[96],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[96x1000],y1[10x1000]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+3121, *w06=w+3217, *w07=w+12817, *w08=w+13817, *w09=w+14817, *w10=w+15817, *w11=w+16817, *w12=w+17817, *w13=w+18817, *w14=w+19817, *w15=w+20817;
   casadi_real *w16=w+21817;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -9803,7 +9481,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 9600, res[0]);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -9819,7 +9497,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+9600);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -9835,7 +9513,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+19200);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -9851,7 +9529,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+28800);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -9867,7 +9545,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+38400);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -9883,7 +9561,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+48000);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -9899,7 +9577,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+57600);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -9915,7 +9593,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+67200);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -9931,7 +9609,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+76800);
   casadi_copy(w06+9504, 96, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -9947,7 +9625,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 9600, res[0]+86400);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -9963,7 +9641,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[96],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[96x1000],Y[10x1000]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+27417, *w3=w+27419, *w6=w+29419, *w8=w+45419, *w9=w+141419;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -9987,14 +9665,14 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 96000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -10043,19 +9721,19 @@ CASADI_SYMBOL_EXPORT const char* batch_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
-    case 1: return casadi_s10;
+    case 1: return casadi_s8;
     case 2: return casadi_s5;
-    case 3: return casadi_s11;
+    case 3: return casadi_s9;
     case 4: return casadi_s3;
-    case 5: return casadi_s12;
+    case 5: return casadi_s10;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
-    case 1: return casadi_s14;
+    case 0: return casadi_s11;
+    case 1: return casadi_s12;
     default: return 0;
   }
 }
@@ -10078,5 +9756,260 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 
+/* ------------------------------------------------------------------------------------------------
+ * needlegen drivers (needlegen/codegen/c/drivers.c, appended by the generator to model.c).
+ *
+ * Hand-written loops around the functions CasADi generated above, so that many steps cost one
+ * call from the host: needlegen_tick advances the generalised-alpha `step` by k substeps (a
+ * haptic tick); needlegen_exp_steps advances the exponential step (matrices from the run's setup,
+ * needlegen/runtime/exponential.py) by k substeps or over a whole run. Every buffer is the
+ * caller's (no allocation, no global state: any number of instances in one process); errors are
+ * return codes. Matrices are row-major; vectors and CasADi buffers as the generated code expects.
+ * ---------------------------------------------------------------------------------------------- */
+
+#include <string.h>
+
+#define NG_B 24 /* size of the base kinematics b: R (3), A (9, row-major), Rd, omega, Rdd, alpha */
+
+/* The generated functions are called through pointers the host passes (its own dlsym of the name):
+ * a direct call of `step` from here binds, in a shared library, to the first `step` the dynamic
+ * linker knows, which is glibc's legacy regexp step(3), not this file's. */
+typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
+
+/* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
+ * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
+ * series for small angles), so that it stays a rotation. */
+static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, casadi_real s, casadi_real* b) {
+  casadi_int i, r, c;
+  casadi_real Q[9], phi[3], th2, cth, th, f, a, d, K[9], K2[9], E[9];
+  const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
+  for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (r = 0; r < 3; ++r)
+    for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
+  /* the rotation vector of Q = A0^T A1: phi = theta / (2 sin theta) vee(Q - Q^T) */
+  cth = 0.5 * (Q[0] + Q[4] + Q[8] - 1.0);
+  cth = cth > 1.0 ? 1.0 : (cth < -1.0 ? -1.0 : cth);
+  th = acos(cth);
+  f = th < 1e-6 ? 0.5 + th * th / 12.0 : 0.5 * th / sin(th);
+  phi[0] = s * f * (Q[7] - Q[5]);
+  phi[1] = s * f * (Q[2] - Q[6]);
+  phi[2] = s * f * (Q[3] - Q[1]);
+  th2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
+  th = sqrt(th2);
+  /* exp(K) = I + (sin th / th) K + ((1 - cos th) / th^2) K^2, K = skew(phi) */
+  a = th < 1e-4 ? 1.0 - th2 / 6.0 : sin(th) / th;
+  d = th < 1e-4 ? 0.5 - th2 / 24.0 : (1.0 - cos(th)) / th2;
+  K[0] = 0.0, K[1] = -phi[2], K[2] = phi[1];
+  K[3] = phi[2], K[4] = 0.0, K[5] = -phi[0];
+  K[6] = -phi[1], K[7] = phi[0], K[8] = 0.0;
+  for (r = 0; r < 3; ++r)
+    for (c = 0; c < 3; ++c) K2[3 * r + c] = K[3 * r] * K[c] + K[3 * r + 1] * K[3 + c] + K[3 * r + 2] * K[6 + c];
+  for (i = 0; i < 9; ++i) E[i] = (i % 4 == 0 ? 1.0 : 0.0) + a * K[i] + d * K2[i];
+  for (r = 0; r < 3; ++r)
+    for (c = 0; c < 3; ++c)
+      b[3 + 3 * r + c] = A0[3 * r] * E[c] + A0[3 * r + 1] * E[3 + c] + A0[3 * r + 2] * E[6 + c];
+}
+
+/* A tick: what needlegen_tick reads and updates, in one struct so that the host's call passes one
+ * pointer (each argument of a ctypes call costs about 0.1 us). Every field is 8 bytes. */
+typedef struct {
+  ng_function fn;         /* the model's `step` (or a function of its signature) */
+  const casadi_real** arg; /* the buffers of one call: inputs x, t1, integ, b1, p, u1 (integ, p filled) */
+  casadi_real** res;      /* outputs x1, y1 */
+  casadi_int* iw;
+  casadi_real* w;
+  casadi_real* last;      /* [b (24), u (3)] of the last step taken (updated) */
+  const casadi_real* b1;  /* the base kinematics (24) and tip input (3) at the tick's end */
+  const casadi_real* u1;
+  casadi_int nx;          /* the size of the state x */
+  casadi_int substeps;    /* substeps of the tick, 1 .. 2^30 */
+  casadi_int interpolate; /* 1: the substeps' inputs interpolated from `last` to (b1, u1); 0: held */
+  casadi_int steps;       /* steps taken (updated); step k ends at t0 + k h */
+  casadi_real t0, h;      /* the time of step 0 and the step [s] */
+  casadi_real tol, runaway; /* the divergence test's residual bound and tip distance [m] */
+} needlegen_tick_t;
+
+/* needlegen_tick: `substeps` generalised-alpha steps of h [s] in one call.
+ *
+ * The state is read from and left in arg[0] (res[0] is copied back after each substep). The
+ * substeps' base kinematics and tip input go from `last` to (b1, u1): interpolated
+ * (ng_interpolate_base, u linear) or held at (b1, u1); the last substep's are (b1, u1). Each
+ * substep passes the divergence test of needlegen/runtime/divergence.py (health y1[9] <= tol,
+ * tip within `runaway` [m] of the clamp). Returns 0; j > 0: substep j failed (the state, `last` and
+ * `steps` are those after substep j - 1, res[1] the failed step's outputs); -1: substeps outside
+ * 1 .. 2^30, nothing done. */
+CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
+  casadi_int i;
+  int j;
+  const casadi_real** arg = s->arg;
+  casadi_real f, *x = (casadi_real*)arg[0], *t = (casadi_real*)arg[1];
+  casadi_real *b = (casadi_real*)arg[3], *u = (casadi_real*)arg[5], *y;
+  casadi_real b0[NG_B], u0[3];
+  if (s->substeps < 1 || s->substeps > (1 << 30)) return -1;
+  memcpy(b0, s->last, NG_B * sizeof(casadi_real));
+  memcpy(u0, s->last + NG_B, 3 * sizeof(casadi_real));
+  for (j = 1; j <= s->substeps; ++j) {
+    f = (casadi_real)j / (casadi_real)s->substeps;
+    t[0] = s->t0 + (casadi_real)(s->steps + 1) * s->h;
+    if (s->interpolate && j < s->substeps) {
+      ng_interpolate_base(b0, s->b1, f, b);
+      for (i = 0; i < 3; ++i) u[i] = u0[i] + f * (s->u1[i] - u0[i]);
+    } else {
+      memcpy(b, s->b1, NG_B * sizeof(casadi_real));
+      memcpy(u, s->u1, 3 * sizeof(casadi_real));
+    }
+    if (s->fn(arg, s->res, s->iw, s->w, 0)) return j;
+    y = s->res[1];
+    if (!(y[9] <= s->tol) || y[6] * y[6] + y[7] * y[7] + y[8] * y[8] > s->runaway * s->runaway) return j;
+    memcpy(x, s->res[0], s->nx * sizeof(casadi_real));
+    memcpy(s->last, b, NG_B * sizeof(casadi_real));
+    memcpy(s->last + NG_B, u, 3 * sizeof(casadi_real));
+    s->steps += 1;
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator to the
+ * model.c of every model that has it). The matrices come from the run's setup; the derivation is
+ * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
+ * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ *
+ *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
+ *
+ * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
+ * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
+ * the host passes, as in drivers.c; its p is the caller's).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B.
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ * ---------------------------------------------------------------------------------------------- */
+
+#define NG_BAD_ARGUMENTS 2147483647
+
+/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
+ * dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+  casadi_int i, j;
+  casadi_real s0, s1, s2, s3;
+  const casadi_real* a;
+  for (i = 0; i < r; ++i) {
+    a = A + i * c;
+    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (j = 0; j + 3 < c; j += 4) {
+      s0 += a[j] * x[j];
+      s1 += a[j + 1] * x[j + 1];
+      s2 += a[j + 2] * x[j + 2];
+      s3 += a[j + 3] * x[j + 3];
+    }
+    for (; j < c; ++j) s0 += a[j] * x[j];
+    y[i] = (s0 + s1) + (s2 + s3);
+  }
+}
+
+/* whether the base at b does not rotate: omega = alpha = 0 and the orientation the setup's A0 */
+static int ng_fixed_orientation(const casadi_real* b, const casadi_real* A0) {
+  casadi_int i;
+  for (i = 0; i < 3; ++i)
+    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return 0;
+  for (i = 0; i < 9; ++i)
+    if (fabs(b[3 + i] - A0[i]) > 1e-12) return 0;
+  return 1;
+}
+
+/* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
+typedef struct {
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_real* S;   /* the setup's matrices (above) */
+  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
+  const casadi_real* U;   /* tip input: N x 3 or 3 */
+  casadi_int N, mode, every;
+  casadi_real* Y;         /* outputs, rows of ny + 1 */
+  casadi_real* Z;         /* states, rows of n, or NULL */
+  ng_function out;        /* exp_out and the buffers of one call (p filled) */
+  const casadi_real** arg;
+  casadi_real** res;
+  casadi_int* iw;
+  casadi_real* w;
+} needlegen_exp_t;
+
+/* needlegen_exp_steps: N exponential steps.
+ *
+ * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
+ * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
+ * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
+ * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
+ * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
+ * j gave a value that is not finite; -j: the base at step j rotates (the state is that after step
+ * j - 1); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
+ * done. */
+CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
+  const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
+  const casadi_real *S = x->S, *B = x->B, *U = x->U;
+  casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
+  const casadi_real** arg = x->arg;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
+  const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
+  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11];
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
+  casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
+  casadi_real w0[NG_B + 3], s, H, sum, *yr;
+  const casadi_real *b, *u, *J;
+  casadi_int i, k, r = 0;
+  int j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
+  memcpy(w0, wl, m * sizeof(casadi_real));
+  for (j = 1; j <= N; ++j) {
+    k = (casadi_int)kk[0] + 1;
+    b = mode == 0 ? B + (j - 1) * NG_B : B;
+    u = mode == 0 ? U + (j - 1) * 3 : U;
+    if (!ng_fixed_orientation(b, A0)) return -j;
+    s = (casadi_real)j / (casadi_real)N;
+    for (i = 0; i < m; ++i) {
+      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
+      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    }
+    ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
+    J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
+    sum = 0.0;
+    for (i = 0; i < n; ++i) {
+      z1[i] += J[i];
+      sum += z1[i];
+    }
+    if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
+    if (mode == 0 ? k % every == 0 : j == N) {
+      ng_mv(nf, n, A2, z1, a, 0);
+      ng_mv(nf, m, Gw, wj, a, 1);
+      t[0] = t0 + (casadi_real)k * h;
+      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      memcpy(q, z1, nf * sizeof(casadi_real));
+      memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
+      memcpy(qdd, a, nf * sizeof(casadi_real));
+      memcpy(bo, b, NG_B * sizeof(casadi_real));
+      memcpy(uo, u, 3 * sizeof(casadi_real));
+      if (x->out(arg, res, x->iw, x->w, 0)) return j;
+      yr = Y + r * (ny + 1);
+      for (i = 0; i < ny; ++i) {
+        yr[i] = res[0][i];
+        if (!isfinite(yr[i])) return j;
+      }
+      yr[ny] = 0.0;
+      if (Z) memcpy(Z + r * n, z1, n * sizeof(casadi_real));
+      ++r;
+    }
+    memcpy(z, z1, n * sizeof(casadi_real));
+    memcpy(wl, wj, m * sizeof(casadi_real));
+    kk[0] = (casadi_real)k;
+  }
+  return 0;
+}
+
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5501098d665693028f444b3310a1807c87b9d08263f6e3d0c18c81cebe6f5be9\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"7f25cfe4cff43df3632b21848edd4786a56fd85f535d3acb996f1b93c0f79ff0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"0d2bb643926ce2441cb2706688e5915dd50677b2623b57d70e23d9a1e6ce4341\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"446f350ddf7ca65e7336883845312745475a58916241bceb274be5b209be013e\"}"; }

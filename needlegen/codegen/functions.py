@@ -355,7 +355,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     # the exact step of linear models with only the standard loads, for a base that does not rotate
     if linear and not stateful and not spec.loads:
         out_f = ca.Function("outputs9", [t, q, qd, qdd, b, p, u], [ca.vertcat(F, M, tip)])
-        fns += _exponential_functions(ode_f, _cse(out_f), s_index(s, "t_B"), nf, npar)
+        fns += _exponential_functions(ode_f, _cse(out_f), nf, npar)
 
     # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
     init_in, init_names = ode_in[:6], ode_names[:6]
@@ -407,8 +407,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         "sens_batch",
         "sens_out",
         "sens_out_map",
-        "exp_step",
-        "exp_init",
+        "exp_out",
     }
     done |= {"adj_step", "adj_batch"}
     fns = [f if f.name() in done else _cse(f if f.name() in sparse else _dense(f)) for f in fns]
@@ -692,51 +691,27 @@ def _dense(f: ca.Function) -> ca.Function:
     return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())
 
 
-def _exponential_functions(ode_f: ca.Function, out_f: ca.Function, tB_index: int, nf: int, npar: int) -> list:
-    """``exp_init`` and ``exp_step``: the exact discretisation of linear elastic equations with the
-    standard loads for a base that does not rotate (:mod:`needlegen.runtime.exponential` derives it).
+def _exponential_functions(ode_f: ca.Function, out_f: ca.Function, nf: int, npar: int) -> list:
+    """``exp_out`` and ``exp_forcing``: what the exponential step of linear models with the standard
+    loads needs besides its setup matrices (:mod:`needlegen.runtime.exponential` derives the step;
+    ``needlegen/codegen/c/exponential.c`` is its loop, appended to model.c).
 
-    x = [q, qd, qdd, g_c] (the generalised-alpha layout, with g_c = M^-1 f_c, the continuous part
-    of the elastic forcing, in the last slot). The run's setup gives the step matrices Phi, G0, G1,
-    Gtau, the rows A2 = [dqdd/dq, dqdd/dqd] of the first-order system, the jump g_B of M^-1 f at
-    t_B (the paper's tip step) and the end time of the step that holds it (``jump``). One
-    evaluation of the forcing a step: qdd1 = A2 z1 + g(t1) (the equations are linear). y as for
-    ``step``; its health value is infinite when the base rotates (omega or alpha not zero), which
-    the exponential step does not model.
+    ``exp_out(t, q, qd, qdd, b, p, u) -> y``: [F, M, tip] at a state (the outputs of ``step``; the
+    reaction moment is bilinear in q and the base acceleration, so it is evaluated, not tabulated).
+    ``exp_forcing(t, b, p, u) -> (g, dg_db, dg_du)``: g = M^-1 f, the elastic forcing at rest
+    (q = qd = 0), with its exact Jacobians in b and u; the setup tabulates g = Gw w + gk + H gB,
+    which is exact for a base that does not rotate (g is affine in the base's translation and the
+    tip input at a fixed orientation).
     """
-    from ..spec.expressions import heaviside
-
-    # an MX graph: the products with the (dense, run-time) step matrices become loops in the C, and
-    # the forcing and the outputs are calls of one function each
     MX = ca.MX
-    x, t1, integ = MX.sym("x", 4 * nf), MX.sym("t1"), MX.sym("integ", 2)
-    b1, p, u1 = MX.sym("b1", 24), MX.sym("p", npar), MX.sym("u1", 3)
-    Phi, G0 = MX.sym("Phi", 2 * nf, 2 * nf), MX.sym("G0", 2 * nf, nf)
-    G1, Gtau = MX.sym("G1", 2 * nf, nf), MX.sym("Gtau", 2 * nf, nf)
-    A2, gB, jump = MX.sym("A2", nf, 2 * nf), MX.sym("gB", nf), MX.sym("jump")
-    zero, h, tB = MX.zeros(nf), integ[0], p[tB_index]
-    g1 = ode_f(t1, zero, zero, b1, p, u1)  # M^-1 f(t1): the forcing with its jump
-    H1 = heaviside(t1 - tB)
-    gc0, gc1 = x[3 * nf :], g1 - H1 * gB
-    # the tip step's share of the step: nothing before its step, G0(tau) g_B in it, G0 g_B after
-    share = ca.if_else(t1 > jump + 0.5 * h, 1.0, 0.0)
-    within = ca.if_else(t1 > jump - 0.5 * h, 1.0, 0.0) - share
-    J = share * (G0 @ gB) + within * (Gtau @ gB)
-    z1 = Phi @ x[: 2 * nf] + G0 @ gc0 + G1 @ (gc1 - gc0) + J
-    q1, v1 = z1[:nf], z1[nf:]
-    a1 = A2 @ z1 + g1
-    y = out_f(t1, q1, v1, a1, b1, p, u1)
-    x1 = ca.vertcat(q1, v1, a1, gc1)
-    rotating = ca.if_else(ca.norm_1(b1[15:18]) + ca.norm_1(b1[21:24]) > 0, ca.inf, 0)  # omega, alpha
-    health = rotating + 1e-300 * (ca.norm_1(x1) + ca.norm_1(y))
-    names = ["x", "t1", "integ", "b1", "p", "u1", "Phi", "G0", "G1", "Gtau", "A2", "gB", "jump"]
-    ins = [x, t1, integ, b1, p, u1, Phi, G0, G1, Gtau, A2, gB, jump]
-    step = ca.Function("exp_step", ins, [x1, ca.vertcat(y, health)], names, ["x1", "y1"])
-    # the initial state (called once a run)
-    t0, q0, qd0, b0, u0 = MX.sym("t"), MX.sym("q", nf), MX.sym("qd", nf), MX.sym("b", 24), MX.sym("u", 3)
-    pm, gBm = MX.sym("p", npar), MX.sym("gB", nf)
-    g0 = ode_f(t0, MX.zeros(nf), MX.zeros(nf), b0, pm, u0)
-    x0 = ca.vertcat(q0, qd0, ode_f(t0, q0, qd0, b0, pm, u0), g0 - heaviside(t0 - pm[tB_index]) * gBm)
-    names0 = ["t", "q", "qd", "b", "p", "u", "gB"]
-    init = ca.Function("exp_init", [t0, q0, qd0, b0, pm, u0, gBm], [x0], names0, ["x0"])
-    return [step, init]
+    t, b, p, u = MX.sym("t"), MX.sym("b", 24), MX.sym("p", npar), MX.sym("u", 3)
+    g = ode_f(t, MX.zeros(nf), MX.zeros(nf), b, p, u)
+    forcing = ca.Function(
+        "exp_forcing",
+        [t, b, p, u],
+        [g, ca.jacobian(g, b), ca.jacobian(g, u)],
+        ["t", "b", "p", "u"],
+        ["g", "dg_db", "dg_du"],
+    )
+    names = ["t", "q", "qd", "qdd", "b", "p", "u"]
+    return [ca.Function("exp_out", out_f.sx_in(), out_f.call(out_f.sx_in()), names, ["y"]), forcing]

@@ -13,6 +13,7 @@ from __future__ import annotations
 import hashlib
 import json
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 
@@ -41,7 +42,7 @@ def tool_versions() -> dict[str, str]:
 
 #: Functions generated into model.c (compiled with optimisation); the rest go to model_aux.c.
 HOT_FUNCTIONS: tuple[str, ...] = ("tip", "ode", "step", "init", "batch", "sens_step", "sens_batch", "sens_out")
-HOT_FUNCTIONS += ("sens_out_map", "adj_step", "adj_batch", "out_adj", "init_sens", "init_adj", "exp_step", "exp_init")
+HOT_FUNCTIONS += ("sens_out_map", "adj_step", "adj_batch", "out_adj", "init_sens", "init_adj", "exp_out")
 #: Functions also stored as serialised CasADi functions (``casadi.json``), for use on symbolic MX
 #: in a user's own optimal control or estimation problem (differentiable to any order).
 SERIALIZED_FUNCTIONS = ("ode", "reaction", "tip", "step", "init")
@@ -94,6 +95,7 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     for f in functions:
         gens[main if f.name() in HOT_FUNCTIONS else aux].add(f)
     sources = {nm: g.dump() for nm, g in gens.items()}
+    sources[main] += driver_text(names)
     by_name = {f.name(): f for f in functions}
     serialized = {nm: by_name[nm].serialize() for nm in SERIALIZED_FUNCTIONS if nm in by_name}
     casadi_text = json.dumps(serialized, indent=0, sort_keys=True) + "\n"
@@ -116,6 +118,18 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     meta["c_files"] = {nm: hashlib.sha256(t.encode()).hexdigest() for nm, t in sources.items()}
     meta["c_bytes"] = sum(len(t.encode()) for t in sources.values())
     return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta, casadi_text=casadi_text)
+
+
+#: The hand-written C appended to model.c (``needlegen/codegen/c/``): loops that call the generated
+#: functions many times in one call (the haptic tick; the exponential step), each for the models
+#: that have the function it calls.
+DRIVERS: tuple[tuple[str, str], ...] = (("drivers.c", "step"), ("exponential.c", "exp_out"))
+
+
+def driver_text(names: list[str]) -> str:
+    """The drivers (:data:`DRIVERS`) whose generated function is among ``names``, in order."""
+    here = Path(__file__).resolve().parent / "c"
+    return "".join((here / f).read_text() for f, needs in DRIVERS if needs in names)
 
 
 def identity_function(identity: str) -> str:

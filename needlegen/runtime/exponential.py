@@ -25,16 +25,30 @@ exactly, wherever t_B falls between steps. Phi, G0 and G1 come from one matrix e
 augmented matrix (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23,
 1978): expm([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Phi, G0, G1], [0, I, I], [0, 0, I]].
 
-They depend on p, h and t_B only: :func:`exponential_setup` computes them once per run (SciPy's
-``expm``, scaling and squaring), and the compiled ``exp_step`` of the model applies them. The
-error of the scheme is the first-order hold of g_c alone: zero for a fixed base, O(h^2) in the
-forcing of a smoothly moving one, with no phase error at any step.
+Tabulated for the compiled loop. With A fixed and omega = alpha = 0, the forcing is affine in
+the inputs w (the entries of [b, u] it depends on: the base's translation and acceleration, the tip
+input) and jumps at t_B: g(t) = Gw w(t) + gk + H(t - t_B) gB, with Gw, gk, gB from the model's
+compiled ``exp_forcing`` (exact Jacobians). Then the step is all matrices,
+
+    z_k = Phi z_{k-1} + W0 w_{k-1} + W1 w_k + c + J_k,   W0 = (G0 - G1) Gw,  W1 = G1 Gw,  c = G0 gk,
+
+where G0 and G1 are needed only on the m + 2 directions [Gw, gk, gB], so the Van Loan matrix is
+built with B [Gw, gk, gB] in place of B (size n + 2 (m + 2), not 2 n: for 8 elements 112, not 192);
+
+and at output samples qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (exact: the equations are
+linear), then y_k from the compiled ``exp_out`` (the reaction moment is bilinear in q and the base
+acceleration: evaluated, never tabulated). The setup (:class:`ExponentialStep`) depends on p, h, t0
+and the base orientation only and is done once per run or Stepper (SciPy's ``expm``, scaling and
+squaring); the loop over steps (``needlegen_exp_steps`` in ``needlegen/codegen/c/exponential.c``,
+compiled into the model's library) is one call for a whole run or a haptic tick. The error of the
+scheme is the first-order hold of w alone: zero for a fixed base, O(h^2) in the forcing of a
+smoothly moving one, with no phase error at any step.
 """
 
 from __future__ import annotations
 
+import ctypes
 import math
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -44,16 +58,17 @@ from ..errors import CaseError
 if TYPE_CHECKING:
     from .model import Model
 
-__all__ = ["ExponentialSetup", "exponential_setup", "supports_exponential", "van_loan"]
+__all__ = ["ExponentialStep", "supports_exponential", "van_loan", "rotation_refused"]
 
 
 def supports_exponential(model: Model) -> bool:
     """Whether the model has the exponential step (linear elastic equations, only the standard loads)."""
-    return "exp_step" in model.meta["functions"]
+    return "exp_out" in model.meta["functions"]
 
 
 def van_loan(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(Phi, G0, G1) of z' = A z + B g over a step h with g linear across it (module docstring)."""
+    """(Phi, G0, G1) of z' = A z + B g over a step h with g linear across it (module docstring);
+    B may be any n x m matrix (the forcing's own directions), G0 and G1 are then n x m."""
     from scipy.linalg import expm
 
     n, m = B.shape
@@ -65,59 +80,176 @@ def van_loan(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.nda
     return F[:n, :n], F[:n, n : n + m], F[:n, n + m :]
 
 
-@dataclass(frozen=True)
-class ExponentialSetup:
-    """The step matrices of one run: p, h and the step time t_B fixed (inputs of ``exp_step``)."""
-
-    Phi: np.ndarray  #: (2 nf, 2 nf) e^{A h}
-    G0: np.ndarray  #: (2 nf, nf) int_0^h e^{A s} ds B
-    G1: np.ndarray  #: (2 nf, nf) first-order-hold term
-    Gtau: np.ndarray  #: (2 nf, nf) G0 over tau = t_jump - t_B, the part of the jump's step after t_B
-    A2: np.ndarray  #: (nf, 2 nf) [dqdd/dq, dqdd/dqd], the lower rows of A
-    gB: np.ndarray  #: (nf,) the jump of M^-1 f at t_B [m/s^2]
-    t_jump: float  #: end time of the step that contains t_B (the jump), on the run's grid [s]
-
-    def inputs(self) -> dict[str, np.ndarray]:
-        """The setup inputs of the compiled ``exp_step``, by name."""
-        return {
-            "Phi": self.Phi,
-            "G0": self.G0,
-            "G1": self.G1,
-            "Gtau": self.Gtau,
-            "A2": self.A2,
-            "gB": self.gB,
-            "jump": np.array([self.t_jump]),
-        }
+#: entries of [b (24), u (3)] the forcing may depend on at a fixed orientation (omega = alpha = 0):
+#: the base's position R, velocity Rd and acceleration Rdd, and the tip input u
+_CANDIDATES = (*range(0, 3), *range(12, 15), *range(18, 21), 24, 25, 26)
 
 
-def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.ndarray) -> ExponentialSetup:
-    """The matrices of the exponential step for parameters ``p``, step ``h`` [s] from ``t0`` [s],
-    for the (non-rotating) base state ``b0``; the jump's step from ``p``'s t_B, exactly."""
-    if not supports_exponential(model):
-        raise CaseError(
-            f"model {model.model_id} has no exponential step (it has load plugins or nonlinear elastic "
-            "equations): use integrator='generalised-alpha'"
+def _rotates(b: np.ndarray) -> bool:
+    return bool(np.any(b[15:18] != 0.0) or np.any(b[21:24] != 0.0))
+
+
+def rotation_refused(t: float) -> CaseError:
+    """The error of a base that rotates under the exponential step."""
+    return CaseError(
+        f"step to t = {t:.6g} s: the base rotates (omega or alpha is not zero, or its orientation changed), "
+        "which the exponential step does not model; use integrator='generalised-alpha'"
+    )
+
+
+class ExponentialStep:
+    """The exponential step of one run: its setup (module docstring) and state, advanced by the
+    model's compiled loop, a whole run (:meth:`run`) or a haptic tick (:meth:`tick`) per call.
+
+    Built for parameters ``p``, step ``h`` [s] from ``t0`` [s] and the initial state (q0, qd0) with
+    the base kinematics b0 (24,) and tip input u0 (3,) [N] at t0; b0's orientation is the run's
+    (it must not change, and omega and alpha must stay zero). The state :attr:`z` = [q, qd] and the
+    step count :attr:`k` (t_k = t0 + k h). One instance is one trajectory (its buffers are the
+    loop's state): not for concurrent use.
+    """
+
+    def __init__(self, model: Model, p, h: float, t0: float, q0, qd0, b0, u0):
+        if not supports_exponential(model):
+            raise CaseError(
+                f"model {model.model_id} has no exponential step (it has load plugins or nonlinear elastic "
+                "equations): use integrator='generalised-alpha'"
+            )
+        nf, n = model.nf, 2 * model.nf
+        p = np.asarray(p, float).ravel()
+        b0 = np.asarray(b0, float).ravel()
+        u0 = np.asarray(u0, float).ravel()
+        if _rotates(b0):
+            raise rotation_refused(t0)
+        self.h, self.t0 = float(h), float(t0)
+        z = np.zeros(nf)
+        jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=b0, p=p)
+        A = np.zeros((n, n))
+        A[:nf, nf:] = np.eye(nf)
+        A[nf:, :nf] = jac["dqdd_dq"]
+        A[nf:, nf:] = jac["dqdd_dqd"]
+        # the forcing at rest, tabulated: g = Gw w + gk + H(t - t_B) gB (before the jump: H = 0)
+        t_B = float(p[model.params.index["t_B"]])
+        zero3 = np.zeros(3)
+        before = model.evaluate("exp_forcing", t=t_B - 1.0, b=b0, p=p, u=zero3)
+        after = model.evaluate("exp_forcing", t=t_B + 1.0, b=b0, p=p, u=zero3)
+        J = np.hstack([before["dg_db"], before["dg_du"]])
+        live = [j for j in _CANDIDATES if np.any(J[:, j] != 0.0)]
+        self.live = tuple(live)  #: the entries of [b, u] that make the inputs w
+        m = len(live)
+        Gw = J[:, live]
+        g_before = before["g"].ravel()
+        gk = g_before - Gw @ np.concatenate([b0, zero3])[live]
+        gB = after["g"].ravel() - g_before
+        # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential of
+        # size n + 2 (m + 2) gives G0 and G1 applied to them
+        F = np.zeros((n, m + 2))
+        F[nf:] = np.column_stack([Gw, gk, gB])
+        Phi, G0F, G1F = van_loan(A, F, self.h)
+        # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
+        # came before the run, every step takes all of it); the loops mend the floor's rounding
+        kj = math.floor((t_B - t0) / h) + 1
+        while t0 + (kj - 1) * h > t_B:
+            kj -= 1
+        while t0 + kj * h <= t_B:
+            kj += 1
+        tau = t0 + kj * h - t_B
+        jump = G0F[:, m + 1]  # G0 gB
+        within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
+        self.Phi, self.A2, self.Gw, self.gk, self.gB, self.k_jump = Phi, A[nf:].copy(), Gw, gk, gB, kj
+        c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
+        blocks = [np.hstack([Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + jump, c + within]
+        blocks += [A[nf:], Gw, gk, gB, b0[3:12]]
+        self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks] + [np.array([t0, h, t_B])])
+        self.ny = int(model.meta["functions"]["exp_out"]["outputs"][0]["shape"][0])
+        self._dims = np.array([n, nf, m, self.ny, kj, *live], dtype=np.int64)
+        # the loop's state: k | z | w of the last step | scratch (w_k, z_k, qdd_k)
+        self._st = np.zeros(1 + n + m + m + n + nf)
+        self._st[1 : 1 + nf], self._st[1 + nf : 1 + n] = np.asarray(q0, float).ravel(), np.asarray(qd0, float).ravel()
+        self._st[1 + n : 1 + n + m] = np.concatenate([b0, u0])[live]
+        self._n, self._m = n, m
+        out = model.new_cfunction("exp_out")
+        out.set("p", p)
+        self._out = out
+        self._fn = model.driver("needlegen_exp_steps")
+        self.b = b0.copy()  #: the base kinematics of the next tick's end (write into it)
+        self.u = u0.copy()  #: the tip input of the next tick's end
+        self.y = np.zeros(self.ny + 1)  #: the outputs of the last tick: y, then 0 (the residual slot)
+        self._x = _Exp(
+            dims=self._dims.ctypes.data,
+            S=self._S.ctypes.data,
+            st=self._st.ctypes.data,
+            B=self.b.ctypes.data,
+            U=self.u.ctypes.data,
+            N=1,
+            mode=1,
+            every=1,
+            Y=self.y.ctypes.data,
+            Z=None,
+            out=ctypes.cast(out.fn, ctypes.c_void_p),
+            arg=ctypes.cast(out.arg, ctypes.c_void_p),
+            res=ctypes.cast(out.res, ctypes.c_void_p),
+            iw=out.iw.ctypes.data,
+            w=out.w.ctypes.data,
         )
-    nf = model.nf
-    z = np.zeros(nf)
-    jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=b0, p=p)
-    A = np.zeros((2 * nf, 2 * nf))
-    A[:nf, nf:] = np.eye(nf)
-    A[nf:, :nf] = jac["dqdd_dq"]
-    A[nf:, nf:] = jac["dqdd_dqd"]
-    B = np.vstack([np.zeros((nf, nf)), np.eye(nf)])
-    Phi, G0, G1 = van_loan(A, B, h)
-    t_B = float(p[model.params.index["t_B"]])
-    # the jump of g = M^-1 f at t_B: the tip step's (the forcing at rest just after and before it)
-    gB = model.acceleration(t_B + 1.0, z, z, b0, p) - model.acceleration(t_B - 1.0, z, z, b0, p)
-    # the step (t_{k-1}, t_k] that contains t_B: k = the first grid index with t_k > t_B (k <= 0:
-    # the jump came before the run, every step takes all of it); the loops mend the floor's rounding
-    k = math.floor((t_B - t0) / h) + 1
-    while t0 + (k - 1) * h > t_B:
-        k -= 1
-    while t0 + k * h <= t_B:
-        k += 1
-    t_jump = t0 + k * h
-    tau = t_jump - t_B
-    Gtau = van_loan(A, B, tau)[1] if 0.0 < tau < h else (G0 if tau >= h else np.zeros_like(G0))
-    return ExponentialSetup(Phi, G0, G1, Gtau, A[nf:].copy(), gB, t_jump)
+        self._ptr = ctypes.byref(self._x)
+        self._tick_key = (1, 1)
+
+    @property
+    def z(self) -> np.ndarray:
+        """The state [q, qd] after the last step (a view)."""
+        return self._st[1 : 1 + self._n]
+
+    @property
+    def k(self) -> int:
+        """Steps taken."""
+        return int(self._st[0])
+
+    def run(self, B: np.ndarray, U: np.ndarray, every: int, Y: np.ndarray, Z: np.ndarray | None = None) -> None:
+        """Steps k + 1 .. k + len(B) with base kinematics B (N, 24) and tip inputs U (N, 3) at their
+        ends; the outputs of the steps whose count is a multiple of ``every`` into the rows of Y
+        (rows, ny + 1) and, if given, their states into Z (rows, 2 nf), all C-contiguous."""
+        B = np.ascontiguousarray(B, float)
+        U = np.ascontiguousarray(U, float)
+        for a, width in ((Y, self.ny + 1), (Z, self._n)):
+            if a is not None and not (a.flags.c_contiguous and a.ndim == 2 and a.shape[1] == width):
+                raise ValueError(f"output rows must be a C-contiguous array of width {width}")
+        x = _Exp.from_buffer_copy(self._x)
+        x.B, x.U, x.N, x.mode, x.every = B.ctypes.data, U.ctypes.data, len(B), 0, int(every)
+        x.Y, x.Z = Y.ctypes.data, None if Z is None else Z.ctypes.data
+        code = self._fn(ctypes.byref(x))
+        if code:
+            self._raise(code)
+
+    def tick(self, substeps: int = 1, interpolate: bool = True) -> np.ndarray:
+        """``substeps`` (an int in 1 .. 2^30) steps to the inputs in :attr:`b` and :attr:`u`,
+        interpolated linearly from the last step's or held at them; the outputs at the tick's end
+        (:attr:`y`, a view)."""
+        if (substeps, interpolate) != self._tick_key:
+            self._x.N, self._x.every, self._x.mode = substeps, substeps, 1 if interpolate else 2
+            self._tick_key = (substeps, interpolate)
+        code = self._fn(self._ptr)
+        if code:
+            self._raise(code)
+        return self.y
+
+    def _raise(self, code: int) -> None:
+        from ..errors import DivergenceError
+
+        if code == 2147483647:
+            raise ValueError("the exponential loop refused its arguments (a bug: please report it)")
+        t = self.t0 + (self.k + 1) * self.h  # the failed step follows the state left
+        if code < 0:
+            raise rotation_refused(t)
+        raise DivergenceError(
+            f"the exponential step to t = {t:.6g} s gave a value that is not finite; check the inputs and parameters"
+        )
+
+
+class _Exp(ctypes.Structure):
+    """needlegen_exp_t of needlegen/codegen/c/exponential.c (every field 8 bytes, in its order)."""
+
+    _fields_ = [
+        *((name, ctypes.c_void_p) for name in ("dims", "S", "st", "B", "U")),
+        *((name, ctypes.c_longlong) for name in ("N", "mode", "every")),
+        *((name, ctypes.c_void_p) for name in ("Y", "Z", "out", "arg", "res", "iw", "w")),
+    ]

@@ -266,6 +266,18 @@ class Model:
             raise KeyError(f"model has no function {name!r}; it has {', '.join(self.meta['functions'])}")
         return CFunction(self._cdll, name, sig)
 
+    def driver(self, name: str):
+        """The library's hand-written loop ``name`` (``needlegen/codegen/c/``: ``needlegen_tick``,
+        ``needlegen_exp_steps``), a ctypes function returning int, called with ctypes arguments."""
+        fn = getattr(self._cdll, name, None)
+        if fn is None:
+            raise CorruptModelError(
+                f"the library of {self.model_id} has no {name}: it was built from older sources; regenerate the "
+                "model with `needlegen generate ... --force`"
+            )
+        fn.restype = ctypes.c_int
+        return fn
+
     def cfunction(self, name: str) -> CFunction:
         """This thread's ctypes wrapper of ``name`` (dense column-major buffers, reused by its calls).
 

@@ -3,16 +3,17 @@
 from __future__ import annotations
 
 import ctypes
-import math
+import operator
 import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import CaseError, ConcurrentUseError, DivergenceError, ParameterError
+from ..errors import ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
 
 if TYPE_CHECKING:
+    from .exponential import ExponentialStep
     from .model import Model
 
 __all__ = ["Stepper", "identity_base"]
@@ -26,14 +27,20 @@ def identity_base() -> np.ndarray:
 
 
 class Stepper:
-    """Step the model one fixed step at a time through ctypes (no per-call conversions).
+    """Step the model one fixed step, or one haptic tick of k substeps, at a time (no per-call conversions).
 
     ``step(b1, u1)`` advances from t to t + dt with base kinematics b1 (24,) and tip input u1 (3,)
     at the new time, and returns y: [F (3), M (3), tip (3), res, load outputs...] (a view,
     overwritten by the next step; copy it to keep it). Writing into :attr:`b` and :attr:`u` and
-    calling ``step()`` without arguments avoids even that copy. The state is :attr:`x`
-    (``model.layout["x"]``). A Stepper is one trajectory and owns its buffers: use one per thread;
-    a step called while another thread's step on the same Stepper runs raises
+    calling ``step()`` without arguments avoids even that copy. ``tick(b1, u1, substeps)`` advances
+    ``substeps`` steps in one compiled call (the base kinematics and input interpolated from the
+    last step's, or held) and returns the tick's last y.
+
+    ``integrator="generalised-alpha"``: the compiled ``step``; the state :attr:`x` is
+    ``model.layout["x"]``. ``"exponential"`` (a model without load plugins on a base that does not
+    rotate; :mod:`needlegen.runtime.exponential`): the exact step, set up once here; :attr:`x` is
+    [q, qd]. A Stepper is one trajectory and owns its buffers: use one per thread; a step called
+    while another thread's step on the same Stepper runs raises
     :class:`~needlegen.errors.ConcurrentUseError`.
     """
 
@@ -45,8 +52,6 @@ class Stepper:
             raise ParameterError(f"rho_inf must lie in [0, 1], got {rho_inf}")
         self.model = model
         self.dt = float(dt)
-        self.t = float(t0)
-        self._k = 0
         self._t0 = float(t0)
         b0 = identity_base() if b0 is None else np.asarray(b0, float)
         u0 = np.zeros(3) if u0 is None else np.asarray(u0, float)
@@ -55,79 +60,124 @@ class Stepper:
         if integrator not in ("generalised-alpha", "exponential"):
             raise ParameterError(f"integrator must be 'generalised-alpha' or 'exponential', got {integrator!r}")
         self.integrator = integrator
-        exponential = integrator == "exponential"
-        f = model.new_cfunction("exp_step" if exponential else "step")
-        self._f = f
-        if exponential:
-            from .exponential import exponential_setup
+        self._busy = threading.Lock()
+        self._exp: ExponentialStep | None = None
+        self._runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])
+        if integrator == "exponential":
+            from .exponential import ExponentialStep
 
-            setup = exponential_setup(model, p, dt, t0, b0)
-            for name, v in setup.inputs().items():
-                f.set_matrix(name, v)
-            f.set("x", model._call("exp_init", float(t0), q0, qd0, b0, p, u0, setup.gB)[0].ravel())
-        else:
-            f.set("x", model.initial_state(t0, q0, qd0, b0, p, u0))
+            self._exp = ExponentialStep(model, p, dt, t0, q0, qd0, b0, u0)
+            self.b, self.u, self.y = self._exp.b, self._exp.u, self._exp.y
+            return
+        f = model.new_cfunction("step")
+        self._f = f
+        f.set("x", model.initial_state(t0, q0, qd0, b0, p, u0))
         f.set("integ", (dt, rho_inf))
         f.set("b1", b0)
+        f.set("u1", u0)
         f.set("p", p)
-        self.b = f.input("b1")  #: base kinematics buffer of the next step (write into it)
-        self.u = f.input("u1")  #: tip-force input buffer of the next step
+        self.b = b0.copy()  #: base kinematics of the next step or tick's end (write into it)
+        self.u = u0.copy()  #: tip-force input of the next step or tick's end
         self.y = f.output("y1")
-        self._tbuf = f.input("t1")
-        x_in, x_out = f.input("x"), f.output("x1")
-        self._xbuf = (x_in, x_out)
-        # two argument sets: odd steps read buffer 0 and write buffer 1, even steps the reverse
-        ix, ox = f.in_names.index("x"), f.out_names.index("x1")
-        arg2 = (ctypes.c_void_p * len(f.arg))(*f.arg)
-        res2 = (ctypes.c_void_p * len(f.res))(*f.res)
-        arg2[ix], res2[ox] = x_out.ctypes.data, x_in.ctypes.data
-        self._argsets = (
-            (arg2, res2) + f._args[2:],  # even k: x in buffer 1 -> buffer 0
-            f._args,  # odd k: buffer 0 -> buffer 1
+        self._xbuf = f.input("x")
+        # one compiled call a step or tick (needlegen_tick in needlegen/codegen/c/drivers.c), its
+        # arguments in one struct; `last` = [b, u] of the last step taken
+        self._last = np.concatenate([b0, u0])
+        vp = ctypes.c_void_p
+        self._tick = _Tick(
+            fn=ctypes.cast(f.fn, vp),
+            arg=ctypes.cast(f.arg, vp),
+            res=ctypes.cast(f.res, vp),
+            iw=f.iw.ctypes.data,
+            w=f.w.ctypes.data,
+            last=self._last.ctypes.data,
+            b1=self.b.ctypes.data,
+            u1=self.u.ctypes.data,
+            nx=self._xbuf.size,
+            substeps=1,
+            interpolate=1,
+            steps=0,
+            t0=self._t0,
+            h=self.dt,
+            tol=RESIDUAL_TOL,
+            runaway=self._runaway,
         )
-        self._fn = f.fn
-        self._runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])
-        self._busy = threading.Lock()
+        self._tick_ptr = ctypes.byref(self._tick)
+        self._tick_fn = model.driver("needlegen_tick")
 
     @property
     def x(self) -> np.ndarray:
         """Current state (a view)."""
-        return self._xbuf[self._k & 1]
+        if self._exp is not None:
+            return self._exp.z
+        return self._xbuf
+
+    @property
+    def k(self) -> int:
+        """Steps taken."""
+        return self._exp.k if self._exp is not None else int(self._tick.steps)
+
+    @property
+    def t(self) -> float:
+        """The time of the state [s]."""
+        return self._t0 + self.k * self.dt
 
     def step(self, b1=None, u1=None) -> np.ndarray:
+        """One step of dt to the base kinematics b1 (24,) and tip input u1 (3,) (default: what is in
+        :attr:`b` and :attr:`u`); y (a view)."""
+        return self.tick(b1, u1, 1)
+
+    def tick(self, b1=None, u1=None, substeps: int = 1, interpolate: bool = True) -> np.ndarray:
+        """``substeps`` steps of dt in one compiled call to the base kinematics b1 (24,) and tip
+        input u1 (3,) at the tick's end (default: what is in :attr:`b` and :attr:`u`), each
+        substep's interpolated from the last step's (``interpolate``: R, Rd, omega, Rdd, alpha and
+        u linearly, the orientation along the geodesic) or held at them. Returns the last substep's
+        y (a view). The same numbers as that many :meth:`step` calls with those inputs."""
         if not self._busy.acquire(False):
-            raise ConcurrentUseError(
-                "this Stepper is already stepping in another thread (a Stepper is one trajectory); "
-                "make one Stepper per thread with model.stepper(...)"
-            )
+            raise _concurrent()
         try:
-            return self._step(b1, u1)
+            if b1 is not None:
+                self.b[:] = b1
+            if u1 is not None:
+                self.u[:] = u1
+            if self._exp is not None:
+                return self._exp.tick(substeps if substeps == 1 else whole_substeps(substeps), interpolate)
+            tk = self._tick
+            if substeps != tk.substeps or interpolate != tk.interpolate:
+                tk.substeps, tk.interpolate = whole_substeps(substeps), bool(interpolate)
+            if self._tick_fn(self._tick_ptr):
+                raise DivergenceError(
+                    f"step to t = {self.t + self.dt:.6g} s failed: y = {one_line(self.y)}; state before "
+                    f"x = {one_line(self.x)}; reduce dt or check the loads"
+                )
+            return self.y
         finally:
             self._busy.release()
 
-    def _step(self, b1, u1) -> np.ndarray:
-        if b1 is not None:
-            self.b[:] = b1
-        if u1 is not None:
-            self.u[:] = u1
-        k = self._k + 1
-        t1 = self._t0 + k * self.dt
-        self._tbuf[0] = t1
-        if self._fn(*self._argsets[k & 1]):
-            raise DivergenceError(f"the compiled step to t = {t1:.6g} s reported an error")
-        y = self.y
-        # the checks of needlegen.runtime.divergence: NaN or inf anywhere makes the health value
-        # y[9] NaN; the runaway is checked every 64 steps (it costs as much as the step)
-        if not y[9] <= RESIDUAL_TOL or (not k & 63 and math.hypot(y[6], y[7], y[8]) > self._runaway):
-            if self.integrator == "exponential" and (np.any(self.b[15:18] != 0.0) or np.any(self.b[21:24] != 0.0)):
-                raise CaseError(
-                    f"step to t = {t1:.6g} s: the base rotates (omega or alpha is not zero), which the exponential "
-                    "step does not model; use integrator='generalised-alpha'"
-                )
-            raise DivergenceError(
-                f"step to t = {t1:.6g} s failed: y = {one_line(y)}; state before "
-                f"x = {one_line(self.x)}; reduce dt or check the loads"
-            )
-        self._k = k
-        self.t = t1
-        return y
+
+class _Tick(ctypes.Structure):
+    """needlegen_tick_t of needlegen/codegen/c/drivers.c (every field 8 bytes, in its order)."""
+
+    _fields_ = [
+        *((name, ctypes.c_void_p) for name in ("fn", "arg", "res", "iw", "w", "last", "b1", "u1")),
+        *((name, ctypes.c_longlong) for name in ("nx", "substeps", "interpolate", "steps")),
+        *((name, ctypes.c_double) for name in ("t0", "h", "tol", "runaway")),
+    ]
+
+
+def whole_substeps(substeps) -> int:
+    """``substeps`` as an int in 1 .. 2^30, else a :class:`~needlegen.errors.ParameterError`."""
+    try:
+        k = operator.index(substeps)
+    except TypeError:
+        k = 0
+    if not 1 <= k <= 1 << 30:
+        raise ParameterError(f"substeps must be a whole number in 1 .. 2^30, got {substeps!r}")
+    return k
+
+
+def _concurrent() -> ConcurrentUseError:
+    return ConcurrentUseError(
+        "this Stepper is already stepping in another thread (a Stepper is one trajectory); "
+        "make one Stepper per thread with model.stepper(...)"
+    )

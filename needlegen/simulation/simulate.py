@@ -105,32 +105,28 @@ def resolve_integrator(model: Model, traj: Trajectory, name: str) -> str:
 
 
 def _simulate_exponential(model: Model, run, progress) -> SimulationResult:
-    """The run stepped by the compiled exponential step (one ctypes call a step)."""
+    """The run stepped by the exponential step: the model's compiled loop over blocks of steps
+    (whole multiples of the output stride), the base kinematics of each block evaluated at once."""
+    from ..runtime.exponential import ExponentialStep
+
     times, every, p = run.times, run.every, run.p
-    block = 1 << 14
-    B = run.traj.kinematics(times[: min(run.n, block) + 1])
-    st = model.stepper(p, run.dt, run.rho, times[0], run.q0, run.qd0, B[0], run.U[0], integrator="exponential")
+    B = run.traj.kinematics(times[:1])
+    x0 = model.initial_state(times[0], run.q0, run.qd0, B[0], p, run.U[0])
+    st = ExponentialStep(model, p, run.dt, times[0], run.q0, run.qd0, B[0], run.U[0])
     rows = run.n // every + 1
-    X, Y = np.empty((rows, st.x.size)), np.empty((rows, st.y.size))
-    X[0] = st.x
+    X, Y = np.empty((rows, 2 * model.nf)), np.empty((rows, st.ny + 1))
+    X[0] = x0[: 2 * model.nf]
     Y[0] = 0.0
-    Y[0, :9], Y[0, 10:] = _initial_outputs(model, times[0], st.x, B[0], p, run.U[0])
-    b, u, U = st.b, st.u, run.U
-    k0 = 0  # B holds the kinematics of steps k0 .. k0 + len(B) - 1
-    for k in range(1, run.n + 1):
-        if k - k0 >= len(B):
-            k0 = k
-            B = run.traj.kinematics(times[k : min(run.n, k + block - 1) + 1])
-            if progress is not None:
-                progress(k - 1, run.n)
-        b[:] = B[k - k0]
-        u[:] = U[k]
-        y = st.step()
-        if not k % every:
-            Y[k // every] = y
-            X[k // every] = st.x
-    if progress is not None:
-        progress(run.n, run.n)
+    Y[0, :9], Y[0, 10:] = _initial_outputs(model, times[0], x0, B[0], p, run.U[0])
+    block = every * max(1, (1 << 14) // every)
+    for k in range(0, run.n, block):
+        m = min(block, run.n - k)
+        B = run.traj.kinematics(times[k + 1 : k + m + 1])
+        r0 = k // every + 1  # k is a whole multiple of every
+        r1 = (k + m) // every + 1
+        st.run(B, run.U[k + 1 : k + m + 1], every, Y[r0:r1], X[r0:r1])
+        if progress is not None:
+            progress(k + m, run.n)
     return _result(model, run, X, Y, {"dt": run.dt, "steps": run.n, "max_residual": 0.0, "method": "exponential"})
 
 

@@ -79,6 +79,8 @@ class Trajectory:
         self.description = description
         #: whether the orientation changes with time (the exponential step needs it constant)
         self.rotates = bool(ca.depends_on(ca.vec(A), t))
+        #: whether the base is at rest: b the same at every time (evaluated once, then repeated)
+        self.constant = not bool(ca.depends_on(b, t))
 
     # ------------------------------------------------------------------ builders
     @classmethod
@@ -169,9 +171,13 @@ class Trajectory:
         """b at each time: array (len(times), 24) in the layout of BASE_LAYOUT.
 
         Evaluated in chunks of 1024 times by one mapped CasADi function through an
-        allocation-free buffer (about 1 us per time).
+        allocation-free buffer (about 1 us per time); a base at rest once.
         """
         ts = np.ascontiguousarray(np.atleast_1d(np.asarray(times, dtype=float)))
+        if self.constant and ts.size:
+            out = np.empty((ts.size, 24))
+            out[:] = self.at(float(ts[0]))
+            return out
         chunk = 1024
         if not hasattr(self, "_mbuf"):
             self._min = np.zeros(chunk)

@@ -38,7 +38,7 @@ __all__ = [
 ]
 
 _PKG = Path(__file__).resolve().parent.parent
-#: Subpackages of needlegen whose sources decide a model folder (every .py file in them): the spec,
+#: Subpackages of needlegen whose sources decide a model folder (every .py and .c file in them): the spec,
 #: the plugins, the derivation, the code generation and the folder format with its digests. They
 #: import no other part of needlegen (a test checks it), so nothing outside them can change a model.
 GENERATING_PACKAGES = ("spec", "shafts", "loads", "symbolic", "codegen", "store")
@@ -52,7 +52,7 @@ C_FILES: dict[str, tuple[str, ...]] = {"model.c": ("-O2",), "model_aux.c": ("-O0
 
 def generator_files() -> list[Path]:
     """Every source file of the generating stages, sorted by path relative to the package."""
-    files = [f for sub in GENERATING_PACKAGES for f in (_PKG / sub).rglob("*.py")]
+    files = [f for sub in GENERATING_PACKAGES for ext in ("*.py", "*.c") for f in (_PKG / sub).rglob(ext)]
     return sorted(files, key=lambda f: f.relative_to(_PKG).as_posix())
 
 

@@ -1,0 +1,142 @@
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator to the
+ * model.c of every model that has it). The matrices come from the run's setup; the derivation is
+ * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
+ * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ *
+ *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
+ *
+ * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
+ * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
+ * the host passes, as in drivers.c; its p is the caller's).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B.
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ * ---------------------------------------------------------------------------------------------- */
+
+#define NG_BAD_ARGUMENTS 2147483647
+
+/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
+ * dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+  casadi_int i, j;
+  casadi_real s0, s1, s2, s3;
+  const casadi_real* a;
+  for (i = 0; i < r; ++i) {
+    a = A + i * c;
+    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (j = 0; j + 3 < c; j += 4) {
+      s0 += a[j] * x[j];
+      s1 += a[j + 1] * x[j + 1];
+      s2 += a[j + 2] * x[j + 2];
+      s3 += a[j + 3] * x[j + 3];
+    }
+    for (; j < c; ++j) s0 += a[j] * x[j];
+    y[i] = (s0 + s1) + (s2 + s3);
+  }
+}
+
+/* whether the base at b does not rotate: omega = alpha = 0 and the orientation the setup's A0 */
+static int ng_fixed_orientation(const casadi_real* b, const casadi_real* A0) {
+  casadi_int i;
+  for (i = 0; i < 3; ++i)
+    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return 0;
+  for (i = 0; i < 9; ++i)
+    if (fabs(b[3 + i] - A0[i]) > 1e-12) return 0;
+  return 1;
+}
+
+/* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
+typedef struct {
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_real* S;   /* the setup's matrices (above) */
+  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
+  const casadi_real* U;   /* tip input: N x 3 or 3 */
+  casadi_int N, mode, every;
+  casadi_real* Y;         /* outputs, rows of ny + 1 */
+  casadi_real* Z;         /* states, rows of n, or NULL */
+  ng_function out;        /* exp_out and the buffers of one call (p filled) */
+  const casadi_real** arg;
+  casadi_real** res;
+  casadi_int* iw;
+  casadi_real* w;
+} needlegen_exp_t;
+
+/* needlegen_exp_steps: N exponential steps.
+ *
+ * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
+ * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
+ * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
+ * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
+ * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
+ * j gave a value that is not finite; -j: the base at step j rotates (the state is that after step
+ * j - 1); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
+ * done. */
+CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
+  const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
+  const casadi_real *S = x->S, *B = x->B, *U = x->U;
+  casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
+  const casadi_real** arg = x->arg;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
+  const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
+  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11];
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
+  casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
+  casadi_real w0[NG_B + 3], s, H, sum, *yr;
+  const casadi_real *b, *u, *J;
+  casadi_int i, k, r = 0;
+  int j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
+  memcpy(w0, wl, m * sizeof(casadi_real));
+  for (j = 1; j <= N; ++j) {
+    k = (casadi_int)kk[0] + 1;
+    b = mode == 0 ? B + (j - 1) * NG_B : B;
+    u = mode == 0 ? U + (j - 1) * 3 : U;
+    if (!ng_fixed_orientation(b, A0)) return -j;
+    s = (casadi_real)j / (casadi_real)N;
+    for (i = 0; i < m; ++i) {
+      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
+      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    }
+    ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
+    J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
+    sum = 0.0;
+    for (i = 0; i < n; ++i) {
+      z1[i] += J[i];
+      sum += z1[i];
+    }
+    if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
+    if (mode == 0 ? k % every == 0 : j == N) {
+      ng_mv(nf, n, A2, z1, a, 0);
+      ng_mv(nf, m, Gw, wj, a, 1);
+      t[0] = t0 + (casadi_real)k * h;
+      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      memcpy(q, z1, nf * sizeof(casadi_real));
+      memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
+      memcpy(qdd, a, nf * sizeof(casadi_real));
+      memcpy(bo, b, NG_B * sizeof(casadi_real));
+      memcpy(uo, u, 3 * sizeof(casadi_real));
+      if (x->out(arg, res, x->iw, x->w, 0)) return j;
+      yr = Y + r * (ny + 1);
+      for (i = 0; i < ny; ++i) {
+        yr[i] = res[0][i];
+        if (!isfinite(yr[i])) return j;
+      }
+      yr[ny] = 0.0;
+      if (Z) memcpy(Z + r * n, z1, n * sizeof(casadi_real));
+      ++r;
+    }
+    memcpy(z, z1, n * sizeof(casadi_real));
+    memcpy(wl, wj, m * sizeof(casadi_real));
+    kk[0] = (casadi_real)k;
+  }
+  return 0;
+}

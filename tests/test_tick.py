@@ -1,0 +1,138 @@
+"""The haptic tick: k substeps in one compiled call (needlegen/codegen/c/drivers.c, exponential.c).
+
+Checked against paths that do not go through the tick's loop: the compiled ``step`` called once a
+substep from Python with the interpolated inputs computed here (SciPy's Slerp for the orientation),
+and, for the exponential step, one step of k dt (the first-order hold is exact for inputs linear
+across the tick, so k interpolated substeps are one long step). Faults: a non-finite input leaves
+the state of the last good substep; a rotating base under the exponential step is refused; bad
+substep counts are refused.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation, Slerp
+
+import needlegen as ng
+
+
+def _base(t: float) -> np.ndarray:
+    """b (24,) of a base moving and turning (its kinematics need not be consistent for the check)."""
+    b = np.zeros(24)
+    b[0:3] = [0.01 * t, 0.002 * np.sin(5 * t), 0.0]
+    A = Rotation.from_rotvec([0.1 * t, 0.3 * np.sin(2 * t), 0.05]).as_matrix()
+    b[3:12] = A.T.ravel()  # the layout's f -> F rotation, row-major (BASE_LAYOUT)
+    b[12:15] = [0.01, 0.01 * np.cos(5 * t), 0.0]
+    b[15:18] = [0.1, 0.6 * np.cos(2 * t), 0.0]
+    b[18:21] = [0.0, -0.05 * np.sin(5 * t), 0.0]
+    b[21:24] = [0.0, -1.2 * np.sin(2 * t), 0.0]
+    return b
+
+
+def _interpolated(b0: np.ndarray, b1: np.ndarray, s: float) -> np.ndarray:
+    """The tick's inputs a fraction s of the way: linear, the orientation along the geodesic (Slerp)."""
+    b = b0 + s * (b1 - b0)
+    rots = Rotation.from_matrix(np.stack([b0[3:12].reshape(3, 3), b1[3:12].reshape(3, 3)]))
+    b[3:12] = Slerp([0.0, 1.0], rots)([s]).as_matrix()[0].ravel()
+    return b
+
+
+@pytest.mark.parametrize("interpolate", [True, False])
+def test_a_generalised_alpha_tick_is_its_substeps(model4, interpolate):
+    p = model4.parameters(F_B=0.05, t_B=0.0123)
+    h, k = 2e-4, 7
+    b_prev, u_prev = _base(0.0), np.zeros(3)
+    st = model4.stepper(p, dt=h, b0=b_prev)
+    f = model4.new_cfunction("step")  # the reference: the compiled step, one call a substep
+    f.set("x", model4.initial_state(0.0, np.zeros(model4.nf), np.zeros(model4.nf), b_prev, p, u_prev))
+    f.set("integ", (h, 0.9))
+    f.set("p", p)
+    for tick in range(1, 6):
+        b1, u1 = _base(tick * k * h), np.array([0.0, 0.01 * tick, -0.02])
+        y = st.tick(b1, u1, substeps=k, interpolate=interpolate).copy()
+        for j in range(1, k + 1):
+            s = j / k
+            hold = not interpolate or j == k
+            f.set("t1", ((tick - 1) * k + j) * h)
+            f.set("b1", b1 if hold else _interpolated(b_prev, b1, s))
+            f.set("u1", u1 if hold else u_prev + s * (u1 - u_prev))
+            f()
+            f.set("x", f.output("x1"))
+        b_prev, u_prev = b1, u1
+        np.testing.assert_allclose(st.x, f.output("x1"), rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(y, f.output("y1"), rtol=1e-12, atol=1e-15)
+    assert st.k == 5 * k
+    assert st.t == pytest.approx(5 * k * h, rel=1e-15)
+
+
+@pytest.mark.parametrize("t_B", [0.0131, 0.5])  # the tip step within a tick, or after the run
+def test_an_exponential_tick_is_one_long_step(model4, t_B):
+    """k substeps with inputs linear across the tick are the exact solution, as one step of k h is."""
+    p = model4.parameters(F_B=0.05, t_B=t_B)
+    h, k = 1e-4, 10
+    fine = model4.stepper(p, dt=h, integrator="exponential")
+    coarse = model4.stepper(p, dt=k * h, integrator="exponential")
+    b = ng.identity_base()
+    for tick in range(1, 31):
+        b[18:21] = [0.0, 0.3 * tick * k * h, -1.0]  # a base acceleration linear in time [m/s^2]
+        b[0] = 0.01 * tick  # and a position, which the forcing does not see
+        u = np.array([0.0, 0.002 * tick, 0.0])
+        y_fine = fine.tick(b, u, substeps=k).copy()
+        y_coarse = coarse.step(b, u)
+        scale = np.max(np.abs(y_coarse[:6])) + 1e-3
+        assert np.max(np.abs(y_fine[:6] - y_coarse[:6])) < 1e-10 * scale, tick
+        np.testing.assert_allclose(fine.x, coarse.x, rtol=1e-9, atol=1e-12 * np.max(np.abs(coarse.x)))
+    assert fine.k == 300 and coarse.k == 30
+
+
+def test_an_exponential_tick_equals_its_single_steps(model4):
+    p = model4.parameters(F_B=0.05, t_B=0.00234)
+    a = model4.stepper(p, dt=1e-4, integrator="exponential")
+    b = model4.stepper(p, dt=1e-4, integrator="exponential")
+    base = ng.identity_base()
+    for tick in range(1, 11):
+        base[18:21] = [0.0, np.sin(tick), 0.5]
+        ya = a.tick(base, None, substeps=4, interpolate=False).copy()
+        for _ in range(4):
+            yb = b.step(base)
+        np.testing.assert_array_equal(ya, yb)
+    np.testing.assert_array_equal(a.x, b.x)
+
+
+def test_a_failed_substep_leaves_the_state_of_the_last_good_one(model4):
+    st = model4.stepper(dt=1e-3)
+    st.tick(substeps=3)
+    good = st.x.copy()
+    b = ng.identity_base()
+    b[18] = np.nan
+    with pytest.raises(ng.DivergenceError, match=r"t = 0\.004"):
+        st.tick(b, substeps=5, interpolate=False)  # the first substep already fails
+    np.testing.assert_array_equal(st.x, good)
+    assert st.k == 3
+    ex = model4.stepper(dt=1e-3, integrator="exponential")
+    ex.tick(substeps=2)
+    good = ex.x.copy()
+    with pytest.raises(ng.DivergenceError, match=r"t = 0\.003 s gave a value that is not finite"):
+        ex.tick(None, [0.0, np.inf, 0.0], substeps=4)  # u_y: the forcing sees it
+    np.testing.assert_array_equal(ex.x, good)
+    assert ex.k == 2
+
+
+def test_a_base_that_starts_to_rotate_is_refused_by_the_exponential_tick(model4):
+    st = model4.stepper(dt=1e-3, integrator="exponential")
+    st.tick(substeps=2)
+    b = ng.identity_base()
+    b[3:12] = Rotation.from_rotvec([0.0, 0.01, 0.0]).as_matrix().T.ravel()  # turned, omega still 0
+    with pytest.raises(ng.CaseError, match="base rotates"):
+        st.tick(b, substeps=3)
+    assert st.k == 2
+
+
+@pytest.mark.parametrize("bad", [0, -1, 2.5, 1 << 31, "3"])
+def test_bad_substep_counts_are_refused(model4, bad):
+    for integrator in ("generalised-alpha", "exponential"):
+        st = model4.stepper(dt=1e-3, integrator=integrator)
+        with pytest.raises(ng.ParameterError, match="substeps must be a whole number"):
+            st.tick(substeps=bad)
+        assert st.k == 0
