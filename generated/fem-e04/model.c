@@ -15319,4 +15319,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e8b36ed891b999efd9b6bb909781eb1028b5b795e22f22465b2847421dd3d17b\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"999824f7c9cfd213da530c6ea92a1791d06392a8689833424f1950809bb5ff5a\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2c14b6a06b4513ae34793fb3d41339f8dae224d9944dbc9f922f4a55327c1d73\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"5492053d605dd1b7232fc39f5d15d8b62efc819a80ad7633df25e2fac72293da\"}"; }

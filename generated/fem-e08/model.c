@@ -28626,4 +28626,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e3b8aa633d1d41238d6343df55d4348d8d5483d79228de3b9bd0d81d36c7a8fa\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"ddb004f7fff5a7d5eb7fbf38fecac957f2af9f0417f9d750530c0c42abb3e668\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"227759eddc7462b863aab067e85f23b4c7d49f7a34fe7dbe6185b6c6c5c4fc3c\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"28cd28b568e9be3ac8e57c7a8b999a719e9413f9ef689d7da82e23c3df7f1475\"}"; }

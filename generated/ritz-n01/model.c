@@ -3155,4 +3155,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"857ce0d71d073ca3401884340d664507736b118fda4d9bb9b66aff422b83b079\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"a02a8c8fe6710eec2428cb6e7b282829af62d9fd5510997f7fd5d00c966c1e9d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"68a6fe561361b41c433f2b250de358e0bfef7a0e7cd9b71be41e0c30c34c12f2\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"17898224fb964f051c2c7ff97a1a34746e7d069d5d8697e912d4b8c8b4349818\"}"; }

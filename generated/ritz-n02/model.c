@@ -3678,4 +3678,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"680dc44245c372e4750c9614a85a601f7f47cd45009e3e70515c726a8f473245\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"6e84692c6677ba24654968365875afedc529fe3ebf7072e69b35d84dfc37809d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1e159d0d8facebc1d5d06cc7749cbadcf430d613e242678a8bfd953213eb495b\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"56d4ac0bcfa8fbd6223465f5c15aee56d35be827868ad11fb2258c00d7a5365f\"}"; }

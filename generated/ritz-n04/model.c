@@ -4945,4 +4945,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e7c01c421cf9bf8e3e07d057bc6e953ec288d08e199de2f349d5e25a817ce7c8\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"192128917c0bb2ce942a953b6f36d7935ab37b8ff44a45b6c40d3984c19097ea\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b74dfe7cbaab47d70001bb344cd15238a1b8ec17fcf68071db221753028bf85e\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7d035596d39df9fb32dca8aa156f4f881fa7bd1d31043935953bb42bb372c0f1\"}"; }

@@ -5573,4 +5573,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4a270a4db26cb41fe703593bed80244de0231f374a597ff73ad959e2f34b3016\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"27924c6ea7b05b8904a4ccdf05f7aa5b73f411846b261bd2c7a511200bd20edf\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"82dde3e5ea76afe89ac0fc614c7cb818db2b9b37b88e7fffa59c6e7bb1e03898\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"0ee56e1a731fbd335792446eec635c671e1c25a73e6f65601e7150c69f31f722\"}"; }

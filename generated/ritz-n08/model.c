@@ -7475,4 +7475,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"52ad7e3907c1e9c616d2c73e27e113a7c1aeccef040cc4e3291848f362b314ab\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"074689713cb0a96c7b39f5059c367b40aefeaf931fcb4038234d7211b00d3506\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8d53f843eeb3fb4f10f2f9e50ed1e33d998823ecfd102ecb1ecafe817aca42d5\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"a8eb5b6b04d0a67f0783e2d8690610735687de4d36bad439769141629bf4a0c6\"}"; }

@@ -10012,4 +10012,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"0d2bb643926ce2441cb2706688e5915dd50677b2623b57d70e23d9a1e6ce4341\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"446f350ddf7ca65e7336883845312745475a58916241bceb274be5b209be013e\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9383ea1ad427794f25e646b734cf16a8251eb04eb3dd328ba9540c3f4f508811\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4b3a75f325aae8892701e79d5c721a14be68ebb0a25f770c58aa2447faf1aa36\"}"; }

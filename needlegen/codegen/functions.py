@@ -355,7 +355,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     # the exact step of linear models with only the standard loads, for a base that does not rotate
     if linear and not stateful and not spec.loads:
         out_f = ca.Function("outputs9", [t, q, qd, qdd, b, p, u], [ca.vertcat(F, M, tip)])
-        fns += _exponential_functions(ode_f, _cse(out_f), nf, npar)
+        fns += _exponential_functions(r, _cse(out_f), (t, q, qd, qdd, b, p, u))
 
     # consistent initial state: qdd0 from the equations, a0 = qdd0 (calls ode: one copy in the C)
     init_in, init_names = ode_in[:6], ode_names[:6]
@@ -691,27 +691,27 @@ def _dense(f: ca.Function) -> ca.Function:
     return ca.Function(f.name(), ins, outs, f.name_in(), f.name_out())
 
 
-def _exponential_functions(ode_f: ca.Function, out_f: ca.Function, nf: int, npar: int) -> list:
+def _exponential_functions(r, out_f: ca.Function, syms) -> list:
     """``exp_out`` and ``exp_forcing``: what the exponential step of linear models with the standard
     loads needs besides its setup matrices (:mod:`needlegen.runtime.exponential` derives the step;
     ``needlegen/codegen/c/exponential.c`` is its loop, appended to model.c).
 
     ``exp_out(t, q, qd, qdd, b, p, u) -> y``: [F, M, tip] at a state (the outputs of ``step``; the
     reaction moment is bilinear in q and the base acceleration, so it is evaluated, not tabulated).
-    ``exp_forcing(t, b, p, u) -> (g, dg_db, dg_du)``: g = M^-1 f, the elastic forcing at rest
-    (q = qd = 0), with its exact Jacobians in b and u; the setup tabulates g = Gw w + gk + H gB,
-    which is exact for a base that does not rotate (g is affine in the base's translation and the
-    tip input at a fixed orientation).
+    ``exp_forcing(t, b, p, u) -> (f, df_db, df_du)``: f = -r(t, 0, 0, 0, b, p, u), the elastic
+    forcing at rest (r = M qdd + C qd + K q - f), with its exact Jacobians in b and u (SX, small);
+    the setup solves M g = f once and tabulates g = Gw w + gk + H gB, which is exact for a base that
+    does not rotate (g is affine in the base's translation and the tip input at a fixed orientation).
     """
-    MX = ca.MX
-    t, b, p, u = MX.sym("t"), MX.sym("b", 24), MX.sym("p", npar), MX.sym("u", 3)
-    g = ode_f(t, MX.zeros(nf), MX.zeros(nf), b, p, u)
+    t, q, qd, qdd, b, p, u = syms
+    rest = ca.vertcat(q, qd, qdd)
+    f = -ca.substitute(r, rest, ca.DM.zeros(rest.shape))
     forcing = ca.Function(
         "exp_forcing",
         [t, b, p, u],
-        [g, ca.jacobian(g, b), ca.jacobian(g, u)],
+        [f, ca.jacobian(f, b), ca.jacobian(f, u)],
         ["t", "b", "p", "u"],
-        ["g", "dg_db", "dg_du"],
+        ["f", "df_db", "df_du"],
     )
     names = ["t", "q", "qd", "qdd", "b", "p", "u"]
     return [ca.Function("exp_out", out_f.sx_in(), out_f.call(out_f.sx_in()), names, ["y"]), forcing]

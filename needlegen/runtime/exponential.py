@@ -28,7 +28,8 @@ augmented matrix (Van Loan, "Computing integrals involving the matrix exponentia
 Tabulated for the compiled loop. With A fixed and omega = alpha = 0, the forcing is affine in
 the inputs w (the entries of [b, u] it depends on: the base's translation and acceleration, the tip
 input) and jumps at t_B: g(t) = Gw w(t) + gk + H(t - t_B) gB, with Gw, gk, gB from the model's
-compiled ``exp_forcing`` (exact Jacobians). Then the step is all matrices,
+compiled ``exp_forcing`` (the forcing f at rest with its exact Jacobians; g = M^-1 f solved once).
+Then the step is all matrices,
 
     z_k = Phi z_{k-1} + W0 w_{k-1} + W1 w_k + c + J_k,   W0 = (G0 - G1) Gw,  W1 = G1 Gw,  c = G0 gk,
 
@@ -132,14 +133,15 @@ class ExponentialStep:
         zero3 = np.zeros(3)
         before = model.evaluate("exp_forcing", t=t_B - 1.0, b=b0, p=p, u=zero3)
         after = model.evaluate("exp_forcing", t=t_B + 1.0, b=b0, p=p, u=zero3)
-        J = np.hstack([before["dg_db"], before["dg_du"]])
+        J = np.hstack([before["df_db"], before["df_du"]])
         live = [j for j in _CANDIDATES if np.any(J[:, j] != 0.0)]
         self.live = tuple(live)  #: the entries of [b, u] that make the inputs w
         m = len(live)
-        Gw = J[:, live]
-        g_before = before["g"].ravel()
-        gk = g_before - Gw @ np.concatenate([b0, zero3])[live]
-        gB = after["g"].ravel() - g_before
+        f_before = before["f"].ravel()
+        fk = f_before - J[:, live] @ np.concatenate([b0, zero3])[live]
+        Mff = model.evaluate("elastic_matrices", q=z, p=p)["Mff"]
+        g = np.linalg.solve(Mff, np.column_stack([J[:, live], fk, after["f"].ravel() - f_before]))
+        Gw, gk, gB = g[:, :m], g[:, m], g[:, m + 1]
         # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential of
         # size n + 2 (m + 2) gives G0 and G1 applied to them
         F = np.zeros((n, m + 2))
