@@ -66,6 +66,30 @@ def test_a_generalised_alpha_tick_is_its_substeps(model4, interpolate):
     assert st.t == pytest.approx(5 * k * h, rel=1e-15)
 
 
+@pytest.mark.parametrize("angle", [1e-9, 0.4, 2.0, 3.0, 3.1, np.pi - 1e-7])
+def test_the_orientation_is_interpolated_along_the_geodesic(model4, angle):
+    """Large turns between a tick's ends (up to nearly pi): the substeps' orientation is Slerp's."""
+    p = model4.parameters(F_B=0.05, t_B=0.0)
+    h, k = 1e-4, 4
+    b0 = _base(0.0)
+    b1 = b0.copy()
+    A0 = b0[3:12].reshape(3, 3)
+    axis = np.array([0.3, -0.8, 0.52]) / np.linalg.norm([0.3, -0.8, 0.52])
+    b1[3:12] = (A0 @ Rotation.from_rotvec(angle * axis).as_matrix()).ravel()
+    st = model4.stepper(p, dt=h, b0=b0)
+    f = model4.new_cfunction("step")
+    f.set("x", model4.initial_state(0.0, np.zeros(model4.nf), np.zeros(model4.nf), b0, p, np.zeros(3)))
+    f.set("integ", (h, 0.9))
+    f.set("p", p)
+    st.tick(b1, None, substeps=k)
+    for j in range(1, k + 1):
+        f.set("t1", j * h)
+        f.set("b1", _interpolated(b0, b1, j / k))
+        f()
+        f.set("x", f.output("x1"))
+    np.testing.assert_allclose(st.x, f.output("x1"), rtol=1e-9, atol=1e-15)
+
+
 @pytest.mark.parametrize("t_B", [0.0131, 0.5])  # the tip step within a tick, or after the run
 def test_an_exponential_tick_is_one_long_step(model4, t_B):
     """k substeps with inputs linear across the tick are the exact solution, as one step of k h is."""
@@ -87,6 +111,8 @@ def test_an_exponential_tick_is_one_long_step(model4, t_B):
 
 
 def test_an_exponential_tick_equals_its_single_steps(model4):
+    """The held mode's bookkeeping (the first substep's ramp, then the inputs held) against single
+    steps of the same loop: a check of the modes, not of the step itself (the tests above)."""
     p = model4.parameters(F_B=0.05, t_B=0.00234)
     a = model4.stepper(p, dt=1e-4, integrator="exponential")
     b = model4.stepper(p, dt=1e-4, integrator="exponential")
@@ -98,6 +124,33 @@ def test_an_exponential_tick_equals_its_single_steps(model4):
             yb = b.step(base)
         np.testing.assert_array_equal(ya, yb)
     np.testing.assert_array_equal(a.x, b.x)
+
+
+@pytest.mark.parametrize("integrator", ["generalised-alpha", "exponential"])
+def test_a_tip_that_runs_away_mid_tick_leaves_the_state_of_the_last_good_substep(model4, integrator):
+    """A held lateral force of 100 N takes the tip beyond 10 L within a tick of 12 substeps.
+
+    Generalised-alpha tests every substep, so the tick stops where single steps stop; the
+    exponential step tests the tip where it has outputs (the tick's last substep), so its tick
+    stops there and leaves the state of the substep before it."""
+    st = model4.stepper(dt=1e-3, integrator=integrator)
+    twin = model4.stepper(dt=1e-3, integrator=integrator)
+    u = np.array([0.0, 100.0, 0.0])
+    with pytest.raises(ng.DivergenceError, match="t = "):
+        st.tick(None, u, substeps=12, interpolate=False)
+    done = st.k
+    if integrator == "generalised-alpha":
+        assert 1 < done < 12
+        for _ in range(done):
+            twin.step(None, u)
+        with pytest.raises(ng.DivergenceError):
+            twin.step(None, u)  # the next step is the one that failed
+    else:
+        assert done == 11
+        # the same 11 steps as a run's rows, with no output (so no check) until step 1000
+        rows = np.tile(ng.identity_base(), (done, 1))
+        twin._exp.run(rows, np.tile(u, (done, 1)), 1000, np.empty((1, twin._exp.ny + 1)))
+    np.testing.assert_allclose(st.x, twin.x, rtol=1e-12, atol=0)
 
 
 def test_a_failed_substep_leaves_the_state_of_the_last_good_one(model4):
@@ -113,7 +166,7 @@ def test_a_failed_substep_leaves_the_state_of_the_last_good_one(model4):
     ex = model4.stepper(dt=1e-3, integrator="exponential")
     ex.tick(substeps=2)
     good = ex.x.copy()
-    with pytest.raises(ng.DivergenceError, match=r"t = 0\.003 s gave a value that is not finite"):
+    with pytest.raises(ng.DivergenceError, match=r"t = 0\.003 s failed: a value is not finite"):
         ex.tick(None, [0.0, np.inf, 0.0], substeps=4)  # u_y: the forcing sees it
     np.testing.assert_array_equal(ex.x, good)
     assert ex.k == 2
@@ -129,7 +182,7 @@ def test_a_base_that_starts_to_rotate_is_refused_by_the_exponential_tick(model4)
     assert st.k == 2
 
 
-@pytest.mark.parametrize("bad", [0, -1, 2.5, 1 << 31, "3"])
+@pytest.mark.parametrize("bad", [0, -1, 2.5, 3.0, True, 1 << 31, 1 << 64, "3"])
 def test_bad_substep_counts_are_refused(model4, bad):
     for integrator in ("generalised-alpha", "exponential"):
         st = model4.stepper(dt=1e-3, integrator=integrator)

@@ -2900,14 +2900,16 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 
 /* ------------------------------------------------------------------------------------------------
- * needlegen drivers (needlegen/codegen/c/drivers.c, appended by the generator to model.c).
+ * needlegen C prelude (needlegen/codegen/c/prelude.c, appended by the generator to model.c before
+ * the drivers): what drivers.c and exponential.c share.
  *
- * Hand-written loops around the functions CasADi generated above, so that many steps cost one
- * call from the host: needlegen_tick advances the generalised-alpha `step` by k substeps (a
- * haptic tick); needlegen_exp_steps advances the exponential step (matrices from the run's setup,
- * needlegen/runtime/exponential.py) by k substeps or over a whole run. Every buffer is the
- * caller's (no allocation, no global state: any number of instances in one process); errors are
- * return codes. Matrices are row-major; vectors and CasADi buffers as the generated code expects.
+ * The drivers are hand-written loops around the functions CasADi generated above, so that many
+ * steps cost one call from the host: needlegen_tick (drivers.c) advances the generalised-alpha
+ * `step` by k substeps (a haptic tick); needlegen_exp_steps (exponential.c) advances the
+ * exponential step (matrices from the run's setup, needlegen/runtime/exponential.py) by k
+ * substeps or over a whole run. Every buffer is the caller's (no allocation, no global state: any
+ * number of instances in one process); errors are return codes. Matrices are row-major; vectors
+ * and CasADi buffers as the generated code expects.
  * ---------------------------------------------------------------------------------------------- */
 
 #include <string.h>
@@ -2919,24 +2921,41 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * linker knows, which is glibc's legacy regexp step(3), not this file's. */
 typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
 
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
+ * generalised-alpha step, and the geodesic interpolation of the base kinematics it uses.
+ * ---------------------------------------------------------------------------------------------- */
+
 /* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
  * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
- * series for small angles), so that it stays a rotation. */
+ * series for small angles), so that it stays a rotation. At a relative rotation of pi the
+ * geodesic is not unique (either way round); one of the two is taken. */
 static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, casadi_real s, casadi_real* b) {
-  casadi_int i, r, c;
-  casadi_real Q[9], phi[3], th2, cth, th, f, a, d, K[9], K2[9], E[9];
+  casadi_int i, r, c, k;
+  casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
-  /* the rotation vector of Q = A0^T A1: phi = theta / (2 sin theta) vee(Q - Q^T) */
+  /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
+   * from the skew part, or near pi (where that vanishes) from the symmetric part,
+   * sym(Q) = cos(theta) I + (1 - cos(theta)) a a^T, its sign from the skew part */
+  v[0] = Q[7] - Q[5], v[1] = Q[2] - Q[6], v[2] = Q[3] - Q[1]; /* 2 sin(theta) a */
+  sth = 0.5 * sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   cth = 0.5 * (Q[0] + Q[4] + Q[8] - 1.0);
-  cth = cth > 1.0 ? 1.0 : (cth < -1.0 ? -1.0 : cth);
-  th = acos(cth);
-  f = th < 1e-6 ? 0.5 + th * th / 12.0 : 0.5 * th / sin(th);
-  phi[0] = s * f * (Q[7] - Q[5]);
-  phi[1] = s * f * (Q[2] - Q[6]);
-  phi[2] = s * f * (Q[3] - Q[1]);
+  th = atan2(sth, cth);
+  if (th < 3.0) {
+    f = th < 1e-6 ? 0.5 + th * th / 12.0 : 0.5 * th / sth;
+    for (i = 0; i < 3; ++i) phi[i] = s * f * v[i];
+  } else {
+    k = Q[0] >= Q[4] && Q[0] >= Q[8] ? 0 : (Q[4] >= Q[8] ? 1 : 2);
+    for (i = 0; i < 3; ++i) ax[i] = 0.5 * (Q[3 * i + k] + Q[3 * k + i]) - (i == k ? cth : 0.0);
+    f = sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]); /* (1 - cos(theta)) |a_k|, a unit */
+    f = f > 0.0 ? 1.0 / f : 0.0;
+    d = ax[0] * v[0] + ax[1] * v[1] + ax[2] * v[2] < 0.0 ? -1.0 : 1.0; /* a . (2 sin(theta) a) >= 0 */
+    for (i = 0; i < 3; ++i) phi[i] = s * th * d * f * ax[i];
+  }
   th2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
   th = sqrt(th2);
   /* exp(K) = I + (sin th / th) K + ((1 - cos th) / th^2) K^2, K = skew(phi) */
@@ -3013,8 +3032,8 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
 }
 
 /* ------------------------------------------------------------------------------------------------
- * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator to the
- * model.c of every model that has it). The matrices come from the run's setup; the derivation is
+ * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
  * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
  * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
@@ -3026,7 +3045,7 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
  *
  * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B.
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
  * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
  * ---------------------------------------------------------------------------------------------- */
 
@@ -3052,14 +3071,19 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
   }
 }
 
-/* whether the base at b does not rotate: omega = alpha = 0 and the orientation the setup's A0 */
-static int ng_fixed_orientation(const casadi_real* b, const casadi_real* A0) {
+/* 0 when the base at b does not rotate (omega = alpha = 0 and the orientation the setup's A0);
+ * 1 when one of them is not finite; -1 when it rotates */
+static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
   casadi_int i;
+  for (i = 3; i < 12; ++i)
+    if (!isfinite(b[i])) return 1;
   for (i = 0; i < 3; ++i)
-    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return 0;
+    if (!isfinite(b[15 + i]) || !isfinite(b[21 + i])) return 1;
+  for (i = 0; i < 3; ++i)
+    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return -1;
   for (i = 0; i < 9; ++i)
-    if (fabs(b[3 + i] - A0[i]) > 1e-12) return 0;
-  return 1;
+    if (fabs(b[3 + i] - A0[i]) > 1e-12) return -1;
+  return 0;
 }
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
@@ -3087,8 +3111,9 @@ typedef struct {
  * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
  * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
  * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite; -j: the base at step j rotates (the state is that after step
- * j - 1); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
+ * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
+ * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
+ * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
  * done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
@@ -3098,7 +3123,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
-  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11];
+  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
   casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
@@ -3112,7 +3137,8 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     k = (casadi_int)kk[0] + 1;
     b = mode == 0 ? B + (j - 1) * NG_B : B;
     u = mode == 0 ? U + (j - 1) * 3 : U;
-    if (!ng_fixed_orientation(b, A0)) return -j;
+    i = ng_orientation(b, A0);
+    if (i) return i > 0 ? j : -j;
     s = (casadi_real)j / (casadi_real)N;
     for (i = 0; i < m; ++i) {
       wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
@@ -3143,6 +3169,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
         yr[i] = res[0][i];
         if (!isfinite(yr[i])) return j;
       }
+      if (yr[6] * yr[6] + yr[7] * yr[7] + yr[8] * yr[8] > runaway * runaway) return j; /* the tip ran away */
       yr[ny] = 0.0;
       if (Z) memcpy(Z + r * n, z1, n * sizeof(casadi_real));
       ++r;
@@ -3155,4 +3182,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"68a6fe561361b41c433f2b250de358e0bfef7a0e7cd9b71be41e0c30c34c12f2\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"17898224fb964f051c2c7ff97a1a34746e7d069d5d8697e912d4b8c8b4349818\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8280eff16432a5f46f5fc6aa3f59a576ad9d83efc2c39b952e48eb7ec84cab98\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"ac533431158210377fd60bf051fc04dc2a32a8ca77deb5c7e42e38aeaee57a54\"}"; }

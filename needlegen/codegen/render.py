@@ -120,16 +120,16 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     return RenderedModel(model_id=spec.model_id, c_sources=sources, metadata=meta, casadi_text=casadi_text)
 
 
-#: The hand-written C appended to model.c (``needlegen/codegen/c/``): loops that call the generated
-#: functions many times in one call (the haptic tick; the exponential step), each for the models
-#: that have the function it calls.
-DRIVERS: tuple[tuple[str, str], ...] = (("drivers.c", "step"), ("exponential.c", "exp_out"))
+#: The hand-written C appended to model.c (``needlegen/codegen/c/``): what the drivers share, then
+#: loops that call the generated functions many times in one call (the haptic tick; the exponential
+#: step), each for the models that have the function it calls (None: every model).
+DRIVERS: tuple[tuple[str, str | None], ...] = (("prelude.c", None), ("drivers.c", "step"), ("exponential.c", "exp_out"))
 
 
 def driver_text(names: list[str]) -> str:
     """The drivers (:data:`DRIVERS`) whose generated function is among ``names``, in order."""
     here = Path(__file__).resolve().parent / "c"
-    return "".join((here / f).read_text() for f, needs in DRIVERS if needs in names)
+    return "".join((here / f).read_text() for f, needs in DRIVERS if needs is None or needs in names)
 
 
 def identity_function(identity: str) -> str:

@@ -50,16 +50,18 @@ from __future__ import annotations
 
 import ctypes
 import math
+import operator
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..errors import CaseError
+from .divergence import RUNAWAY_LENGTHS, one_line
 
 if TYPE_CHECKING:
     from .model import Model
 
-__all__ = ["ExponentialStep", "supports_exponential", "van_loan", "rotation_refused"]
+__all__ = ["ExponentialStep", "supports_exponential", "van_loan", "rotation_refused", "whole_substeps"]
 
 
 def supports_exponential(model: Model) -> bool:
@@ -84,6 +86,20 @@ def van_loan(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.nda
 #: entries of [b (24), u (3)] the forcing may depend on at a fixed orientation (omega = alpha = 0):
 #: the base's position R, velocity Rd and acceleration Rdd, and the tip input u
 _CANDIDATES = (*range(0, 3), *range(12, 15), *range(18, 21), 24, 25, 26)
+
+
+def whole_substeps(substeps) -> int:
+    """``substeps`` (a count of steps: ticks' substeps, output strides) as an int in 1 .. 2^30, else a
+    :class:`~needlegen.errors.ParameterError` (booleans and floats are refused, even whole ones)."""
+    from ..errors import ParameterError
+
+    try:
+        k = -1 if isinstance(substeps, bool) else operator.index(substeps)
+    except TypeError:
+        k = -1
+    if not 1 <= k <= 1 << 30:
+        raise ParameterError(f"substeps must be a whole number in 1 .. 2^30, got {substeps!r}")
+    return k
 
 
 def _rotates(b: np.ndarray) -> bool:
@@ -161,7 +177,8 @@ class ExponentialStep:
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
         blocks = [np.hstack([Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + jump, c + within]
         blocks += [A[nf:], Gw, gk, gB, b0[3:12]]
-        self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks] + [np.array([t0, h, t_B])])
+        runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
+        self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks] + [np.array([t0, h, t_B, runaway])])
         self.ny = int(model.meta["functions"]["exp_out"]["outputs"][0]["shape"][0])
         self._dims = np.array([n, nf, m, self.ny, kj, *live], dtype=np.int64)
         # the loop's state: k | z | w of the last step | scratch (w_k, z_k, qdd_k)
@@ -173,15 +190,14 @@ class ExponentialStep:
         out.set("p", p)
         self._out = out
         self._fn = model.driver("needlegen_exp_steps")
-        self.b = b0.copy()  #: the base kinematics of the next tick's end (write into it)
-        self.u = u0.copy()  #: the tip input of the next tick's end
+        self._b, self._u = b0.copy(), u0.copy()  # the next tick's end inputs (the loop holds their addresses)
         self.y = np.zeros(self.ny + 1)  #: the outputs of the last tick: y, then 0 (the residual slot)
         self._x = _Exp(
             dims=self._dims.ctypes.data,
             S=self._S.ctypes.data,
             st=self._st.ctypes.data,
-            B=self.b.ctypes.data,
-            U=self.u.ctypes.data,
+            B=self._b.ctypes.data,
+            U=self._u.ctypes.data,
             N=1,
             mode=1,
             every=1,
@@ -195,6 +211,24 @@ class ExponentialStep:
         )
         self._ptr = ctypes.byref(self._x)
         self._tick_key = (1, 1)
+
+    @property
+    def b(self) -> np.ndarray:
+        """The base kinematics (24,) of the next tick's end: write into it, or assign (copied)."""
+        return self._b
+
+    @b.setter
+    def b(self, value) -> None:
+        self._b[:] = value
+
+    @property
+    def u(self) -> np.ndarray:
+        """The tip input (3,) [N] of the next tick's end: write into it, or assign (copied)."""
+        return self._u
+
+    @u.setter
+    def u(self, value) -> None:
+        self._u[:] = value
 
     @property
     def z(self) -> np.ndarray:
@@ -212,11 +246,16 @@ class ExponentialStep:
         (rows, ny + 1) and, if given, their states into Z (rows, 2 nf), all C-contiguous."""
         B = np.ascontiguousarray(B, float)
         U = np.ascontiguousarray(U, float)
+        N, k = len(B), self.k
+        if B.shape != (N, 24) or U.shape != (N, 3) or not 1 <= N <= 1 << 30:
+            raise ValueError(f"B must be (N, 24) and U (N, 3) with 1 <= N <= 2^30, got {B.shape} and {U.shape}")
+        every = whole_substeps(every)
+        rows = (k + N) // every - k // every
         for a, width in ((Y, self.ny + 1), (Z, self._n)):
-            if a is not None and not (a.flags.c_contiguous and a.ndim == 2 and a.shape[1] == width):
-                raise ValueError(f"output rows must be a C-contiguous array of width {width}")
+            if a is not None and not (a.flags.c_contiguous and a.ndim == 2 and a.shape[1] == width and len(a) >= rows):
+                raise ValueError(f"output rows must be a C-contiguous array of width {width} and {rows} rows or more")
         x = _Exp.from_buffer_copy(self._x)
-        x.B, x.U, x.N, x.mode, x.every = B.ctypes.data, U.ctypes.data, len(B), 0, int(every)
+        x.B, x.U, x.N, x.mode, x.every = B.ctypes.data, U.ctypes.data, N, 0, every
         x.Y, x.Z = Y.ctypes.data, None if Z is None else Z.ctypes.data
         code = self._fn(ctypes.byref(x))
         if code:
@@ -226,6 +265,7 @@ class ExponentialStep:
         """``substeps`` (an int in 1 .. 2^30) steps to the inputs in :attr:`b` and :attr:`u`,
         interpolated linearly from the last step's or held at them; the outputs at the tick's end
         (:attr:`y`, a view)."""
+        substeps = whole_substeps(substeps)
         if (substeps, interpolate) != self._tick_key:
             self._x.N, self._x.every, self._x.mode = substeps, substeps, 1 if interpolate else 2
             self._tick_key = (substeps, interpolate)
@@ -243,7 +283,8 @@ class ExponentialStep:
         if code < 0:
             raise rotation_refused(t)
         raise DivergenceError(
-            f"the exponential step to t = {t:.6g} s gave a value that is not finite; check the inputs and parameters"
+            f"the exponential step to t = {t:.6g} s failed: a value is not finite or the tip ran beyond "
+            f"{RUNAWAY_LENGTHS:g} free lengths; state before x = {one_line(self.z)}; check the inputs and parameters"
         )
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ctypes
-import operator
 import threading
 from typing import TYPE_CHECKING
 
@@ -11,6 +10,7 @@ import numpy as np
 
 from ..errors import ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
+from .exponential import whole_substeps
 
 if TYPE_CHECKING:
     from .exponential import ExponentialStep
@@ -67,7 +67,7 @@ class Stepper:
             from .exponential import ExponentialStep
 
             self._exp = ExponentialStep(model, p, dt, t0, q0, qd0, b0, u0)
-            self.b, self.u, self.y = self._exp.b, self._exp.u, self._exp.y
+            self._b, self._u, self.y = self._exp.b, self._exp.u, self._exp.y
             return
         f = model.new_cfunction("step")
         self._f = f
@@ -76,8 +76,7 @@ class Stepper:
         f.set("b1", b0)
         f.set("u1", u0)
         f.set("p", p)
-        self.b = b0.copy()  #: base kinematics of the next step or tick's end (write into it)
-        self.u = u0.copy()  #: tip-force input of the next step or tick's end
+        self._b, self._u = b0.copy(), u0.copy()  # the next step's inputs (the loop holds their addresses)
         self.y = f.output("y1")
         self._xbuf = f.input("x")
         # one compiled call a step or tick (needlegen_tick in needlegen/codegen/c/drivers.c), its
@@ -91,8 +90,8 @@ class Stepper:
             iw=f.iw.ctypes.data,
             w=f.w.ctypes.data,
             last=self._last.ctypes.data,
-            b1=self.b.ctypes.data,
-            u1=self.u.ctypes.data,
+            b1=self._b.ctypes.data,
+            u1=self._u.ctypes.data,
             nx=self._xbuf.size,
             substeps=1,
             interpolate=1,
@@ -104,6 +103,24 @@ class Stepper:
         )
         self._tick_ptr = ctypes.byref(self._tick)
         self._tick_fn = model.driver("needlegen_tick")
+
+    @property
+    def b(self) -> np.ndarray:
+        """The base kinematics (24,) of the next step or tick's end: write into it, or assign (copied)."""
+        return self._b
+
+    @b.setter
+    def b(self, value) -> None:
+        self._b[:] = value
+
+    @property
+    def u(self) -> np.ndarray:
+        """The tip input (3,) [N] in F of the next step or tick's end: write into it, or assign (copied)."""
+        return self._u
+
+    @u.setter
+    def u(self, value) -> None:
+        self._u[:] = value
 
     @property
     def x(self) -> np.ndarray:
@@ -136,15 +153,16 @@ class Stepper:
         if not self._busy.acquire(False):
             raise _concurrent()
         try:
+            k = whole_substeps(substeps)
             if b1 is not None:
-                self.b[:] = b1
+                self._b[:] = b1
             if u1 is not None:
-                self.u[:] = u1
+                self._u[:] = u1
             if self._exp is not None:
-                return self._exp.tick(substeps if substeps == 1 else whole_substeps(substeps), interpolate)
+                return self._exp.tick(k, interpolate)
             tk = self._tick
-            if substeps != tk.substeps or interpolate != tk.interpolate:
-                tk.substeps, tk.interpolate = whole_substeps(substeps), bool(interpolate)
+            if k != tk.substeps or interpolate != tk.interpolate:
+                tk.substeps, tk.interpolate = k, bool(interpolate)
             if self._tick_fn(self._tick_ptr):
                 raise DivergenceError(
                     f"step to t = {self.t + self.dt:.6g} s failed: y = {one_line(self.y)}; state before "
@@ -163,17 +181,6 @@ class _Tick(ctypes.Structure):
         *((name, ctypes.c_longlong) for name in ("nx", "substeps", "interpolate", "steps")),
         *((name, ctypes.c_double) for name in ("t0", "h", "tol", "runaway")),
     ]
-
-
-def whole_substeps(substeps) -> int:
-    """``substeps`` as an int in 1 .. 2^30, else a :class:`~needlegen.errors.ParameterError`."""
-    try:
-        k = operator.index(substeps)
-    except TypeError:
-        k = 0
-    if not 1 <= k <= 1 << 30:
-        raise ParameterError(f"substeps must be a whole number in 1 .. 2^30, got {substeps!r}")
-    return k
 
 
 def _concurrent() -> ConcurrentUseError:

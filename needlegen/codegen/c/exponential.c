@@ -1,7 +1,7 @@
 
 /* ------------------------------------------------------------------------------------------------
- * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator to the
- * model.c of every model that has it). The matrices come from the run's setup; the derivation is
+ * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
  * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
  * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
@@ -13,7 +13,7 @@
  *
  * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B.
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
  * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
  * ---------------------------------------------------------------------------------------------- */
 
@@ -39,14 +39,19 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
   }
 }
 
-/* whether the base at b does not rotate: omega = alpha = 0 and the orientation the setup's A0 */
-static int ng_fixed_orientation(const casadi_real* b, const casadi_real* A0) {
+/* 0 when the base at b does not rotate (omega = alpha = 0 and the orientation the setup's A0);
+ * 1 when one of them is not finite; -1 when it rotates */
+static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
   casadi_int i;
+  for (i = 3; i < 12; ++i)
+    if (!isfinite(b[i])) return 1;
   for (i = 0; i < 3; ++i)
-    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return 0;
+    if (!isfinite(b[15 + i]) || !isfinite(b[21 + i])) return 1;
+  for (i = 0; i < 3; ++i)
+    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return -1;
   for (i = 0; i < 9; ++i)
-    if (fabs(b[3 + i] - A0[i]) > 1e-12) return 0;
-  return 1;
+    if (fabs(b[3 + i] - A0[i]) > 1e-12) return -1;
+  return 0;
 }
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
@@ -74,8 +79,9 @@ typedef struct {
  * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
  * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
  * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite; -j: the base at step j rotates (the state is that after step
- * j - 1); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
+ * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
+ * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
+ * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
  * done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
@@ -85,7 +91,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
-  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11];
+  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
   casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
@@ -99,7 +105,8 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     k = (casadi_int)kk[0] + 1;
     b = mode == 0 ? B + (j - 1) * NG_B : B;
     u = mode == 0 ? U + (j - 1) * 3 : U;
-    if (!ng_fixed_orientation(b, A0)) return -j;
+    i = ng_orientation(b, A0);
+    if (i) return i > 0 ? j : -j;
     s = (casadi_real)j / (casadi_real)N;
     for (i = 0; i < m; ++i) {
       wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
@@ -130,6 +137,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
         yr[i] = res[0][i];
         if (!isfinite(yr[i])) return j;
       }
+      if (yr[6] * yr[6] + yr[7] * yr[7] + yr[8] * yr[8] > runaway * runaway) return j; /* the tip ran away */
       yr[ny] = 0.0;
       if (Z) memcpy(Z + r * n, z1, n * sizeof(casadi_real));
       ++r;
