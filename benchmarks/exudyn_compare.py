@@ -1,7 +1,7 @@
 """needlegen against Exudyn at equal accuracy on the seed paper's fixed-base case (in-process CPU time).
 
     pip install -e ".[bench]"          # Exudyn, an optional benchmark dependency
-    python benchmarks/exudyn_compare.py [--elements 8] [--dts 1e-3 5e-4 2.5e-4 1e-4 5e-5]
+    python benchmarks/exudyn_compare.py [--elements 8] [--dts 1e-3 5e-4 2.5e-4 1e-4 5e-5] [--models ritz-4]
 
 The case: paper-fixed at F_B = 0.05 N (a tip step at t_B = 1 s on the 200 mm 18G needle, base
 fixed), 3 s. Exudyn 1.13 models it with ANCF cable elements (``Cable2D``: planar, the lateral
@@ -14,10 +14,13 @@ residual test and the default tolerances it stops from rest within 80 steps, the
 stiffness (EA L^2 / EI = 4e6) making the residual's round-off larger than the tolerance.
 
 Error of each run = max |Fz - Fz_converged| over t in [1.02, 3] s / peak |Fz_converged|, each code
-against its own converged answer: Exudyn at dt = 1e-5 s, needlegen its reference (DOP853, rtol
-1e-10). CPU time: ``time.process_time()`` around Exudyn's ``SolveDynamic`` (model built before)
-and around ``model.simulate`` (everything: checks, trajectory, setup, outputs every 1 ms). At each
-target error the cheapest run that reaches it, and the ratio of the two costs.
+against its own converged answer: Exudyn at dt = 1e-5 s, needlegen its exponential step at dt =
+1e-4 s, which is exact for a fixed base (it equals the closed-form modal solution to 1e-10 in
+tests/test_exponential.py; the DOP853 reference at rtol 1e-10 is itself off by 1.2e-7, and on the
+elements' stiff spectrum takes tens of minutes). CPU time: ``time.process_time()`` around
+Exudyn's ``SolveDynamic`` (model built before) and around ``model.simulate`` (everything: checks,
+trajectory, setup, outputs every 1 ms). At each target error the cheapest run that reaches it, and
+the ratio of the two costs.
 """
 
 from __future__ import annotations
@@ -103,6 +106,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--elements", type=int, default=8, help="Exudyn's ANCF cable elements")
     ap.add_argument("--dts", nargs="+", type=float, default=[1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5])
     ap.add_argument("--reference-dt", type=float, default=1e-5)
+    ap.add_argument("--models", nargs="+", default=sorted(MODELS), choices=sorted(MODELS))
     args = ap.parse_args(argv)
     warnings.simplefilter("ignore", DeprecationWarning)  # Exudyn's renamed settings
     import exudyn
@@ -119,9 +123,9 @@ def main(argv: list[str] | None = None) -> None:
     for dt in args.dts:
         cpu, t, F = exudyn_run(p, dt, args.elements)
         rows.append((f"exudyn ancf-{args.elements}", dt, _err(t, F, t_ref, F_ref), cpu))
-    for key, opts in MODELS.items():
-        m = ng.load(**opts)
-        ref = m.simulate_reference(case)
+    for key in args.models:
+        m = ng.load(**MODELS[key])
+        ref = m.simulate(case, dt=1e-4, integrator="exponential")  # exact for a fixed base (module docstring)
         for integ in ("generalised-alpha", "exponential"):
             for dt in args.dts:
                 m.simulate(case, dt=dt, integrator=integ)  # warm-up

@@ -55,7 +55,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import CaseError
+from ..errors import CaseError, ParameterError
 from .divergence import RUNAWAY_LENGTHS, one_line
 
 if TYPE_CHECKING:
@@ -91,8 +91,8 @@ _CANDIDATES = (*range(0, 3), *range(12, 15), *range(18, 21), 24, 25, 26)
 def whole_substeps(substeps) -> int:
     """``substeps`` (a count of steps: ticks' substeps, output strides) as an int in 1 .. 2^30, else a
     :class:`~needlegen.errors.ParameterError` (booleans and floats are refused, even whole ones)."""
-    from ..errors import ParameterError
-
+    if type(substeps) is int and 1 <= substeps <= 1 << 30:  # the common case, at haptic rates
+        return substeps
     try:
         k = -1 if isinstance(substeps, bool) else operator.index(substeps)
     except TypeError:

@@ -102,6 +102,7 @@ class Stepper:
             runaway=self._runaway,
         )
         self._tick_ptr = ctypes.byref(self._tick)
+        self._tick_key: tuple[int, bool] = (1, True)
         self._tick_fn = model.driver("needlegen_tick")
 
     @property
@@ -160,9 +161,9 @@ class Stepper:
                 self._u[:] = u1
             if self._exp is not None:
                 return self._exp.tick(k, interpolate)
-            tk = self._tick
-            if k != tk.substeps or interpolate != tk.interpolate:
-                tk.substeps, tk.interpolate = k, bool(interpolate)
+            if (k, interpolate) != self._tick_key:  # a Python tuple: reading the struct's fields costs more
+                self._tick.substeps, self._tick.interpolate = k, bool(interpolate)
+                self._tick_key = (k, interpolate)
             if self._tick_fn(self._tick_ptr):
                 raise DivergenceError(
                     f"step to t = {self.t + self.dt:.6g} s failed: y = {one_line(self.y)}; state before "
