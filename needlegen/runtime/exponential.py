@@ -51,7 +51,7 @@ from __future__ import annotations
 import ctypes
 import math
 import operator
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -61,7 +61,7 @@ from .divergence import RUNAWAY_LENGTHS, one_line
 if TYPE_CHECKING:
     from .model import Model
 
-__all__ = ["ExponentialStep", "supports_exponential", "van_loan", "rotation_refused", "whole_substeps"]
+__all__ = ["ExponentialStep", "InputBuffer", "supports_exponential", "van_loan", "rotation_refused", "whole_substeps"]
 
 
 def supports_exponential(model: Model) -> bool:
@@ -114,6 +114,24 @@ def rotation_refused(t: float) -> CaseError:
     )
 
 
+class InputBuffer:
+    """An input array held as an attribute ``name`` (in ``_name``): reading it gives the array, to write
+    into; assigning to it copies into the array (a compiled loop holds the array's address, so the
+    array itself is never replaced)."""
+
+    def __init__(self, doc: str):
+        self.__doc__ = doc
+
+    def __set_name__(self, owner: type, name: str) -> None:
+        self.slot = "_" + name
+
+    def __get__(self, obj: Any, owner: type | None = None) -> Any:
+        return self if obj is None else getattr(obj, self.slot)
+
+    def __set__(self, obj: Any, value: Any) -> None:
+        getattr(obj, self.slot)[:] = value
+
+
 class ExponentialStep:
     """The exponential step of one run: its setup (module docstring) and state, advanced by the
     model's compiled loop, a whole run (:meth:`run`) or a haptic tick (:meth:`tick`) per call.
@@ -124,6 +142,9 @@ class ExponentialStep:
     step count :attr:`k` (t_k = t0 + k h). One instance is one trajectory (its buffers are the
     loop's state): not for concurrent use.
     """
+
+    b = InputBuffer("The base kinematics (24,) of the next tick's end.")
+    u = InputBuffer("The tip input (3,) [N] in F of the next tick's end.")
 
     def __init__(self, model: Model, p, h: float, t0: float, q0, qd0, b0, u0):
         if not supports_exponential(model):
@@ -211,24 +232,6 @@ class ExponentialStep:
         )
         self._ptr = ctypes.byref(self._x)
         self._tick_key = (1, 1)
-
-    @property
-    def b(self) -> np.ndarray:
-        """The base kinematics (24,) of the next tick's end: write into it, or assign (copied)."""
-        return self._b
-
-    @b.setter
-    def b(self, value) -> None:
-        self._b[:] = value
-
-    @property
-    def u(self) -> np.ndarray:
-        """The tip input (3,) [N] of the next tick's end: write into it, or assign (copied)."""
-        return self._u
-
-    @u.setter
-    def u(self, value) -> None:
-        self._u[:] = value
 
     @property
     def z(self) -> np.ndarray:

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..errors import ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
-from .exponential import whole_substeps
+from .exponential import InputBuffer, whole_substeps
 
 if TYPE_CHECKING:
     from .exponential import ExponentialStep
@@ -43,6 +43,9 @@ class Stepper:
     while another thread's step on the same Stepper runs raises
     :class:`~needlegen.errors.ConcurrentUseError`.
     """
+
+    b = InputBuffer("The base kinematics (24,) of the next step or tick's end (write into it, or assign).")
+    u = InputBuffer("The tip input (3,) [N] in F of the next step or tick's end (write into it, or assign).")
 
     def __init__(self, model: Model, p, dt, rho_inf, t0, q0, qd0, b0, u0, integrator: str = "generalised-alpha"):
         nf = model.nf
@@ -104,24 +107,6 @@ class Stepper:
         self._tick_ptr = ctypes.byref(self._tick)
         self._tick_key: tuple[int, bool] = (1, True)
         self._tick_fn = model.driver("needlegen_tick")
-
-    @property
-    def b(self) -> np.ndarray:
-        """The base kinematics (24,) of the next step or tick's end: write into it, or assign (copied)."""
-        return self._b
-
-    @b.setter
-    def b(self, value) -> None:
-        self._b[:] = value
-
-    @property
-    def u(self) -> np.ndarray:
-        """The tip input (3,) [N] in F of the next step or tick's end: write into it, or assign (copied)."""
-        return self._u
-
-    @u.setter
-    def u(self, value) -> None:
-        self._u[:] = value
 
     @property
     def x(self) -> np.ndarray:
