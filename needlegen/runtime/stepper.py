@@ -10,10 +10,9 @@ import numpy as np
 
 from ..errors import ConcurrentUseError, DivergenceError, ParameterError
 from .divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS, one_line
-from .exponential import InputBuffer, whole_substeps
+from .exponential import ExponentialStep, InputBuffer, whole_substeps
 
 if TYPE_CHECKING:
-    from .exponential import ExponentialStep
     from .model import Model
 
 __all__ = ["Stepper", "identity_base"]
@@ -67,13 +66,11 @@ class Stepper:
         self._exp: ExponentialStep | None = None
         self._runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])
         if integrator == "exponential":
-            from .exponential import ExponentialStep
-
             self._exp = ExponentialStep(model, p, dt, t0, q0, qd0, b0, u0)
             self._b, self._u, self.y = self._exp.b, self._exp.u, self._exp.y
             return
         f = model.new_cfunction("step")
-        self._f = f
+        self._f = f  # owns every buffer the tick struct points into: it must live as long as the Stepper
         f.set("x", model.initial_state(t0, q0, qd0, b0, p, u0))
         f.set("integ", (dt, rho_inf))
         f.set("b1", b0)
