@@ -1,9 +1,12 @@
-"""The exponential step (exact discretisation for a base that does not rotate; runtime/exponential.py).
+"""The exponential step (runtime/exponential.py): exact for a base that does not rotate, the
+rotation's share (and forcing in time) by a second-order exponential Runge-Kutta remainder.
 
 Exactness against the closed-form modal solution of M qdd + C qd + K q = f (Rayleigh damping
 decouples the modes) for a tip step whose time falls between steps and for a constant base
 acceleration; independence of the step (12+12 modes and 8 elements at dt = 1 ms); second order
-of the first-order hold for a smoothly moving base; the Stepper equal to simulate; refusals."""
+of the first-order hold for a smoothly moving base, and of the remainder for a rocking base and
+for a load that depends on time, against the reference; the Stepper equal to simulate; where the
+step does not apply."""
 
 from __future__ import annotations
 
@@ -12,6 +15,7 @@ import pytest
 from scipy.linalg import eigh
 
 import needlegen as ng
+from needlegen.runtime.exponential import ExponentialStep
 from needlegen.simulation.trajectory import Trajectory
 
 
@@ -90,21 +94,93 @@ def test_the_stepper_equals_simulate(model4):
     res = model4.simulate(case, dt=1e-3, integrator="exponential")
     st = model4.stepper(model4.parameters(case.params), dt=1e-3, integrator="exponential")
     Fz = [st.step()[2] for _ in range(100)]
+    # the same step, to rounding: a Stepper's setup takes every direction (its base may turn), the
+    # run's only the forcing's (its base does not)
+    np.testing.assert_allclose(Fz, res.column("Fz")[1:], rtol=1e-12, atol=1e-15)
+
+
+ROCKING = ("0", "0.3*sin(2*pi*t)", "0")  #: ZYX Euler angles [rad]: 0.3 sin(2 pi t) about y_f
+
+
+@pytest.mark.parametrize("base", [ng.cases.paper_fixed, ng.cases.paper_moving])
+def test_a_rotating_base_converges_at_second_order_and_is_right_at_one_millisecond(model4, base):
+    """The base rocks by 0.3 sin(2 pi t) rad about y_f (and, for paper-moving, translates): the
+    rotation's share of the forcing goes through the exponential Runge-Kutta remainder."""
+    case = base(F_B=0.05).with_time(name="rocking", euler_zyx=ROCKING, t_end=1.5, output_dt=1e-2)
+    assert case.trajectory().rotates
+    ref = model4.simulate_reference(case)
+    sel = ref.t >= 1.02
+    errs = {}
+    for col in ("Fz", "tip_z", "My"):
+        peak = np.max(np.abs(ref.column(col)))
+        errs[col] = []
+        for dt in (2e-3, 1e-3, 5e-4):
+            r = model4.simulate(case, dt=dt, integrator="exponential")
+            errs[col].append(np.max(np.abs(r.column(col)[sel] - ref.column(col)[sel])) / peak)
+        orders = np.log2(np.array(errs[col][:-1]) / np.array(errs[col][1:]))
+        assert np.all(orders > 1.8), (col, errs[col], orders)
+        assert errs[col][1] < 1e-4, col  # the target is 1 % at dt = 1 ms; measured about 1e-6
+    ga = model4.simulate(case, dt=1e-3, integrator="generalised-alpha")
+    assert np.max(np.abs(ga.column("Fz")[sel] - ref.column("Fz")[sel])) > 100 * errs["Fz"][1] * np.max(
+        np.abs(ref.column("Fz"))
+    )  # the check can tell a right step from a second-order one at 1 ms
+
+
+def test_the_stepper_equals_simulate_on_a_rotating_base(model4):
+    case = ng.cases.paper_moving(F_B=0.05, t_B=0.0504).with_time(t_end=0.1, output_dt=1e-3, euler_zyx=ROCKING)
+    res = model4.simulate(case, dt=1e-3, integrator="exponential")
+    traj = case.trajectory()
+    B = traj.kinematics(res.t)
+    st = model4.stepper(model4.parameters(case.params), dt=1e-3, b0=B[0], integrator="exponential")
+    Fz = [st.step(b)[2] for b in B[1:]]
     np.testing.assert_array_equal(Fz, res.column("Fz")[1:])
 
 
-def test_the_exponential_step_is_refused_where_it_does_not_apply(model4, tmp_path):
-    rot = ng.Case(name="rot", t_end=0.1, euler_zyx=("0", "0.3*sin(2*pi*t)", "0"))
-    with pytest.raises(ng.CaseError, match="base rotates"):
-        model4.simulate(rot, integrator="exponential")
-    assert model4.simulate(rot, integrator="auto").info["method"] == "generalised-alpha"
+def test_a_load_that_depends_on_time_is_integrated_as_the_remainder(tmp_path):
+    """A tip load 0.01 sin(40 t) N along y_f (a formula of t, not the tip step): the generator marks
+    the forcing as depending on time, and the remainder takes it at every step (second order)."""
+    load = ng.PointLoad(("0", "0.01*sin(40*t)", "0"))
+    case = ng.Case(name="shaken", t_end=0.5, output_dt=1e-2, params={"F_B": 0.05, "t_B": 0.2}, tip_loads=(load,))
+    model = ng.load_for_case(case, modes=2, root=tmp_path)
+    assert model.layout["exp_remainder_every_step"] and not ng.load(modes=2).layout["exp_remainder_every_step"]
+    ref = model.simulate_reference(case)
+    peak = np.max(np.abs(ref.column("Fy")))
+    errs = []
+    for dt in (2e-3, 1e-3, 5e-4):
+        r = model.simulate(case, dt=dt, integrator="exponential")
+        errs.append(np.max(np.abs(r.column("Fy") - ref.column("Fy"))) / peak)
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(orders > 1.8), (errs, orders)
+    assert errs[1] < 1e-3
+
+
+def test_where_the_exponential_step_does_not_apply(model4, tmp_path):
+    rot = ng.Case(name="rot", t_end=0.1, euler_zyx=ROCKING)
+    assert model4.simulate(rot, integrator="auto").info["method"] == "exponential"
     assert (
         model4.simulate(ng.cases.paper_fixed().with_time(t_end=0.1), integrator="auto").info["method"] == "exponential"
     )
-    st = model4.stepper(integrator="exponential")
-    b = ng.identity_base()
+    # a setup without the remainder (a run whose base does not rotate) refuses a rotating base
+    b0, p, z = ng.identity_base(), model4.parameters(), np.zeros(model4.nf)
+    fixed = ExponentialStep(model4, p, 1e-3, 0.0, z, z, b0, np.zeros(3), rotation=False)
+    assert fixed.remainder == 0
+    fixed.tick(substeps=2)
+    b = b0.copy()
     b[16] = 1.0  # omega_y (b: R, A, Rd, omega, Rdd, alpha)
+    fixed.b = b
     with pytest.raises(ng.CaseError, match="base rotates"):
-        st.step(b)
+        fixed.tick()
+    assert fixed.k == 2
+    with pytest.raises(ng.CaseError, match="base rotates"):
+        ExponentialStep(model4, p, 1e-3, 0.0, z, z, b, np.zeros(3), rotation=False)
+    # a nonlinear load: no exponential step; auto falls back to generalised-alpha
+    cubic = ng.PointLoad(("0", "0", "-k3*uz**3"))
+    spring = ng.Case(
+        name="cubic", t_end=0.01, tip_loads=(cubic,), extra_params=(ng.Parameter("k3", "N/m^3", 1e3, "cubic spring"),)
+    )
+    nl = ng.load_for_case(spring, modes=1, root=tmp_path)
+    assert nl.simulate(spring, integrator="auto").info["method"] == "generalised-alpha"
+    with pytest.raises(ng.CaseError, match="no exponential step|linear models whose loads have no states"):
+        nl.simulate(spring, integrator="exponential")
     with pytest.raises(ng.CaseError, match="integrator must be"):
         model4.simulate(ng.cases.paper_fixed(), integrator="rk4")

@@ -4,8 +4,7 @@ Checked against paths that do not go through the tick's loop: the compiled ``ste
 substep from Python with the interpolated inputs computed here (SciPy's Slerp for the orientation),
 and, for the exponential step, one step of k dt (the first-order hold is exact for inputs linear
 across the tick, so k interpolated substeps are one long step). Faults: a non-finite input leaves
-the state of the last good substep; a rotating base under the exponential step is refused; bad
-substep counts are refused.
+the state of the last good substep; bad substep counts are refused.
 """
 
 from __future__ import annotations
@@ -172,14 +171,28 @@ def test_a_failed_substep_leaves_the_state_of_the_last_good_one(model4):
     assert ex.k == 2
 
 
-def test_a_base_that_starts_to_rotate_is_refused_by_the_exponential_tick(model4):
-    st = model4.stepper(dt=1e-3, integrator="exponential")
-    st.tick(substeps=2)
-    b = ng.identity_base()
-    b[3:12] = Rotation.from_rotvec([0.0, 0.01, 0.0]).as_matrix().T.ravel()  # turned, omega still 0
-    with pytest.raises(ng.CaseError, match="base rotates"):
-        st.tick(b, substeps=3)
-    assert st.k == 2
+@pytest.mark.parametrize("interpolate", [True, False])
+def test_an_exponential_tick_on_a_turning_base_is_its_substeps(model4, interpolate):
+    """A base that moves and turns (the remainder at work): the tick against single steps of another
+    exponential Stepper, given the interpolated inputs computed here (Slerp)."""
+    p = model4.parameters(F_B=0.05, t_B=0.0123)
+    h, k = 2e-4, 7
+    b_prev, u_prev = _base(0.0), np.zeros(3)
+    st = model4.stepper(p, dt=h, b0=b_prev, integrator="exponential")
+    one = model4.stepper(p, dt=h, b0=b_prev, integrator="exponential")
+    assert st._exp.remainder == 1
+    for tick in range(1, 6):
+        b1, u1 = _base(tick * k * h), np.array([0.0, 0.01 * tick, -0.02])
+        y = st.tick(b1, u1, substeps=k, interpolate=interpolate).copy()
+        for j in range(1, k + 1):
+            hold = not interpolate or j == k
+            y1 = one.step(
+                b1 if hold else _interpolated(b_prev, b1, j / k), u1 if hold else u_prev + j / k * (u1 - u_prev)
+            )
+        b_prev, u_prev = b1, u1
+        np.testing.assert_allclose(st.x, one.x, rtol=1e-10, atol=1e-14 * np.max(np.abs(one.x)))
+        np.testing.assert_allclose(y, y1, rtol=1e-10, atol=1e-14)
+    assert st.k == 5 * k
 
 
 @pytest.mark.parametrize("bad", [0, -1, 2.5, 3.0, True, 1 << 31, 1 << 64, "3"])

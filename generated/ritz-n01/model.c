@@ -28,6 +28,7 @@
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
@@ -2152,8 +2153,297 @@ CASADI_SYMBOL_EXPORT int exp_out_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* init:(t,q[2],qd[2],b[24],p[16],u[3])->(x0[8]) */
+/* exp_force:(t,q[2],qd[2],b[24],p[16],u[3])->(f[2]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36;
+  a00=-2.;
+  a01=arg[3]? arg[3][4] : 0;
+  a02=(a00*a01);
+  a03=arg[5]? arg[5][0] : 0;
+  a02=(a02*a03);
+  a04=arg[3]? arg[3][7] : 0;
+  a05=(a00*a04);
+  a06=arg[5]? arg[5][1] : 0;
+  a05=(a05*a06);
+  a02=(a02+a05);
+  a05=arg[3]? arg[3][10] : 0;
+  a07=(a00*a05);
+  a08=arg[5]? arg[5][2] : 0;
+  a07=(a07*a08);
+  a02=(a02+a07);
+  a07=7.8539816339744828e-01;
+  a09=arg[4]? arg[4][0] : 0;
+  a07=(a07*a09);
+  a10=arg[4]? arg[4][5] : 0;
+  a11=(a07*a10);
+  a12=arg[4]? arg[4][6] : 0;
+  a13=arg[2]? arg[2][0] : 0;
+  a14=(a12*a13);
+  a14=(a11*a14);
+  a15=arg[4]? arg[4][1] : 0;
+  a15=casadi_sq(a15);
+  a16=arg[4]? arg[4][2] : 0;
+  a16=casadi_sq(a16);
+  a17=(a15-a16);
+  a14=(a14*a17);
+  a02=(a02+a14);
+  a14=(a11*a17);
+  a18=arg[2]? arg[2][1] : 0;
+  a19=(a00*a18);
+  a20=arg[3]? arg[3][15] : 0;
+  a19=(a19*a20);
+  a21=arg[1]? arg[1][0] : 0;
+  a22=casadi_sq(a20);
+  a23=(a21*a22);
+  a24=arg[3]? arg[3][17] : 0;
+  a25=casadi_sq(a24);
+  a25=(a21*a25);
+  a23=(a23+a25);
+  a19=(a19-a23);
+  a23=arg[1]? arg[1][1] : 0;
+  a25=arg[3]? arg[3][16] : 0;
+  a26=(a23*a25);
+  a26=(a26*a24);
+  a19=(a19+a26);
+  a19=(a14*a19);
+  a02=(a02+a19);
+  a19=6.1496028714886497e-01;
+  a19=(a19*a09);
+  a19=(a19*a10);
+  a19=(a19*a17);
+  a26=arg[3]? arg[3][18] : 0;
+  a27=(a01*a26);
+  a28=arg[3]? arg[3][19] : 0;
+  a29=(a04*a28);
+  a27=(a27+a29);
+  a29=arg[3]? arg[3][20] : 0;
+  a30=(a05*a29);
+  a27=(a27+a30);
+  a27=(a19*a27);
+  a02=(a02+a27);
+  a27=4.4675469440295157e-01;
+  a30=arg[3]? arg[3][23] : 0;
+  a30=(a27*a30);
+  a30=(a30*a10);
+  a31=casadi_sq(a09);
+  a30=(a30*a31);
+  a30=(a30*a17);
+  a02=(a02+a30);
+  a30=6.0683609279595496e-01;
+  a32=arg[4]? arg[4][3] : 0;
+  a30=(a30*a32);
+  a32=(a09*a31);
+  a30=(a30/a32);
+  a32=arg[4]? arg[4][7] : 0;
+  a33=(a32*a13);
+  a33=(a21+a33);
+  a33=(a30*a33);
+  a15=casadi_sq(a15);
+  a16=casadi_sq(a16);
+  a15=(a15-a16);
+  a33=(a33*a15);
+  a02=(a02+a33);
+  a33=-6.1496028714886497e-01;
+  a33=(a33*a09);
+  a33=(a33*a10);
+  a33=(a33*a17);
+  a16=arg[4]? arg[4][10] : 0;
+  a01=(a01*a16);
+  a34=arg[4]? arg[4][11] : 0;
+  a04=(a04*a34);
+  a01=(a01+a04);
+  a04=arg[4]? arg[4][12] : 0;
+  a05=(a05*a04);
+  a01=(a01+a05);
+  a01=(a33*a01);
+  a02=(a02+a01);
+  a27=(a27*a10);
+  a27=(a27*a20);
+  a01=(a27*a25);
+  a01=(a01*a31);
+  a01=(a01*a17);
+  a02=(a02+a01);
+  a01=-7.8539816339744828e-01;
+  a01=(a01*a09);
+  a09=arg[3]? arg[3][21] : 0;
+  a01=(a01*a09);
+  a01=(a01*a23);
+  a01=(a01*a10);
+  a01=(a01*a17);
+  a02=(a02+a01);
+  a02=(-a02);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=arg[3]? arg[3][5] : 0;
+  a01=(a00*a02);
+  a01=(a01*a03);
+  a03=arg[3]? arg[3][8] : 0;
+  a05=(a00*a03);
+  a05=(a05*a06);
+  a01=(a01+a05);
+  a05=arg[3]? arg[3][11] : 0;
+  a06=(a00*a05);
+  a06=(a06*a08);
+  a01=(a01+a06);
+  a06=arg[4]? arg[4][8] : 0;
+  a00=(a00*a06);
+  a06=0.;
+  a08=arg[0]? arg[0][0] : 0;
+  a35=arg[4]? arg[4][9] : 0;
+  a08=(a08-a35);
+  a35=(a06<a08);
+  a36=1.;
+  a36=(a35?a36:0);
+  a35=(!a35);
+  a08=(a08<a06);
+  a08=(!a08);
+  a06=5.0000000000000000e-01;
+  a08=(a08?a06:0);
+  a35=(a35?a08:0);
+  a36=(a36+a35);
+  a00=(a00*a36);
+  a01=(a01+a00);
+  a12=(a12*a18);
+  a11=(a11*a12);
+  a11=(a11*a17);
+  a01=(a01+a11);
+  a13=(2.*a13);
+  a13=(a13*a20);
+  a22=(a23*a22);
+  a20=casadi_sq(a25);
+  a20=(a23*a20);
+  a22=(a22+a20);
+  a13=(a13-a22);
+  a25=(a21*a25);
+  a25=(a25*a24);
+  a13=(a13+a25);
+  a14=(a14*a13);
+  a01=(a01+a14);
+  a26=(a02*a26);
+  a28=(a03*a28);
+  a26=(a26+a28);
+  a29=(a05*a29);
+  a26=(a26+a29);
+  a19=(a19*a26);
+  a01=(a01+a19);
+  a32=(a32*a18);
+  a23=(a23+a32);
+  a30=(a30*a23);
+  a30=(a30*a15);
+  a01=(a01+a30);
+  a02=(a02*a16);
+  a03=(a03*a34);
+  a02=(a02+a03);
+  a05=(a05*a04);
+  a02=(a02+a05);
+  a33=(a33*a02);
+  a01=(a01+a33);
+  a33=-4.4675469440295157e-01;
+  a02=arg[3]? arg[3][22] : 0;
+  a33=(a33*a02);
+  a33=(a33*a10);
+  a33=(a33*a31);
+  a33=(a33*a17);
+  a01=(a01+a33);
+  a07=(a07*a09);
+  a07=(a07*a21);
+  a07=(a07*a10);
+  a07=(a07*a17);
+  a01=(a01+a07);
+  a27=(a27*a24);
+  a27=(a27*a31);
+  a27=(a27*a17);
+  a01=(a01+a27);
+  a01=(-a01);
+  if (res[0]!=0) res[0][1]=a01;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "f";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[2],qd[2],b[24],p[16],u[3])->(x0[8]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+38, *w1=w+40, w2, *w5=w+42, *w6=w+45;
   const casadi_real **arg1=arg+6, *wr3, *wr4;
   casadi_copy(arg[1], 2, w0);
@@ -2178,7 +2468,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -2259,7 +2549,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[8],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[8x10],y1[10x10]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+87, w01, *w02=w+95, *w05=w+97, *w06=w+100, *w07=w+108, *w08=w+118, *w09=w+128, *w10=w+138, *w11=w+148, *w12=w+158;
   casadi_real *w13=w+168, *w14=w+178, *w15=w+188, *w16=w+198;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -2428,7 +2718,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[8],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[8x100],y1[10x100]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+249, *w06=w+257, *w07=w+337, *w08=w+437, *w09=w+537, *w10=w+637, *w11=w+737, *w12=w+837, *w13=w+937, *w14=w+1037, *w15=w+1137;
   casadi_real *w16=w+1237;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -2446,7 +2736,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 80, res[0]);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -2462,7 +2752,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+80);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -2478,7 +2768,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+160);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -2494,7 +2784,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+240);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -2510,7 +2800,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+320);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -2526,7 +2816,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+400);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -2542,7 +2832,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+480);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -2558,7 +2848,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+560);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -2574,7 +2864,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+640);
   casadi_copy(w06+72, 8, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -2590,7 +2880,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 80, res[0]+720);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -2606,7 +2896,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[8],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[8x1000],y1[10x1000]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+1797, *w06=w+1805, *w07=w+2605, *w08=w+3605, *w09=w+4605, *w10=w+5605, *w11=w+6605, *w12=w+7605, *w13=w+8605, *w14=w+9605, *w15=w+10605;
   casadi_real *w16=w+11605;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -2624,7 +2914,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 800, res[0]);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -2640,7 +2930,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+800);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -2656,7 +2946,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+1600);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -2672,7 +2962,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+2400);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -2688,7 +2978,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+3200);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -2704,7 +2994,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+4000);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -2720,7 +3010,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+4800);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -2736,7 +3026,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+5600);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -2752,7 +3042,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+6400);
   casadi_copy(w06+792, 8, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -2768,7 +3058,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 800, res[0]+7200);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -2784,7 +3074,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[8],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[8x1000],Y[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+17205, *w3=w+17207, *w6=w+19207, *w8=w+35207, *w9=w+43207;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -2808,14 +3098,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 8000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -2901,7 +3191,8 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen C prelude (needlegen/codegen/c/prelude.c, appended by the generator to model.c before
- * the drivers): what drivers.c and exponential.c share.
+ * the drivers): what drivers.c and exponential.c share (the function pointer type, the geodesic
+ * interpolation of the base kinematics between ticks).
  *
  * The drivers are hand-written loops around the functions CasADi generated above, so that many
  * steps cost one call from the host: needlegen_tick (drivers.c) advances the generalised-alpha
@@ -2912,6 +3203,7 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * and CasADi buffers as the generated code expects.
  * ---------------------------------------------------------------------------------------------- */
 
+#include <math.h>
 #include <string.h>
 
 #define NG_B 24 /* size of the base kinematics b: R (3), A (9, row-major), Rd, omega, Rdd, alpha */
@@ -2920,12 +3212,6 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * a direct call of `step` from here binds, in a shared library, to the first `step` the dynamic
  * linker knows, which is glibc's legacy regexp step(3), not this file's. */
 typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-
-
-/* ------------------------------------------------------------------------------------------------
- * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
- * generalised-alpha step, and the geodesic interpolation of the base kinematics it uses.
- * ---------------------------------------------------------------------------------------------- */
 
 /* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
  * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
@@ -2971,6 +3257,11 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
     for (c = 0; c < 3; ++c)
       b[3 + 3 * r + c] = A0[3 * r] * E[c] + A0[3 * r + 1] * E[3 + c] + A0[3 * r + 2] * E[6 + c];
 }
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
+ * generalised-alpha step.
+ * ---------------------------------------------------------------------------------------------- */
 
 /* A tick: what needlegen_tick reads and updates, in one struct so that the host's call passes one
  * pointer (each argument of a ctypes call costs about 0.1 us). Every field is 8 bytes. */
@@ -3033,33 +3324,43 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
- * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
- * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
- * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the
+ * derivation is in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live
+ * entries of the base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
  *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
  *
- * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
- * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
- * the host passes, as in drivers.c; its p is the caller's).
+ * (exact for the tabulated forcing), plus, where the base rotates at either end of the step (or
+ * at every step, when the forcing depends on time otherwise), the remainder r (the acceleration
+ * the tabulation misses) by the second-order exponential Runge-Kutta step of Cox and Matthews:
  *
- * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ *   a = z_k + G0 r(t_{k-1}, z_{k-1}),   z_k <- a + G1 (r(t_k, a) - r(t_{k-1}, z_{k-1})),
+ *   r(t, z) = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB   (f: exp_force).
+ *
+ * At output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (+ r(t_k, z_k)), then
+ * y_k = exp_out(t_k, q_k, qd_k, qdd_k, b_k, p, u_k). The generated functions are called through
+ * the pointers the host passes (as in drivers.c), each with its own buffers (p filled).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, rem (0: no remainder, a rotating base is refused; 1: where the
+ *   base rotates; 2: every step), then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
- * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | t0 | h | t_B | runaway |
+ *   with rem > 0: Minv (nf x nf) | G0 (n x nf) | G1 (n x nf).
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch w_k (m) | [b (24), u (3)] of the
+ *   last step | scratch: z_k (n), qdd_k (nf), [b, u] of step k (27), r0 (nf), r1 (nf).
  * ---------------------------------------------------------------------------------------------- */
 
 #define NG_BAD_ARGUMENTS 2147483647
 
-/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
- * dependent additions, which otherwise sets the speed) */
-static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+/* y = A x (mode 0), y += A x (1) or y -= A x (-1) for a row-major r x c matrix A; four partial
+ * sums a row (they break the chain of dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int mode) {
   casadi_int i, j;
   casadi_real s0, s1, s2, s3;
   const casadi_real* a;
   for (i = 0; i < r; ++i) {
     a = A + i * c;
-    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (j = 0; j + 3 < c; j += 4) {
       s0 += a[j] * x[j];
       s1 += a[j + 1] * x[j + 1];
@@ -3067,7 +3368,8 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
       s3 += a[j + 3] * x[j + 3];
     }
     for (; j < c; ++j) s0 += a[j] * x[j];
-    y[i] = (s0 + s1) + (s2 + s3);
+    s0 = (s0 + s1) + (s2 + s3);
+    y[i] = mode == 0 ? s0 : (mode > 0 ? y[i] + s0 : y[i] - s0);
   }
 }
 
@@ -3088,9 +3390,9 @@ static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
 typedef struct {
-  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, rem, idx (m) */
   const casadi_real* S;   /* the setup's matrices (above) */
-  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  casadi_real* st;        /* the state and scratch (above) */
   const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
   const casadi_real* U;   /* tip input: N x 3 or 3 */
   casadi_int N, mode, every;
@@ -3101,68 +3403,134 @@ typedef struct {
   casadi_real** res;
   casadi_int* iw;
   casadi_real* w;
+  ng_function force;      /* exp_force and the buffers of one call (p filled); unused when rem = 0 */
+  const casadi_real** farg;
+  casadi_real** fres;
+  casadi_int* fiw;
+  casadi_real* fw;
 } needlegen_exp_t;
+
+/* The setup's matrices the remainder needs. */
+typedef struct {
+  casadi_int nf, m;
+  const casadi_int* idx;
+  const casadi_real *A2, *Gw, *gk, *gB, *Mi;
+  casadi_real tB;
+} ng_rem_t;
+
+/* r = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB at the state z with the inputs
+ * bu = [b (24), u (3)] (w: their live entries); 0, or 1 when exp_force failed */
+static int ng_remainder(const needlegen_exp_t* x, const ng_rem_t* c, casadi_real t, const casadi_real* z,
+                        const casadi_real* bu, casadi_real* r) {
+  casadi_int i, nf = c->nf;
+  casadi_real w[NG_B + 3], H = t > c->tB ? 1.0 : (t < c->tB ? 0.0 : 0.5);
+  const casadi_real** arg = x->farg;
+  *(casadi_real*)arg[0] = t;
+  memcpy((casadi_real*)arg[1], z, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[2], z + nf, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[3], bu, NG_B * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[5], bu + NG_B, 3 * sizeof(casadi_real));
+  if (x->force(arg, x->fres, x->fiw, x->fw, 0)) return 1;
+  ng_mv(nf, nf, c->Mi, x->fres[0], r, 0);
+  ng_mv(nf, 2 * nf, c->A2, z, r, -1);
+  for (i = 0; i < c->m; ++i) w[i] = bu[c->idx[i]];
+  ng_mv(nf, c->m, c->Gw, w, r, -1);
+  for (i = 0; i < nf; ++i) r[i] -= c->gk[i] + H * c->gB[i];
+  return 0;
+}
 
 /* needlegen_exp_steps: N exponential steps.
  *
  * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
- * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
- * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
- * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
- * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
- * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
- * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
- * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
- * done. */
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates them
+ * from the last step's (ng_interpolate_base, u linearly), mode 2 holds them (the first substep's
+ * first-order hold still starts from the last step's). Outputs at every `every`-th step (mode 0:
+ * of the run's own count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0
+ * for the residual slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0;
+ * j in 1 .. N: step j gave a value that is not finite or, at an output step, a tip farther than
+ * `runaway` [m] from the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the
+ * base at step j rotates and the setup has no remainder (rem = 0) (the state is that after step
+ * j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27
+ * inputs, nothing done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
   const casadi_real *S = x->S, *B = x->B, *U = x->U;
   casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
   const casadi_real** arg = x->arg;
-  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], rem = dims[5];
+  const casadi_int* idx = dims + 6;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
   const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
-  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  const casadi_real *Mi = A0 + 13, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *bl = wj + m, *z1 = bl + NG_B + 3;
+  casadi_real *a = z1 + n, *bj = a + nf, *r0 = bj + NG_B + 3, *r1 = r0 + nf;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
-  casadi_real w0[NG_B + 3], s, H, sum, *yr;
-  const casadi_real *b, *u, *J;
+  casadi_real bs[NG_B + 3], s, H, sum, tk, *yr;
+  const casadi_real* J;
+  ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j;
-  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
-  memcpy(w0, wl, m * sizeof(casadi_real));
+  int j, rot_l, rot_j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
+  rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
+  memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
+  rot_l = rem == 2 || ng_orientation(bl, A0) < 0;
   for (j = 1; j <= N; ++j) {
     k = (casadi_int)kk[0] + 1;
-    b = mode == 0 ? B + (j - 1) * NG_B : B;
-    u = mode == 0 ? U + (j - 1) * 3 : U;
-    i = ng_orientation(b, A0);
-    if (i) return i > 0 ? j : -j;
-    s = (casadi_real)j / (casadi_real)N;
-    for (i = 0; i < m; ++i) {
-      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
-      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    tk = t0 + (casadi_real)k * h;
+    if (mode == 0) {
+      memcpy(bj, B + (j - 1) * NG_B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U + (j - 1) * 3, 3 * sizeof(casadi_real));
+    } else if (mode == 1 && j < N) {
+      s = (casadi_real)j / (casadi_real)N;
+      ng_interpolate_base(bs, B, s, bj);
+      for (i = 0; i < 3; ++i) bj[NG_B + i] = bs[NG_B + i] + s * (U[i] - bs[NG_B + i]);
+    } else { /* held, or the tick's end: exactly the inputs given */
+      memcpy(bj, B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U, 3 * sizeof(casadi_real));
     }
+    i = ng_orientation(bj, A0);
+    if (i > 0) return j;
+    if (i < 0 && rem == 0) return -j;
+    rot_j = rem == 2 || i < 0;
+    for (i = 0; i < m; ++i) wj[i] = bj[idx[i]];
     ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
     J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
-    sum = 0.0;
-    for (i = 0; i < n; ++i) {
-      z1[i] += J[i];
-      sum += z1[i];
+    for (i = 0; i < n; ++i) z1[i] += J[i];
+    if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
+      if (rot_l) {
+        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+      } else {
+        memset(r0, 0, nf * sizeof(casadi_real));
+      }
+      ng_mv(n, nf, G0, r0, z1, 1); /* the predictor a */
+      if (rot_j) {
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+      } else {
+        memset(r1, 0, nf * sizeof(casadi_real));
+      }
+      for (i = 0; i < nf; ++i) r1[i] -= r0[i];
+      ng_mv(n, nf, G1, r1, z1, 1);
     }
+    sum = 0.0;
+    for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
     if (mode == 0 ? k % every == 0 : j == N) {
       ng_mv(nf, n, A2, z1, a, 0);
       ng_mv(nf, m, Gw, wj, a, 1);
-      t[0] = t0 + (casadi_real)k * h;
-      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      t[0] = tk;
+      H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      if (rot_j) { /* the remainder at the step's end */
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
       memcpy(qdd, a, nf * sizeof(casadi_real));
-      memcpy(bo, b, NG_B * sizeof(casadi_real));
-      memcpy(uo, u, 3 * sizeof(casadi_real));
+      memcpy(bo, bj, NG_B * sizeof(casadi_real));
+      memcpy(uo, bj + NG_B, 3 * sizeof(casadi_real));
       if (x->out(arg, res, x->iw, x->w, 0)) return j;
       yr = Y + r * (ny + 1);
       for (i = 0; i < ny; ++i) {
@@ -3176,10 +3544,12 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     }
     memcpy(z, z1, n * sizeof(casadi_real));
     memcpy(wl, wj, m * sizeof(casadi_real));
+    memcpy(bl, bj, (NG_B + 3) * sizeof(casadi_real));
     kk[0] = (casadi_real)k;
+    rot_l = rot_j;
   }
   return 0;
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8280eff16432a5f46f5fc6aa3f59a576ad9d83efc2c39b952e48eb7ec84cab98\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"ac533431158210377fd60bf051fc04dc2a32a8ca77deb5c7e42e38aeaee57a54\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"aa0d79ded78f3a29bfe68c5ed0f198b56c14546c5255dff03237c9ef5462c476\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"28bf2893327efecc3986312b1816b1100e5483d542dc6f4ceaf09911bade9016\"}"; }

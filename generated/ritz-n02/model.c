@@ -28,6 +28,7 @@
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
@@ -2675,8 +2676,423 @@ CASADI_SYMBOL_EXPORT int exp_out_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* init:(t,q[4],qd[4],b[24],p[16],u[3])->(x0[16]) */
+/* exp_force:(t,q[4],qd[4],b[24],p[16],u[3])->(f[4]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52;
+  a00=-2.;
+  a01=arg[3]? arg[3][4] : 0;
+  a02=(a00*a01);
+  a03=arg[5]? arg[5][0] : 0;
+  a02=(a02*a03);
+  a04=arg[3]? arg[3][7] : 0;
+  a05=(a00*a04);
+  a06=arg[5]? arg[5][1] : 0;
+  a05=(a05*a06);
+  a02=(a02+a05);
+  a05=arg[3]? arg[3][10] : 0;
+  a07=(a00*a05);
+  a08=arg[5]? arg[5][2] : 0;
+  a07=(a07*a08);
+  a02=(a02+a07);
+  a07=7.8539816339744828e-01;
+  a09=arg[4]? arg[4][0] : 0;
+  a07=(a07*a09);
+  a10=arg[4]? arg[4][5] : 0;
+  a11=(a07*a10);
+  a12=arg[4]? arg[4][6] : 0;
+  a13=arg[2]? arg[2][0] : 0;
+  a14=(a12*a13);
+  a14=(a11*a14);
+  a15=arg[4]? arg[4][1] : 0;
+  a15=casadi_sq(a15);
+  a16=arg[4]? arg[4][2] : 0;
+  a16=casadi_sq(a16);
+  a17=(a15-a16);
+  a14=(a14*a17);
+  a02=(a02+a14);
+  a14=(a11*a17);
+  a18=arg[2]? arg[2][2] : 0;
+  a19=(a00*a18);
+  a20=arg[3]? arg[3][15] : 0;
+  a19=(a19*a20);
+  a21=arg[1]? arg[1][0] : 0;
+  a22=casadi_sq(a20);
+  a23=(a21*a22);
+  a24=arg[3]? arg[3][17] : 0;
+  a25=casadi_sq(a24);
+  a26=(a21*a25);
+  a23=(a23+a26);
+  a19=(a19-a23);
+  a23=arg[1]? arg[1][2] : 0;
+  a26=arg[3]? arg[3][16] : 0;
+  a27=(a23*a26);
+  a27=(a27*a24);
+  a19=(a19+a27);
+  a19=(a14*a19);
+  a02=(a02+a19);
+  a19=6.1496028714886497e-01;
+  a19=(a19*a09);
+  a19=(a19*a10);
+  a19=(a19*a17);
+  a27=arg[3]? arg[3][18] : 0;
+  a28=(a01*a27);
+  a29=arg[3]? arg[3][19] : 0;
+  a30=(a04*a29);
+  a28=(a28+a30);
+  a30=arg[3]? arg[3][20] : 0;
+  a31=(a05*a30);
+  a28=(a28+a31);
+  a31=(a19*a28);
+  a02=(a02+a31);
+  a31=4.4675469440295157e-01;
+  a32=arg[3]? arg[3][23] : 0;
+  a33=(a31*a32);
+  a33=(a33*a10);
+  a34=casadi_sq(a09);
+  a33=(a33*a34);
+  a33=(a33*a17);
+  a02=(a02+a33);
+  a33=6.0683609279595496e-01;
+  a35=arg[4]? arg[4][3] : 0;
+  a33=(a33*a35);
+  a36=(a09*a34);
+  a33=(a33/a36);
+  a37=arg[4]? arg[4][7] : 0;
+  a38=(a37*a13);
+  a38=(a21+a38);
+  a38=(a33*a38);
+  a15=casadi_sq(a15);
+  a16=casadi_sq(a16);
+  a15=(a15-a16);
+  a38=(a38*a15);
+  a02=(a02+a38);
+  a38=-6.1496028714886497e-01;
+  a38=(a38*a09);
+  a38=(a38*a10);
+  a38=(a38*a17);
+  a16=arg[4]? arg[4][10] : 0;
+  a39=(a01*a16);
+  a40=arg[4]? arg[4][11] : 0;
+  a41=(a04*a40);
+  a39=(a39+a41);
+  a41=arg[4]? arg[4][12] : 0;
+  a42=(a05*a41);
+  a39=(a39+a42);
+  a42=(a38*a39);
+  a02=(a02+a42);
+  a31=(a31*a10);
+  a31=(a31*a20);
+  a42=(a31*a26);
+  a42=(a42*a34);
+  a42=(a42*a17);
+  a02=(a02+a42);
+  a42=-7.8539816339744828e-01;
+  a42=(a42*a09);
+  a43=arg[3]? arg[3][21] : 0;
+  a42=(a42*a43);
+  a42=(a42*a23);
+  a42=(a42*a10);
+  a42=(a42*a17);
+  a02=(a02+a42);
+  a02=(-a02);
+  if (res[0]!=0) res[0][0]=a02;
+  a02=2.0000000000000009e+00;
+  a01=(a02*a01);
+  a01=(a01*a03);
+  a04=(a02*a04);
+  a04=(a04*a06);
+  a01=(a01+a04);
+  a05=(a02*a05);
+  a05=(a05*a08);
+  a01=(a01+a05);
+  a05=2.3832849272206293e+01;
+  a05=(a05*a35);
+  a05=(a05/a36);
+  a36=arg[1]? arg[1][1] : 0;
+  a35=arg[2]? arg[2][1] : 0;
+  a04=(a37*a35);
+  a04=(a36+a04);
+  a04=(a05*a04);
+  a04=(a04*a15);
+  a01=(a01+a04);
+  a04=7.1288067718055778e-02;
+  a32=(a04*a32);
+  a32=(a32*a10);
+  a32=(a32*a34);
+  a32=(a32*a17);
+  a01=(a01+a32);
+  a32=3.4081245505218649e-01;
+  a32=(a32*a09);
+  a32=(a32*a10);
+  a32=(a32*a17);
+  a28=(a32*a28);
+  a01=(a01+a28);
+  a28=7.8539816339744861e-01;
+  a28=(a28*a09);
+  a42=(a28*a10);
+  a44=(a12*a35);
+  a44=(a42*a44);
+  a44=(a44*a17);
+  a01=(a01+a44);
+  a44=(a42*a17);
+  a45=arg[2]? arg[2][3] : 0;
+  a46=(a00*a45);
+  a46=(a46*a20);
+  a47=(a36*a22);
+  a25=(a36*a25);
+  a47=(a47+a25);
+  a46=(a46-a47);
+  a47=arg[1]? arg[1][3] : 0;
+  a25=(a47*a26);
+  a25=(a25*a24);
+  a46=(a46+a25);
+  a46=(a44*a46);
+  a01=(a01+a46);
+  a46=-3.4081245505218649e-01;
+  a46=(a46*a09);
+  a46=(a46*a10);
+  a46=(a46*a17);
+  a39=(a46*a39);
+  a01=(a01+a39);
+  a04=(a04*a10);
+  a04=(a04*a20);
+  a39=(a04*a26);
+  a39=(a39*a34);
+  a39=(a39*a17);
+  a01=(a01+a39);
+  a39=-7.8539816339744861e-01;
+  a39=(a39*a09);
+  a39=(a39*a43);
+  a39=(a39*a47);
+  a39=(a39*a10);
+  a39=(a39*a17);
+  a01=(a01+a39);
+  a01=(-a01);
+  if (res[0]!=0) res[0][1]=a01;
+  a01=arg[3]? arg[3][5] : 0;
+  a39=(a00*a01);
+  a39=(a39*a03);
+  a09=arg[3]? arg[3][8] : 0;
+  a25=(a00*a09);
+  a25=(a25*a06);
+  a39=(a39+a25);
+  a25=arg[3]? arg[3][11] : 0;
+  a48=(a00*a25);
+  a48=(a48*a08);
+  a39=(a39+a48);
+  a48=arg[4]? arg[4][8] : 0;
+  a00=(a00*a48);
+  a49=0.;
+  a50=arg[0]? arg[0][0] : 0;
+  a51=arg[4]? arg[4][9] : 0;
+  a50=(a50-a51);
+  a51=(a49<a50);
+  a52=1.;
+  a52=(a51?a52:0);
+  a51=(!a51);
+  a50=(a50<a49);
+  a50=(!a50);
+  a49=5.0000000000000000e-01;
+  a50=(a50?a49:0);
+  a51=(a51?a50:0);
+  a52=(a52+a51);
+  a00=(a00*a52);
+  a39=(a39+a00);
+  a00=(a12*a18);
+  a11=(a11*a00);
+  a11=(a11*a17);
+  a39=(a39+a11);
+  a13=(2.*a13);
+  a13=(a13*a20);
+  a11=(a23*a22);
+  a00=casadi_sq(a26);
+  a51=(a23*a00);
+  a11=(a11+a51);
+  a13=(a13-a11);
+  a11=(a21*a26);
+  a11=(a11*a24);
+  a13=(a13+a11);
+  a14=(a14*a13);
+  a39=(a39+a14);
+  a27=(a01*a27);
+  a29=(a09*a29);
+  a27=(a27+a29);
+  a30=(a25*a30);
+  a27=(a27+a30);
+  a19=(a19*a27);
+  a39=(a39+a19);
+  a18=(a37*a18);
+  a23=(a23+a18);
+  a33=(a33*a23);
+  a33=(a33*a15);
+  a39=(a39+a33);
+  a16=(a01*a16);
+  a40=(a09*a40);
+  a16=(a16+a40);
+  a41=(a25*a41);
+  a16=(a16+a41);
+  a38=(a38*a16);
+  a39=(a39+a38);
+  a38=-4.4675469440295157e-01;
+  a41=arg[3]? arg[3][22] : 0;
+  a38=(a38*a41);
+  a38=(a38*a10);
+  a38=(a38*a34);
+  a38=(a38*a17);
+  a39=(a39+a38);
+  a07=(a07*a43);
+  a07=(a07*a21);
+  a07=(a07*a10);
+  a07=(a07*a17);
+  a39=(a39+a07);
+  a31=(a31*a24);
+  a31=(a31*a34);
+  a31=(a31*a17);
+  a39=(a39+a31);
+  a39=(-a39);
+  if (res[0]!=0) res[0][2]=a39;
+  a01=(a02*a01);
+  a01=(a01*a03);
+  a09=(a02*a09);
+  a09=(a09*a06);
+  a01=(a01+a09);
+  a25=(a02*a25);
+  a25=(a25*a08);
+  a01=(a01+a25);
+  a02=(a02*a48);
+  a02=(a02*a52);
+  a01=(a01+a02);
+  a37=(a37*a45);
+  a37=(a47+a37);
+  a05=(a05*a37);
+  a05=(a05*a15);
+  a01=(a01+a05);
+  a32=(a32*a27);
+  a01=(a01+a32);
+  a12=(a12*a45);
+  a42=(a42*a12);
+  a42=(a42*a17);
+  a01=(a01+a42);
+  a35=(2.*a35);
+  a35=(a35*a20);
+  a22=(a47*a22);
+  a47=(a47*a00);
+  a22=(a22+a47);
+  a35=(a35-a22);
+  a26=(a36*a26);
+  a26=(a26*a24);
+  a35=(a35+a26);
+  a44=(a44*a35);
+  a01=(a01+a44);
+  a44=-7.1288067718055778e-02;
+  a44=(a44*a41);
+  a44=(a44*a10);
+  a44=(a44*a34);
+  a44=(a44*a17);
+  a01=(a01+a44);
+  a46=(a46*a16);
+  a01=(a01+a46);
+  a04=(a04*a24);
+  a04=(a04*a34);
+  a04=(a04*a17);
+  a01=(a01+a04);
+  a28=(a28*a43);
+  a28=(a28*a36);
+  a28=(a28*a10);
+  a28=(a28*a17);
+  a01=(a01+a28);
+  a01=(-a01);
+  if (res[0]!=0) res[0][3]=a01;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "f";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[4],qd[4],b[24],p[16],u[3])->(x0[16]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, *w0=w+55, *w1=w+59, w2, *w5=w+63, *w6=w+66;
   const casadi_real **arg1=arg+6, *wr3, *wr4;
   casadi_copy(arg[1], 4, w0);
@@ -2701,7 +3117,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -2782,7 +3198,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[16],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[16x10],y1[10x10]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+105, w01, *w02=w+121, *w04=w+123, *w05=w+139, *w06=w+142, *w07=w+158, *w08=w+168, *w09=w+178, *w10=w+188, *w11=w+198;
   casadi_real *w12=w+208, *w13=w+218, *w14=w+228, *w15=w+238, *w16=w+248;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04, *wr06;
@@ -2951,7 +3367,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[16],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[16x100],y1[10x100]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+283, *w04=w+299, *w06=w+459, *w07=w+619, *w08=w+719, *w09=w+819, *w10=w+919, *w11=w+1019, *w12=w+1119, *w13=w+1219, *w14=w+1319;
   casadi_real *w15=w+1419, *w16=w+1519;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06;
@@ -2969,7 +3385,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 160, res[0]);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -2985,7 +3401,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w08;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+160);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -3001,7 +3417,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+320);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -3017,7 +3433,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w10;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+480);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -3033,7 +3449,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+640);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -3049,7 +3465,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w12;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+800);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -3065,7 +3481,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+960);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -3081,7 +3497,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w14;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+1120);
   casadi_copy(w04+144, 16, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -3097,7 +3513,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 160, res[0]+1280);
   casadi_copy(w06+144, 16, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -3113,7 +3529,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w16;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 160, res[0]+1440);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -3129,7 +3545,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[16],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[16x1000],y1[10x1000]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+1919, *w04=w+1935, *w06=w+3535, *w07=w+5135, *w08=w+6135, *w09=w+7135, *w10=w+8135, *w11=w+9135, *w12=w+10135, *w13=w+11135, *w14=w+12135;
   casadi_real *w15=w+13135, *w16=w+14135;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06;
@@ -3147,7 +3563,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 1600, res[0]);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -3163,7 +3579,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+1600);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -3179,7 +3595,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+3200);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -3195,7 +3611,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+4800);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -3211,7 +3627,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+6400);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -3227,7 +3643,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+8000);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -3243,7 +3659,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+9600);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -3259,7 +3675,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+11200);
   casadi_copy(w04+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -3275,7 +3691,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 1600, res[0]+12800);
   casadi_copy(w06+1584, 16, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -3291,7 +3707,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w04;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w04, 1600, res[0]+14400);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -3307,7 +3723,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[16],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[16x1000],Y[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+18135, *w3=w+18137, *w6=w+20137, *w8=w+36137, *w9=w+52137;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -3331,14 +3747,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 16000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -3424,7 +3840,8 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen C prelude (needlegen/codegen/c/prelude.c, appended by the generator to model.c before
- * the drivers): what drivers.c and exponential.c share.
+ * the drivers): what drivers.c and exponential.c share (the function pointer type, the geodesic
+ * interpolation of the base kinematics between ticks).
  *
  * The drivers are hand-written loops around the functions CasADi generated above, so that many
  * steps cost one call from the host: needlegen_tick (drivers.c) advances the generalised-alpha
@@ -3435,6 +3852,7 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * and CasADi buffers as the generated code expects.
  * ---------------------------------------------------------------------------------------------- */
 
+#include <math.h>
 #include <string.h>
 
 #define NG_B 24 /* size of the base kinematics b: R (3), A (9, row-major), Rd, omega, Rdd, alpha */
@@ -3443,12 +3861,6 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * a direct call of `step` from here binds, in a shared library, to the first `step` the dynamic
  * linker knows, which is glibc's legacy regexp step(3), not this file's. */
 typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-
-
-/* ------------------------------------------------------------------------------------------------
- * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
- * generalised-alpha step, and the geodesic interpolation of the base kinematics it uses.
- * ---------------------------------------------------------------------------------------------- */
 
 /* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
  * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
@@ -3494,6 +3906,11 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
     for (c = 0; c < 3; ++c)
       b[3 + 3 * r + c] = A0[3 * r] * E[c] + A0[3 * r + 1] * E[3 + c] + A0[3 * r + 2] * E[6 + c];
 }
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
+ * generalised-alpha step.
+ * ---------------------------------------------------------------------------------------------- */
 
 /* A tick: what needlegen_tick reads and updates, in one struct so that the host's call passes one
  * pointer (each argument of a ctypes call costs about 0.1 us). Every field is 8 bytes. */
@@ -3556,33 +3973,43 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
- * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
- * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
- * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the
+ * derivation is in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live
+ * entries of the base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
  *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
  *
- * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
- * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
- * the host passes, as in drivers.c; its p is the caller's).
+ * (exact for the tabulated forcing), plus, where the base rotates at either end of the step (or
+ * at every step, when the forcing depends on time otherwise), the remainder r (the acceleration
+ * the tabulation misses) by the second-order exponential Runge-Kutta step of Cox and Matthews:
  *
- * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ *   a = z_k + G0 r(t_{k-1}, z_{k-1}),   z_k <- a + G1 (r(t_k, a) - r(t_{k-1}, z_{k-1})),
+ *   r(t, z) = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB   (f: exp_force).
+ *
+ * At output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (+ r(t_k, z_k)), then
+ * y_k = exp_out(t_k, q_k, qd_k, qdd_k, b_k, p, u_k). The generated functions are called through
+ * the pointers the host passes (as in drivers.c), each with its own buffers (p filled).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, rem (0: no remainder, a rotating base is refused; 1: where the
+ *   base rotates; 2: every step), then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
- * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | t0 | h | t_B | runaway |
+ *   with rem > 0: Minv (nf x nf) | G0 (n x nf) | G1 (n x nf).
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch w_k (m) | [b (24), u (3)] of the
+ *   last step | scratch: z_k (n), qdd_k (nf), [b, u] of step k (27), r0 (nf), r1 (nf).
  * ---------------------------------------------------------------------------------------------- */
 
 #define NG_BAD_ARGUMENTS 2147483647
 
-/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
- * dependent additions, which otherwise sets the speed) */
-static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+/* y = A x (mode 0), y += A x (1) or y -= A x (-1) for a row-major r x c matrix A; four partial
+ * sums a row (they break the chain of dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int mode) {
   casadi_int i, j;
   casadi_real s0, s1, s2, s3;
   const casadi_real* a;
   for (i = 0; i < r; ++i) {
     a = A + i * c;
-    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (j = 0; j + 3 < c; j += 4) {
       s0 += a[j] * x[j];
       s1 += a[j + 1] * x[j + 1];
@@ -3590,7 +4017,8 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
       s3 += a[j + 3] * x[j + 3];
     }
     for (; j < c; ++j) s0 += a[j] * x[j];
-    y[i] = (s0 + s1) + (s2 + s3);
+    s0 = (s0 + s1) + (s2 + s3);
+    y[i] = mode == 0 ? s0 : (mode > 0 ? y[i] + s0 : y[i] - s0);
   }
 }
 
@@ -3611,9 +4039,9 @@ static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
 typedef struct {
-  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, rem, idx (m) */
   const casadi_real* S;   /* the setup's matrices (above) */
-  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  casadi_real* st;        /* the state and scratch (above) */
   const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
   const casadi_real* U;   /* tip input: N x 3 or 3 */
   casadi_int N, mode, every;
@@ -3624,68 +4052,134 @@ typedef struct {
   casadi_real** res;
   casadi_int* iw;
   casadi_real* w;
+  ng_function force;      /* exp_force and the buffers of one call (p filled); unused when rem = 0 */
+  const casadi_real** farg;
+  casadi_real** fres;
+  casadi_int* fiw;
+  casadi_real* fw;
 } needlegen_exp_t;
+
+/* The setup's matrices the remainder needs. */
+typedef struct {
+  casadi_int nf, m;
+  const casadi_int* idx;
+  const casadi_real *A2, *Gw, *gk, *gB, *Mi;
+  casadi_real tB;
+} ng_rem_t;
+
+/* r = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB at the state z with the inputs
+ * bu = [b (24), u (3)] (w: their live entries); 0, or 1 when exp_force failed */
+static int ng_remainder(const needlegen_exp_t* x, const ng_rem_t* c, casadi_real t, const casadi_real* z,
+                        const casadi_real* bu, casadi_real* r) {
+  casadi_int i, nf = c->nf;
+  casadi_real w[NG_B + 3], H = t > c->tB ? 1.0 : (t < c->tB ? 0.0 : 0.5);
+  const casadi_real** arg = x->farg;
+  *(casadi_real*)arg[0] = t;
+  memcpy((casadi_real*)arg[1], z, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[2], z + nf, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[3], bu, NG_B * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[5], bu + NG_B, 3 * sizeof(casadi_real));
+  if (x->force(arg, x->fres, x->fiw, x->fw, 0)) return 1;
+  ng_mv(nf, nf, c->Mi, x->fres[0], r, 0);
+  ng_mv(nf, 2 * nf, c->A2, z, r, -1);
+  for (i = 0; i < c->m; ++i) w[i] = bu[c->idx[i]];
+  ng_mv(nf, c->m, c->Gw, w, r, -1);
+  for (i = 0; i < nf; ++i) r[i] -= c->gk[i] + H * c->gB[i];
+  return 0;
+}
 
 /* needlegen_exp_steps: N exponential steps.
  *
  * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
- * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
- * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
- * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
- * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
- * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
- * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
- * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
- * done. */
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates them
+ * from the last step's (ng_interpolate_base, u linearly), mode 2 holds them (the first substep's
+ * first-order hold still starts from the last step's). Outputs at every `every`-th step (mode 0:
+ * of the run's own count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0
+ * for the residual slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0;
+ * j in 1 .. N: step j gave a value that is not finite or, at an output step, a tip farther than
+ * `runaway` [m] from the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the
+ * base at step j rotates and the setup has no remainder (rem = 0) (the state is that after step
+ * j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27
+ * inputs, nothing done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
   const casadi_real *S = x->S, *B = x->B, *U = x->U;
   casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
   const casadi_real** arg = x->arg;
-  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], rem = dims[5];
+  const casadi_int* idx = dims + 6;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
   const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
-  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  const casadi_real *Mi = A0 + 13, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *bl = wj + m, *z1 = bl + NG_B + 3;
+  casadi_real *a = z1 + n, *bj = a + nf, *r0 = bj + NG_B + 3, *r1 = r0 + nf;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
-  casadi_real w0[NG_B + 3], s, H, sum, *yr;
-  const casadi_real *b, *u, *J;
+  casadi_real bs[NG_B + 3], s, H, sum, tk, *yr;
+  const casadi_real* J;
+  ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j;
-  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
-  memcpy(w0, wl, m * sizeof(casadi_real));
+  int j, rot_l, rot_j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
+  rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
+  memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
+  rot_l = rem == 2 || ng_orientation(bl, A0) < 0;
   for (j = 1; j <= N; ++j) {
     k = (casadi_int)kk[0] + 1;
-    b = mode == 0 ? B + (j - 1) * NG_B : B;
-    u = mode == 0 ? U + (j - 1) * 3 : U;
-    i = ng_orientation(b, A0);
-    if (i) return i > 0 ? j : -j;
-    s = (casadi_real)j / (casadi_real)N;
-    for (i = 0; i < m; ++i) {
-      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
-      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    tk = t0 + (casadi_real)k * h;
+    if (mode == 0) {
+      memcpy(bj, B + (j - 1) * NG_B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U + (j - 1) * 3, 3 * sizeof(casadi_real));
+    } else if (mode == 1 && j < N) {
+      s = (casadi_real)j / (casadi_real)N;
+      ng_interpolate_base(bs, B, s, bj);
+      for (i = 0; i < 3; ++i) bj[NG_B + i] = bs[NG_B + i] + s * (U[i] - bs[NG_B + i]);
+    } else { /* held, or the tick's end: exactly the inputs given */
+      memcpy(bj, B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U, 3 * sizeof(casadi_real));
     }
+    i = ng_orientation(bj, A0);
+    if (i > 0) return j;
+    if (i < 0 && rem == 0) return -j;
+    rot_j = rem == 2 || i < 0;
+    for (i = 0; i < m; ++i) wj[i] = bj[idx[i]];
     ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
     J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
-    sum = 0.0;
-    for (i = 0; i < n; ++i) {
-      z1[i] += J[i];
-      sum += z1[i];
+    for (i = 0; i < n; ++i) z1[i] += J[i];
+    if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
+      if (rot_l) {
+        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+      } else {
+        memset(r0, 0, nf * sizeof(casadi_real));
+      }
+      ng_mv(n, nf, G0, r0, z1, 1); /* the predictor a */
+      if (rot_j) {
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+      } else {
+        memset(r1, 0, nf * sizeof(casadi_real));
+      }
+      for (i = 0; i < nf; ++i) r1[i] -= r0[i];
+      ng_mv(n, nf, G1, r1, z1, 1);
     }
+    sum = 0.0;
+    for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
     if (mode == 0 ? k % every == 0 : j == N) {
       ng_mv(nf, n, A2, z1, a, 0);
       ng_mv(nf, m, Gw, wj, a, 1);
-      t[0] = t0 + (casadi_real)k * h;
-      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      t[0] = tk;
+      H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      if (rot_j) { /* the remainder at the step's end */
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
       memcpy(qdd, a, nf * sizeof(casadi_real));
-      memcpy(bo, b, NG_B * sizeof(casadi_real));
-      memcpy(uo, u, 3 * sizeof(casadi_real));
+      memcpy(bo, bj, NG_B * sizeof(casadi_real));
+      memcpy(uo, bj + NG_B, 3 * sizeof(casadi_real));
       if (x->out(arg, res, x->iw, x->w, 0)) return j;
       yr = Y + r * (ny + 1);
       for (i = 0; i < ny; ++i) {
@@ -3699,10 +4193,12 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     }
     memcpy(z, z1, n * sizeof(casadi_real));
     memcpy(wl, wj, m * sizeof(casadi_real));
+    memcpy(bl, bj, (NG_B + 3) * sizeof(casadi_real));
     kk[0] = (casadi_real)k;
+    rot_l = rot_j;
   }
   return 0;
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"63108854e2c181710d056c75130ee78ac07e7b41a8f9f9ff4f2b02762249f87c\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"6c5fd1c7b9b47a180d05982df0b8e3b8a3361a398ddf96fa91962224441aade8\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ce4761b49c815a1a236ceb77a06598a455903dd0b5a17d4051097734641b4b51\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"d673cf77b3a3fb46aaf1f696e4c8d0ccc36dd702492628880469c347ec0d0b40\"}"; }

@@ -28,6 +28,7 @@
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
@@ -3942,8 +3943,647 @@ CASADI_SYMBOL_EXPORT int exp_out_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* init:(t,q[8],qd[8],b[24],p[16],u[3])->(x0[32]) */
+/* exp_force:(t,q[8],qd[8],b[24],p[16],u[3])->(f[8]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
+  casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46, a47;
+  casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56, a57, a58, a59;
+  casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70, a71;
+  casadi_real a72;
+  a00=-2.;
+  a01=arg[3]? arg[3][4] : 0;
+  a02=(a00*a01);
+  a03=arg[5]? arg[5][0] : 0;
+  a02=(a02*a03);
+  a04=arg[3]? arg[3][7] : 0;
+  a05=(a00*a04);
+  a06=arg[5]? arg[5][1] : 0;
+  a05=(a05*a06);
+  a02=(a02+a05);
+  a05=arg[3]? arg[3][10] : 0;
+  a07=(a00*a05);
+  a08=arg[5]? arg[5][2] : 0;
+  a07=(a07*a08);
+  a02=(a02+a07);
+  a07=7.8539816339744828e-01;
+  a09=arg[4]? arg[4][0] : 0;
+  a07=(a07*a09);
+  a10=arg[4]? arg[4][5] : 0;
+  a11=(a07*a10);
+  a12=arg[4]? arg[4][6] : 0;
+  a13=arg[2]? arg[2][0] : 0;
+  a14=(a12*a13);
+  a14=(a11*a14);
+  a15=arg[4]? arg[4][1] : 0;
+  a15=casadi_sq(a15);
+  a16=arg[4]? arg[4][2] : 0;
+  a16=casadi_sq(a16);
+  a17=(a15-a16);
+  a14=(a14*a17);
+  a14=(a02+a14);
+  a18=(a11*a17);
+  a19=arg[2]? arg[2][4] : 0;
+  a20=(a00*a19);
+  a21=arg[3]? arg[3][15] : 0;
+  a20=(a20*a21);
+  a22=arg[1]? arg[1][0] : 0;
+  a23=casadi_sq(a21);
+  a24=(a22*a23);
+  a25=arg[3]? arg[3][17] : 0;
+  a26=casadi_sq(a25);
+  a27=(a22*a26);
+  a24=(a24+a27);
+  a20=(a20-a24);
+  a24=arg[1]? arg[1][4] : 0;
+  a27=arg[3]? arg[3][16] : 0;
+  a28=(a24*a27);
+  a28=(a28*a25);
+  a20=(a20+a28);
+  a20=(a18*a20);
+  a14=(a14+a20);
+  a20=6.1496028714886497e-01;
+  a20=(a20*a09);
+  a20=(a20*a10);
+  a20=(a20*a17);
+  a28=arg[3]? arg[3][18] : 0;
+  a29=(a01*a28);
+  a30=arg[3]? arg[3][19] : 0;
+  a31=(a04*a30);
+  a29=(a29+a31);
+  a31=arg[3]? arg[3][20] : 0;
+  a32=(a05*a31);
+  a29=(a29+a32);
+  a32=(a20*a29);
+  a14=(a14+a32);
+  a32=4.4675469440295157e-01;
+  a33=arg[3]? arg[3][23] : 0;
+  a34=(a32*a33);
+  a34=(a34*a10);
+  a35=casadi_sq(a09);
+  a34=(a34*a35);
+  a34=(a34*a17);
+  a14=(a14+a34);
+  a34=6.0683609279595496e-01;
+  a36=arg[4]? arg[4][3] : 0;
+  a34=(a34*a36);
+  a37=(a09*a35);
+  a34=(a34/a37);
+  a38=arg[4]? arg[4][7] : 0;
+  a39=(a38*a13);
+  a39=(a22+a39);
+  a39=(a34*a39);
+  a15=casadi_sq(a15);
+  a16=casadi_sq(a16);
+  a15=(a15-a16);
+  a39=(a39*a15);
+  a14=(a14+a39);
+  a39=-6.1496028714886497e-01;
+  a39=(a39*a09);
+  a39=(a39*a10);
+  a39=(a39*a17);
+  a16=arg[4]? arg[4][10] : 0;
+  a40=(a01*a16);
+  a41=arg[4]? arg[4][11] : 0;
+  a42=(a04*a41);
+  a40=(a40+a42);
+  a42=arg[4]? arg[4][12] : 0;
+  a43=(a05*a42);
+  a40=(a40+a43);
+  a43=(a39*a40);
+  a14=(a14+a43);
+  a32=(a32*a10);
+  a32=(a32*a21);
+  a43=(a32*a27);
+  a43=(a43*a35);
+  a43=(a43*a17);
+  a14=(a14+a43);
+  a43=-7.8539816339744828e-01;
+  a43=(a43*a09);
+  a44=arg[3]? arg[3][21] : 0;
+  a43=(a43*a44);
+  a45=(a43*a24);
+  a45=(a45*a10);
+  a45=(a45*a17);
+  a14=(a14+a45);
+  a14=(-a14);
+  if (res[0]!=0) res[0][0]=a14;
+  a14=2.0000000000000009e+00;
+  a45=(a14*a01);
+  a45=(a45*a03);
+  a46=(a14*a04);
+  a46=(a46*a06);
+  a45=(a45+a46);
+  a46=(a14*a05);
+  a46=(a46*a08);
+  a45=(a45+a46);
+  a46=2.3832849272206293e+01;
+  a46=(a46*a36);
+  a46=(a46/a37);
+  a47=arg[1]? arg[1][1] : 0;
+  a48=arg[2]? arg[2][1] : 0;
+  a49=(a38*a48);
+  a49=(a47+a49);
+  a49=(a46*a49);
+  a49=(a49*a15);
+  a45=(a45+a49);
+  a49=7.1288067718055778e-02;
+  a50=(a49*a33);
+  a50=(a50*a10);
+  a50=(a50*a35);
+  a50=(a50*a17);
+  a45=(a45+a50);
+  a50=3.4081245505218649e-01;
+  a50=(a50*a09);
+  a50=(a50*a10);
+  a50=(a50*a17);
+  a51=(a50*a29);
+  a45=(a45+a51);
+  a51=7.8539816339744861e-01;
+  a51=(a51*a09);
+  a52=(a51*a10);
+  a53=(a12*a48);
+  a53=(a52*a53);
+  a53=(a53*a17);
+  a45=(a45+a53);
+  a53=(a52*a17);
+  a54=arg[2]? arg[2][5] : 0;
+  a55=(a00*a54);
+  a55=(a55*a21);
+  a56=(a47*a23);
+  a57=(a47*a26);
+  a56=(a56+a57);
+  a55=(a55-a56);
+  a56=arg[1]? arg[1][5] : 0;
+  a57=(a56*a27);
+  a57=(a57*a25);
+  a55=(a55+a57);
+  a55=(a53*a55);
+  a45=(a45+a55);
+  a55=-3.4081245505218649e-01;
+  a55=(a55*a09);
+  a55=(a55*a10);
+  a55=(a55*a17);
+  a57=(a55*a40);
+  a45=(a45+a57);
+  a49=(a49*a10);
+  a49=(a49*a21);
+  a57=(a49*a27);
+  a57=(a57*a35);
+  a57=(a57*a17);
+  a45=(a45+a57);
+  a57=-7.8539816339744861e-01;
+  a57=(a57*a09);
+  a57=(a57*a44);
+  a57=(a57*a56);
+  a57=(a57*a10);
+  a57=(a57*a17);
+  a45=(a45+a57);
+  a45=(-a45);
+  if (res[0]!=0) res[0][1]=a45;
+  a45=arg[2]? arg[2][2] : 0;
+  a57=(a12*a45);
+  a57=(a11*a57);
+  a57=(a57*a17);
+  a02=(a02+a57);
+  a57=arg[2]? arg[2][6] : 0;
+  a58=(a00*a57);
+  a58=(a58*a21);
+  a59=arg[1]? arg[1][2] : 0;
+  a60=(a59*a23);
+  a61=(a59*a26);
+  a60=(a60+a61);
+  a58=(a58-a60);
+  a60=arg[1]? arg[1][6] : 0;
+  a61=(a60*a27);
+  a61=(a61*a25);
+  a58=(a58+a61);
+  a58=(a18*a58);
+  a02=(a02+a58);
+  a58=1.8685340290695373e+02;
+  a58=(a58*a36);
+  a58=(a58/a37);
+  a61=(a38*a45);
+  a61=(a59+a61);
+  a61=(a58*a61);
+  a61=(a61*a15);
+  a02=(a02+a61);
+  a61=1.9982516088048999e-01;
+  a61=(a61*a09);
+  a61=(a61*a10);
+  a61=(a61*a17);
+  a62=(a61*a29);
+  a02=(a02+a62);
+  a62=2.5459760894001406e-02;
+  a63=(a62*a33);
+  a63=(a63*a10);
+  a63=(a63*a35);
+  a63=(a63*a17);
+  a02=(a02+a63);
+  a63=-1.9982516088048999e-01;
+  a63=(a63*a09);
+  a63=(a63*a10);
+  a63=(a63*a17);
+  a64=(a63*a40);
+  a02=(a02+a64);
+  a62=(a62*a10);
+  a62=(a62*a21);
+  a64=(a62*a27);
+  a64=(a64*a35);
+  a64=(a64*a17);
+  a02=(a02+a64);
+  a43=(a43*a60);
+  a43=(a43*a10);
+  a43=(a43*a17);
+  a02=(a02+a43);
+  a02=(-a02);
+  if (res[0]!=0) res[0][2]=a02;
+  a02=2.0000000000000004e+00;
+  a01=(a02*a01);
+  a01=(a01*a03);
+  a04=(a02*a04);
+  a04=(a04*a06);
+  a01=(a01+a04);
+  a05=(a02*a05);
+  a05=(a05*a08);
+  a01=(a01+a05);
+  a05=7.1752372548242749e+02;
+  a05=(a05*a36);
+  a05=(a05/a37);
+  a37=arg[1]? arg[1][3] : 0;
+  a36=arg[2]? arg[2][3] : 0;
+  a04=(a38*a36);
+  a04=(a37+a04);
+  a04=(a05*a04);
+  a04=(a04*a15);
+  a01=(a01+a04);
+  a04=1.4286237211936728e-01;
+  a04=(a04*a09);
+  a04=(a04*a10);
+  a04=(a04*a17);
+  a29=(a04*a29);
+  a01=(a01+a29);
+  a29=7.8539816339744850e-01;
+  a29=(a29*a09);
+  a43=(a29*a10);
+  a64=(a12*a36);
+  a64=(a43*a64);
+  a64=(a64*a17);
+  a01=(a01+a64);
+  a64=(a43*a17);
+  a65=arg[2]? arg[2][7] : 0;
+  a66=(a00*a65);
+  a66=(a66*a21);
+  a67=(a37*a23);
+  a26=(a37*a26);
+  a67=(a67+a26);
+  a66=(a66-a67);
+  a67=arg[1]? arg[1][7] : 0;
+  a26=(a67*a27);
+  a26=(a26*a25);
+  a66=(a66+a26);
+  a66=(a64*a66);
+  a01=(a01+a66);
+  a66=1.2992319543681345e-02;
+  a33=(a66*a33);
+  a33=(a33*a10);
+  a33=(a33*a35);
+  a33=(a33*a17);
+  a01=(a01+a33);
+  a33=-1.4286237211936728e-01;
+  a33=(a33*a09);
+  a33=(a33*a10);
+  a33=(a33*a17);
+  a40=(a33*a40);
+  a01=(a01+a40);
+  a66=(a66*a10);
+  a66=(a66*a21);
+  a40=(a66*a27);
+  a40=(a40*a35);
+  a40=(a40*a17);
+  a01=(a01+a40);
+  a40=-7.8539816339744850e-01;
+  a40=(a40*a09);
+  a40=(a40*a44);
+  a40=(a40*a67);
+  a40=(a40*a10);
+  a40=(a40*a17);
+  a01=(a01+a40);
+  a01=(-a01);
+  if (res[0]!=0) res[0][3]=a01;
+  a01=arg[3]? arg[3][5] : 0;
+  a40=(a00*a01);
+  a40=(a40*a03);
+  a09=arg[3]? arg[3][8] : 0;
+  a26=(a00*a09);
+  a26=(a26*a06);
+  a40=(a40+a26);
+  a26=arg[3]? arg[3][11] : 0;
+  a68=(a00*a26);
+  a68=(a68*a08);
+  a40=(a40+a68);
+  a68=arg[4]? arg[4][8] : 0;
+  a00=(a00*a68);
+  a69=0.;
+  a70=arg[0]? arg[0][0] : 0;
+  a71=arg[4]? arg[4][9] : 0;
+  a70=(a70-a71);
+  a71=(a69<a70);
+  a72=1.;
+  a72=(a71?a72:0);
+  a71=(!a71);
+  a70=(a70<a69);
+  a70=(!a70);
+  a69=5.0000000000000000e-01;
+  a70=(a70?a69:0);
+  a71=(a71?a70:0);
+  a72=(a72+a71);
+  a00=(a00*a72);
+  a40=(a40+a00);
+  a00=(a12*a19);
+  a00=(a11*a00);
+  a00=(a00*a17);
+  a00=(a40+a00);
+  a13=(2.*a13);
+  a13=(a13*a21);
+  a71=(a24*a23);
+  a70=casadi_sq(a27);
+  a69=(a24*a70);
+  a71=(a71+a69);
+  a13=(a13-a71);
+  a71=(a22*a27);
+  a71=(a71*a25);
+  a13=(a13+a71);
+  a13=(a18*a13);
+  a00=(a00+a13);
+  a28=(a01*a28);
+  a30=(a09*a30);
+  a28=(a28+a30);
+  a31=(a26*a31);
+  a28=(a28+a31);
+  a20=(a20*a28);
+  a00=(a00+a20);
+  a19=(a38*a19);
+  a24=(a24+a19);
+  a34=(a34*a24);
+  a34=(a34*a15);
+  a00=(a00+a34);
+  a16=(a01*a16);
+  a41=(a09*a41);
+  a16=(a16+a41);
+  a42=(a26*a42);
+  a16=(a16+a42);
+  a39=(a39*a16);
+  a00=(a00+a39);
+  a39=-4.4675469440295157e-01;
+  a42=arg[3]? arg[3][22] : 0;
+  a39=(a39*a42);
+  a39=(a39*a10);
+  a39=(a39*a35);
+  a39=(a39*a17);
+  a00=(a00+a39);
+  a07=(a07*a44);
+  a22=(a07*a22);
+  a22=(a22*a10);
+  a22=(a22*a17);
+  a00=(a00+a22);
+  a32=(a32*a25);
+  a32=(a32*a35);
+  a32=(a32*a17);
+  a00=(a00+a32);
+  a00=(-a00);
+  if (res[0]!=0) res[0][4]=a00;
+  a00=(a14*a01);
+  a00=(a00*a03);
+  a32=(a14*a09);
+  a32=(a32*a06);
+  a00=(a00+a32);
+  a32=(a14*a26);
+  a32=(a32*a08);
+  a00=(a00+a32);
+  a14=(a14*a68);
+  a14=(a14*a72);
+  a00=(a00+a14);
+  a14=(a38*a54);
+  a14=(a56+a14);
+  a46=(a46*a14);
+  a46=(a46*a15);
+  a00=(a00+a46);
+  a50=(a50*a28);
+  a00=(a00+a50);
+  a54=(a12*a54);
+  a52=(a52*a54);
+  a52=(a52*a17);
+  a00=(a00+a52);
+  a48=(2.*a48);
+  a48=(a48*a21);
+  a52=(a56*a23);
+  a56=(a56*a70);
+  a52=(a52+a56);
+  a48=(a48-a52);
+  a52=(a47*a27);
+  a52=(a52*a25);
+  a48=(a48+a52);
+  a53=(a53*a48);
+  a00=(a00+a53);
+  a53=-7.1288067718055778e-02;
+  a53=(a53*a42);
+  a53=(a53*a10);
+  a53=(a53*a35);
+  a53=(a53*a17);
+  a00=(a00+a53);
+  a55=(a55*a16);
+  a00=(a00+a55);
+  a49=(a49*a25);
+  a49=(a49*a35);
+  a49=(a49*a17);
+  a00=(a00+a49);
+  a51=(a51*a44);
+  a51=(a51*a47);
+  a51=(a51*a10);
+  a51=(a51*a17);
+  a00=(a00+a51);
+  a00=(-a00);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=(a12*a57);
+  a11=(a11*a00);
+  a11=(a11*a17);
+  a40=(a40+a11);
+  a45=(2.*a45);
+  a45=(a45*a21);
+  a11=(a60*a23);
+  a00=(a60*a70);
+  a11=(a11+a00);
+  a45=(a45-a11);
+  a11=(a59*a27);
+  a11=(a11*a25);
+  a45=(a45+a11);
+  a18=(a18*a45);
+  a40=(a40+a18);
+  a57=(a38*a57);
+  a60=(a60+a57);
+  a58=(a58*a60);
+  a58=(a58*a15);
+  a40=(a40+a58);
+  a61=(a61*a28);
+  a40=(a40+a61);
+  a63=(a63*a16);
+  a40=(a40+a63);
+  a63=-2.5459760894001406e-02;
+  a63=(a63*a42);
+  a63=(a63*a10);
+  a63=(a63*a35);
+  a63=(a63*a17);
+  a40=(a40+a63);
+  a07=(a07*a59);
+  a07=(a07*a10);
+  a07=(a07*a17);
+  a40=(a40+a07);
+  a62=(a62*a25);
+  a62=(a62*a35);
+  a62=(a62*a17);
+  a40=(a40+a62);
+  a40=(-a40);
+  if (res[0]!=0) res[0][6]=a40;
+  a01=(a02*a01);
+  a01=(a01*a03);
+  a09=(a02*a09);
+  a09=(a09*a06);
+  a01=(a01+a09);
+  a26=(a02*a26);
+  a26=(a26*a08);
+  a01=(a01+a26);
+  a02=(a02*a68);
+  a02=(a02*a72);
+  a01=(a01+a02);
+  a38=(a38*a65);
+  a38=(a67+a38);
+  a05=(a05*a38);
+  a05=(a05*a15);
+  a01=(a01+a05);
+  a04=(a04*a28);
+  a01=(a01+a04);
+  a12=(a12*a65);
+  a43=(a43*a12);
+  a43=(a43*a17);
+  a01=(a01+a43);
+  a36=(2.*a36);
+  a36=(a36*a21);
+  a23=(a67*a23);
+  a67=(a67*a70);
+  a23=(a23+a67);
+  a36=(a36-a23);
+  a27=(a37*a27);
+  a27=(a27*a25);
+  a36=(a36+a27);
+  a64=(a64*a36);
+  a01=(a01+a64);
+  a33=(a33*a16);
+  a01=(a01+a33);
+  a33=-1.2992319543681345e-02;
+  a33=(a33*a42);
+  a33=(a33*a10);
+  a33=(a33*a35);
+  a33=(a33*a17);
+  a01=(a01+a33);
+  a29=(a29*a44);
+  a29=(a29*a37);
+  a29=(a29*a10);
+  a29=(a29*a17);
+  a01=(a01+a29);
+  a66=(a66*a25);
+  a66=(a66*a35);
+  a66=(a66*a17);
+  a01=(a01+a66);
+  a01=(-a01);
+  if (res[0]!=0) res[0][7]=a01;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "f";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s4;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[8],qd[8],b[24],p[16],u[3])->(x0[32]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w2, *w5=w+76, *w6=w+79;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr3, *wr4;
   wr0 = arg[1] ? arg[1] : casadi_zeros;
@@ -3968,7 +4608,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -4049,7 +4689,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[32],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[32x10],y1[10x10]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+135, w01, *w02=w+167, *w05=w+169, *w06=w+172, *w07=w+204, *w08=w+214, *w09=w+224, *w10=w+234, *w11=w+244, *w12=w+254;
   casadi_real *w13=w+264, *w14=w+274, *w15=w+284, *w16=w+294;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -4218,7 +4858,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[32],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[32x100],y1[10x100]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+345, *w06=w+377, *w07=w+697, *w08=w+797, *w09=w+897, *w10=w+997, *w11=w+1097, *w12=w+1197, *w13=w+1297, *w14=w+1397, *w15=w+1497;
   casadi_real *w16=w+1597;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -4236,7 +4876,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 320, res[0]);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -4252,7 +4892,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+320);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -4268,7 +4908,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+640);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -4284,7 +4924,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+960);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -4300,7 +4940,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1280);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -4316,7 +4956,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1600);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -4332,7 +4972,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+1920);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -4348,7 +4988,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2240);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -4364,7 +5004,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2560);
   casadi_copy(w06+288, 32, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -4380,7 +5020,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 320, res[0]+2880);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -4396,7 +5036,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[32],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[32x1000],y1[10x1000]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+2157, *w06=w+2189, *w07=w+5389, *w08=w+6389, *w09=w+7389, *w10=w+8389, *w11=w+9389, *w12=w+10389, *w13=w+11389, *w14=w+12389, *w15=w+13389;
   casadi_real *w16=w+14389;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -4414,7 +5054,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 3200, res[0]);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -4430,7 +5070,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+3200);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -4446,7 +5086,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+6400);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -4462,7 +5102,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+9600);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -4478,7 +5118,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+12800);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -4494,7 +5134,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+16000);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -4510,7 +5150,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+19200);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -4526,7 +5166,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+22400);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -4542,7 +5182,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+25600);
   casadi_copy(w06+3168, 32, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -4558,7 +5198,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 3200, res[0]+28800);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -4574,7 +5214,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[32],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[32x1000],Y[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+19989, *w3=w+19991, *w6=w+21991, *w8=w+37991, *w9=w+69991;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -4598,14 +5238,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 32000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -4691,7 +5331,8 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen C prelude (needlegen/codegen/c/prelude.c, appended by the generator to model.c before
- * the drivers): what drivers.c and exponential.c share.
+ * the drivers): what drivers.c and exponential.c share (the function pointer type, the geodesic
+ * interpolation of the base kinematics between ticks).
  *
  * The drivers are hand-written loops around the functions CasADi generated above, so that many
  * steps cost one call from the host: needlegen_tick (drivers.c) advances the generalised-alpha
@@ -4702,6 +5343,7 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * and CasADi buffers as the generated code expects.
  * ---------------------------------------------------------------------------------------------- */
 
+#include <math.h>
 #include <string.h>
 
 #define NG_B 24 /* size of the base kinematics b: R (3), A (9, row-major), Rd, omega, Rdd, alpha */
@@ -4710,12 +5352,6 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * a direct call of `step` from here binds, in a shared library, to the first `step` the dynamic
  * linker knows, which is glibc's legacy regexp step(3), not this file's. */
 typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-
-
-/* ------------------------------------------------------------------------------------------------
- * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
- * generalised-alpha step, and the geodesic interpolation of the base kinematics it uses.
- * ---------------------------------------------------------------------------------------------- */
 
 /* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
  * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
@@ -4761,6 +5397,11 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
     for (c = 0; c < 3; ++c)
       b[3 + 3 * r + c] = A0[3 * r] * E[c] + A0[3 * r + 1] * E[3 + c] + A0[3 * r + 2] * E[6 + c];
 }
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
+ * generalised-alpha step.
+ * ---------------------------------------------------------------------------------------------- */
 
 /* A tick: what needlegen_tick reads and updates, in one struct so that the host's call passes one
  * pointer (each argument of a ctypes call costs about 0.1 us). Every field is 8 bytes. */
@@ -4823,33 +5464,43 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
- * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
- * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
- * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the
+ * derivation is in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live
+ * entries of the base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
  *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
  *
- * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
- * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
- * the host passes, as in drivers.c; its p is the caller's).
+ * (exact for the tabulated forcing), plus, where the base rotates at either end of the step (or
+ * at every step, when the forcing depends on time otherwise), the remainder r (the acceleration
+ * the tabulation misses) by the second-order exponential Runge-Kutta step of Cox and Matthews:
  *
- * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ *   a = z_k + G0 r(t_{k-1}, z_{k-1}),   z_k <- a + G1 (r(t_k, a) - r(t_{k-1}, z_{k-1})),
+ *   r(t, z) = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB   (f: exp_force).
+ *
+ * At output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (+ r(t_k, z_k)), then
+ * y_k = exp_out(t_k, q_k, qd_k, qdd_k, b_k, p, u_k). The generated functions are called through
+ * the pointers the host passes (as in drivers.c), each with its own buffers (p filled).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, rem (0: no remainder, a rotating base is refused; 1: where the
+ *   base rotates; 2: every step), then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
- * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | t0 | h | t_B | runaway |
+ *   with rem > 0: Minv (nf x nf) | G0 (n x nf) | G1 (n x nf).
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch w_k (m) | [b (24), u (3)] of the
+ *   last step | scratch: z_k (n), qdd_k (nf), [b, u] of step k (27), r0 (nf), r1 (nf).
  * ---------------------------------------------------------------------------------------------- */
 
 #define NG_BAD_ARGUMENTS 2147483647
 
-/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
- * dependent additions, which otherwise sets the speed) */
-static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+/* y = A x (mode 0), y += A x (1) or y -= A x (-1) for a row-major r x c matrix A; four partial
+ * sums a row (they break the chain of dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int mode) {
   casadi_int i, j;
   casadi_real s0, s1, s2, s3;
   const casadi_real* a;
   for (i = 0; i < r; ++i) {
     a = A + i * c;
-    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (j = 0; j + 3 < c; j += 4) {
       s0 += a[j] * x[j];
       s1 += a[j + 1] * x[j + 1];
@@ -4857,7 +5508,8 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
       s3 += a[j + 3] * x[j + 3];
     }
     for (; j < c; ++j) s0 += a[j] * x[j];
-    y[i] = (s0 + s1) + (s2 + s3);
+    s0 = (s0 + s1) + (s2 + s3);
+    y[i] = mode == 0 ? s0 : (mode > 0 ? y[i] + s0 : y[i] - s0);
   }
 }
 
@@ -4878,9 +5530,9 @@ static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
 typedef struct {
-  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, rem, idx (m) */
   const casadi_real* S;   /* the setup's matrices (above) */
-  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  casadi_real* st;        /* the state and scratch (above) */
   const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
   const casadi_real* U;   /* tip input: N x 3 or 3 */
   casadi_int N, mode, every;
@@ -4891,68 +5543,134 @@ typedef struct {
   casadi_real** res;
   casadi_int* iw;
   casadi_real* w;
+  ng_function force;      /* exp_force and the buffers of one call (p filled); unused when rem = 0 */
+  const casadi_real** farg;
+  casadi_real** fres;
+  casadi_int* fiw;
+  casadi_real* fw;
 } needlegen_exp_t;
+
+/* The setup's matrices the remainder needs. */
+typedef struct {
+  casadi_int nf, m;
+  const casadi_int* idx;
+  const casadi_real *A2, *Gw, *gk, *gB, *Mi;
+  casadi_real tB;
+} ng_rem_t;
+
+/* r = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB at the state z with the inputs
+ * bu = [b (24), u (3)] (w: their live entries); 0, or 1 when exp_force failed */
+static int ng_remainder(const needlegen_exp_t* x, const ng_rem_t* c, casadi_real t, const casadi_real* z,
+                        const casadi_real* bu, casadi_real* r) {
+  casadi_int i, nf = c->nf;
+  casadi_real w[NG_B + 3], H = t > c->tB ? 1.0 : (t < c->tB ? 0.0 : 0.5);
+  const casadi_real** arg = x->farg;
+  *(casadi_real*)arg[0] = t;
+  memcpy((casadi_real*)arg[1], z, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[2], z + nf, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[3], bu, NG_B * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[5], bu + NG_B, 3 * sizeof(casadi_real));
+  if (x->force(arg, x->fres, x->fiw, x->fw, 0)) return 1;
+  ng_mv(nf, nf, c->Mi, x->fres[0], r, 0);
+  ng_mv(nf, 2 * nf, c->A2, z, r, -1);
+  for (i = 0; i < c->m; ++i) w[i] = bu[c->idx[i]];
+  ng_mv(nf, c->m, c->Gw, w, r, -1);
+  for (i = 0; i < nf; ++i) r[i] -= c->gk[i] + H * c->gB[i];
+  return 0;
+}
 
 /* needlegen_exp_steps: N exponential steps.
  *
  * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
- * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
- * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
- * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
- * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
- * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
- * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
- * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
- * done. */
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates them
+ * from the last step's (ng_interpolate_base, u linearly), mode 2 holds them (the first substep's
+ * first-order hold still starts from the last step's). Outputs at every `every`-th step (mode 0:
+ * of the run's own count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0
+ * for the residual slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0;
+ * j in 1 .. N: step j gave a value that is not finite or, at an output step, a tip farther than
+ * `runaway` [m] from the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the
+ * base at step j rotates and the setup has no remainder (rem = 0) (the state is that after step
+ * j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27
+ * inputs, nothing done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
   const casadi_real *S = x->S, *B = x->B, *U = x->U;
   casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
   const casadi_real** arg = x->arg;
-  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], rem = dims[5];
+  const casadi_int* idx = dims + 6;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
   const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
-  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  const casadi_real *Mi = A0 + 13, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *bl = wj + m, *z1 = bl + NG_B + 3;
+  casadi_real *a = z1 + n, *bj = a + nf, *r0 = bj + NG_B + 3, *r1 = r0 + nf;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
-  casadi_real w0[NG_B + 3], s, H, sum, *yr;
-  const casadi_real *b, *u, *J;
+  casadi_real bs[NG_B + 3], s, H, sum, tk, *yr;
+  const casadi_real* J;
+  ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j;
-  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
-  memcpy(w0, wl, m * sizeof(casadi_real));
+  int j, rot_l, rot_j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
+  rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
+  memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
+  rot_l = rem == 2 || ng_orientation(bl, A0) < 0;
   for (j = 1; j <= N; ++j) {
     k = (casadi_int)kk[0] + 1;
-    b = mode == 0 ? B + (j - 1) * NG_B : B;
-    u = mode == 0 ? U + (j - 1) * 3 : U;
-    i = ng_orientation(b, A0);
-    if (i) return i > 0 ? j : -j;
-    s = (casadi_real)j / (casadi_real)N;
-    for (i = 0; i < m; ++i) {
-      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
-      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    tk = t0 + (casadi_real)k * h;
+    if (mode == 0) {
+      memcpy(bj, B + (j - 1) * NG_B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U + (j - 1) * 3, 3 * sizeof(casadi_real));
+    } else if (mode == 1 && j < N) {
+      s = (casadi_real)j / (casadi_real)N;
+      ng_interpolate_base(bs, B, s, bj);
+      for (i = 0; i < 3; ++i) bj[NG_B + i] = bs[NG_B + i] + s * (U[i] - bs[NG_B + i]);
+    } else { /* held, or the tick's end: exactly the inputs given */
+      memcpy(bj, B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U, 3 * sizeof(casadi_real));
     }
+    i = ng_orientation(bj, A0);
+    if (i > 0) return j;
+    if (i < 0 && rem == 0) return -j;
+    rot_j = rem == 2 || i < 0;
+    for (i = 0; i < m; ++i) wj[i] = bj[idx[i]];
     ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
     J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
-    sum = 0.0;
-    for (i = 0; i < n; ++i) {
-      z1[i] += J[i];
-      sum += z1[i];
+    for (i = 0; i < n; ++i) z1[i] += J[i];
+    if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
+      if (rot_l) {
+        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+      } else {
+        memset(r0, 0, nf * sizeof(casadi_real));
+      }
+      ng_mv(n, nf, G0, r0, z1, 1); /* the predictor a */
+      if (rot_j) {
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+      } else {
+        memset(r1, 0, nf * sizeof(casadi_real));
+      }
+      for (i = 0; i < nf; ++i) r1[i] -= r0[i];
+      ng_mv(n, nf, G1, r1, z1, 1);
     }
+    sum = 0.0;
+    for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
     if (mode == 0 ? k % every == 0 : j == N) {
       ng_mv(nf, n, A2, z1, a, 0);
       ng_mv(nf, m, Gw, wj, a, 1);
-      t[0] = t0 + (casadi_real)k * h;
-      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      t[0] = tk;
+      H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      if (rot_j) { /* the remainder at the step's end */
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
       memcpy(qdd, a, nf * sizeof(casadi_real));
-      memcpy(bo, b, NG_B * sizeof(casadi_real));
-      memcpy(uo, u, 3 * sizeof(casadi_real));
+      memcpy(bo, bj, NG_B * sizeof(casadi_real));
+      memcpy(uo, bj + NG_B, 3 * sizeof(casadi_real));
       if (x->out(arg, res, x->iw, x->w, 0)) return j;
       yr = Y + r * (ny + 1);
       for (i = 0; i < ny; ++i) {
@@ -4966,10 +5684,12 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     }
     memcpy(z, z1, n * sizeof(casadi_real));
     memcpy(wl, wj, m * sizeof(casadi_real));
+    memcpy(bl, bj, (NG_B + 3) * sizeof(casadi_real));
     kk[0] = (casadi_real)k;
+    rot_l = rot_j;
   }
   return 0;
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1102faf34ee82a1876965a956e1e8117d01180716f8d737306623dff6914e569\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"514f54bfc12a6318cc276e68e73bb847627f31dafda6f40f9a0e44fa50212e18\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d9629ca4e5aacdb6790aea59e9b63f7687d4f4e89db9458c4c29b60ac88becfe\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"258d8d2593c99e3afd421be9aaa655d98d874463d3d0adb35ca65506e67c5d15\"}"; }

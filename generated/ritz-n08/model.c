@@ -28,6 +28,7 @@
 #define casadi_f6 CASADI_PREFIX(f6)
 #define casadi_f7 CASADI_PREFIX(f7)
 #define casadi_f8 CASADI_PREFIX(f8)
+#define casadi_f9 CASADI_PREFIX(f9)
 #define casadi_fabs CASADI_PREFIX(fabs)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
@@ -6472,8 +6473,1106 @@ CASADI_SYMBOL_EXPORT int exp_out_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
   return 0;
 }
 
-/* init:(t,q[16],qd[16],b[24],p[16],u[3])->(x0[64]) */
+/* exp_force:(t,q[16],qd[16],b[24],p[16],u[3])->(f[16]) */
 static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
+  casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
+  casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
+  casadi_real a036, a037, a038, a039, a040, a041, a042, a043, a044, a045, a046, a047;
+  casadi_real a048, a049, a050, a051, a052, a053, a054, a055, a056, a057, a058, a059;
+  casadi_real a060, a061, a062, a063, a064, a065, a066, a067, a068, a069, a070, a071;
+  casadi_real a072, a073, a074, a075, a076, a077, a078, a079, a080, a081, a082, a083;
+  casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
+  casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106, a107;
+  casadi_real a108, a109, a110;
+  a000=-2.;
+  a001=arg[3]? arg[3][4] : 0;
+  a002=(a000*a001);
+  a003=arg[5]? arg[5][0] : 0;
+  a002=(a002*a003);
+  a004=arg[3]? arg[3][7] : 0;
+  a005=(a000*a004);
+  a006=arg[5]? arg[5][1] : 0;
+  a005=(a005*a006);
+  a002=(a002+a005);
+  a005=arg[3]? arg[3][10] : 0;
+  a007=(a000*a005);
+  a008=arg[5]? arg[5][2] : 0;
+  a007=(a007*a008);
+  a002=(a002+a007);
+  a007=7.8539816339744828e-01;
+  a009=arg[4]? arg[4][0] : 0;
+  a007=(a007*a009);
+  a010=arg[4]? arg[4][5] : 0;
+  a011=(a007*a010);
+  a012=arg[4]? arg[4][6] : 0;
+  a013=arg[2]? arg[2][0] : 0;
+  a014=(a012*a013);
+  a014=(a011*a014);
+  a015=arg[4]? arg[4][1] : 0;
+  a015=casadi_sq(a015);
+  a016=arg[4]? arg[4][2] : 0;
+  a016=casadi_sq(a016);
+  a017=(a015-a016);
+  a014=(a014*a017);
+  a014=(a002+a014);
+  a018=(a011*a017);
+  a019=arg[2]? arg[2][8] : 0;
+  a020=(a000*a019);
+  a021=arg[3]? arg[3][15] : 0;
+  a020=(a020*a021);
+  a022=arg[1]? arg[1][0] : 0;
+  a023=casadi_sq(a021);
+  a024=(a022*a023);
+  a025=arg[3]? arg[3][17] : 0;
+  a026=casadi_sq(a025);
+  a027=(a022*a026);
+  a024=(a024+a027);
+  a020=(a020-a024);
+  a024=arg[1]? arg[1][8] : 0;
+  a027=arg[3]? arg[3][16] : 0;
+  a028=(a024*a027);
+  a028=(a028*a025);
+  a020=(a020+a028);
+  a020=(a018*a020);
+  a014=(a014+a020);
+  a020=6.0683609279595507e-01;
+  a028=arg[4]? arg[4][3] : 0;
+  a020=(a020*a028);
+  a029=casadi_sq(a009);
+  a030=(a009*a029);
+  a020=(a020/a030);
+  a031=arg[4]? arg[4][7] : 0;
+  a032=(a031*a013);
+  a032=(a022+a032);
+  a032=(a020*a032);
+  a015=casadi_sq(a015);
+  a016=casadi_sq(a016);
+  a015=(a015-a016);
+  a032=(a032*a015);
+  a014=(a014+a032);
+  a032=6.1496028714886497e-01;
+  a032=(a032*a009);
+  a032=(a032*a010);
+  a032=(a032*a017);
+  a016=arg[3]? arg[3][18] : 0;
+  a033=(a001*a016);
+  a034=arg[3]? arg[3][19] : 0;
+  a035=(a004*a034);
+  a033=(a033+a035);
+  a035=arg[3]? arg[3][20] : 0;
+  a036=(a005*a035);
+  a033=(a033+a036);
+  a036=(a032*a033);
+  a014=(a014+a036);
+  a036=4.4675469440295157e-01;
+  a037=arg[3]? arg[3][23] : 0;
+  a038=(a036*a037);
+  a038=(a038*a010);
+  a038=(a038*a029);
+  a038=(a038*a017);
+  a014=(a014+a038);
+  a038=-6.1496028714886497e-01;
+  a038=(a038*a009);
+  a038=(a038*a010);
+  a038=(a038*a017);
+  a039=arg[4]? arg[4][10] : 0;
+  a040=(a001*a039);
+  a041=arg[4]? arg[4][11] : 0;
+  a042=(a004*a041);
+  a040=(a040+a042);
+  a042=arg[4]? arg[4][12] : 0;
+  a043=(a005*a042);
+  a040=(a040+a043);
+  a043=(a038*a040);
+  a014=(a014+a043);
+  a036=(a036*a010);
+  a036=(a036*a021);
+  a043=(a036*a027);
+  a043=(a043*a029);
+  a043=(a043*a017);
+  a014=(a014+a043);
+  a043=-7.8539816339744828e-01;
+  a043=(a043*a009);
+  a044=arg[3]? arg[3][21] : 0;
+  a043=(a043*a044);
+  a043=(a043*a024);
+  a043=(a043*a010);
+  a043=(a043*a017);
+  a014=(a014+a043);
+  a014=(-a014);
+  if (res[0]!=0) res[0][0]=a014;
+  a014=2.0000000000000009e+00;
+  a043=(a014*a001);
+  a043=(a043*a003);
+  a045=(a014*a004);
+  a045=(a045*a006);
+  a043=(a043+a045);
+  a045=(a014*a005);
+  a045=(a045*a008);
+  a043=(a043+a045);
+  a045=3.4081245505218649e-01;
+  a045=(a045*a009);
+  a045=(a045*a010);
+  a045=(a045*a017);
+  a046=(a045*a033);
+  a043=(a043+a046);
+  a046=7.8539816339744883e-01;
+  a046=(a046*a009);
+  a047=(a046*a010);
+  a048=arg[2]? arg[2][1] : 0;
+  a049=(a012*a048);
+  a049=(a047*a049);
+  a049=(a049*a017);
+  a043=(a043+a049);
+  a049=(a047*a017);
+  a050=arg[2]? arg[2][9] : 0;
+  a051=(a000*a050);
+  a051=(a051*a021);
+  a052=arg[1]? arg[1][1] : 0;
+  a053=(a052*a023);
+  a054=(a052*a026);
+  a053=(a053+a054);
+  a051=(a051-a053);
+  a053=arg[1]? arg[1][9] : 0;
+  a054=(a053*a027);
+  a054=(a054*a025);
+  a051=(a051+a054);
+  a051=(a049*a051);
+  a043=(a043+a051);
+  a051=7.1288067718055695e-02;
+  a054=(a051*a037);
+  a054=(a054*a010);
+  a054=(a054*a029);
+  a054=(a054*a017);
+  a043=(a043+a054);
+  a054=2.3832849272206296e+01;
+  a054=(a054*a028);
+  a054=(a054/a030);
+  a055=(a031*a048);
+  a055=(a052+a055);
+  a055=(a054*a055);
+  a055=(a055*a015);
+  a043=(a043+a055);
+  a055=-3.4081245505218649e-01;
+  a055=(a055*a009);
+  a055=(a055*a010);
+  a055=(a055*a017);
+  a056=(a055*a040);
+  a043=(a043+a056);
+  a051=(a051*a010);
+  a051=(a051*a021);
+  a056=(a051*a027);
+  a056=(a056*a029);
+  a056=(a056*a017);
+  a043=(a043+a056);
+  a056=-7.8539816339744883e-01;
+  a056=(a056*a009);
+  a056=(a056*a044);
+  a057=(a056*a053);
+  a057=(a057*a010);
+  a057=(a057*a017);
+  a043=(a043+a057);
+  a043=(-a043);
+  if (res[0]!=0) res[0][1]=a043;
+  a043=7.8539816339744850e-01;
+  a043=(a043*a009);
+  a057=(a043*a010);
+  a058=arg[2]? arg[2][2] : 0;
+  a059=(a012*a058);
+  a059=(a057*a059);
+  a059=(a059*a017);
+  a059=(a002+a059);
+  a060=(a057*a017);
+  a061=arg[2]? arg[2][10] : 0;
+  a062=(a000*a061);
+  a062=(a062*a021);
+  a063=arg[1]? arg[1][2] : 0;
+  a064=(a063*a023);
+  a065=(a063*a026);
+  a064=(a064+a065);
+  a062=(a062-a064);
+  a064=arg[1]? arg[1][10] : 0;
+  a065=(a064*a027);
+  a065=(a065*a025);
+  a062=(a062+a065);
+  a062=(a060*a062);
+  a059=(a059+a062);
+  a062=1.9982516088049018e-01;
+  a062=(a062*a009);
+  a062=(a062*a010);
+  a062=(a062*a017);
+  a065=(a062*a033);
+  a059=(a059+a065);
+  a065=2.5459760894001569e-02;
+  a066=(a065*a037);
+  a066=(a066*a010);
+  a066=(a066*a029);
+  a066=(a066*a017);
+  a059=(a059+a066);
+  a066=1.8685340290695370e+02;
+  a066=(a066*a028);
+  a066=(a066/a030);
+  a067=(a031*a058);
+  a067=(a063+a067);
+  a067=(a066*a067);
+  a067=(a067*a015);
+  a059=(a059+a067);
+  a067=-1.9982516088049018e-01;
+  a067=(a067*a009);
+  a067=(a067*a010);
+  a067=(a067*a017);
+  a068=(a067*a040);
+  a059=(a059+a068);
+  a065=(a065*a010);
+  a065=(a065*a021);
+  a068=(a065*a027);
+  a068=(a068*a029);
+  a068=(a068*a017);
+  a059=(a059+a068);
+  a068=-7.8539816339744850e-01;
+  a068=(a068*a009);
+  a068=(a068*a044);
+  a069=(a068*a064);
+  a069=(a069*a010);
+  a069=(a069*a017);
+  a059=(a059+a069);
+  a059=(-a059);
+  if (res[0]!=0) res[0][2]=a059;
+  a059=2.0000000000000004e+00;
+  a069=(a059*a001);
+  a069=(a069*a003);
+  a070=(a059*a004);
+  a070=(a070*a006);
+  a069=(a069+a070);
+  a070=(a059*a005);
+  a070=(a070*a008);
+  a069=(a069+a070);
+  a070=7.8539816339744861e-01;
+  a070=(a070*a009);
+  a071=(a070*a010);
+  a072=arg[2]? arg[2][3] : 0;
+  a073=(a012*a072);
+  a073=(a071*a073);
+  a073=(a073*a017);
+  a069=(a069+a073);
+  a073=(a071*a017);
+  a074=arg[2]? arg[2][11] : 0;
+  a075=(a000*a074);
+  a075=(a075*a021);
+  a076=arg[1]? arg[1][3] : 0;
+  a077=(a076*a023);
+  a078=(a076*a026);
+  a077=(a077+a078);
+  a075=(a075-a077);
+  a077=arg[1]? arg[1][11] : 0;
+  a078=(a077*a027);
+  a078=(a078*a025);
+  a075=(a075+a078);
+  a075=(a073*a075);
+  a069=(a069+a075);
+  a075=1.2992319543681186e-02;
+  a078=(a075*a037);
+  a078=(a078*a010);
+  a078=(a078*a029);
+  a078=(a078*a017);
+  a069=(a069+a078);
+  a078=1.4286237211936709e-01;
+  a078=(a078*a009);
+  a078=(a078*a010);
+  a078=(a078*a017);
+  a079=(a078*a033);
+  a069=(a069+a079);
+  a079=7.1752372548242761e+02;
+  a079=(a079*a028);
+  a079=(a079/a030);
+  a080=(a031*a072);
+  a080=(a076+a080);
+  a080=(a079*a080);
+  a080=(a080*a015);
+  a069=(a069+a080);
+  a080=-1.4286237211936709e-01;
+  a080=(a080*a009);
+  a080=(a080*a010);
+  a080=(a080*a017);
+  a081=(a080*a040);
+  a069=(a069+a081);
+  a075=(a075*a010);
+  a075=(a075*a021);
+  a081=(a075*a027);
+  a081=(a081*a029);
+  a081=(a081*a017);
+  a069=(a069+a081);
+  a081=-7.8539816339744861e-01;
+  a081=(a081*a009);
+  a081=(a081*a044);
+  a082=(a081*a077);
+  a082=(a082*a010);
+  a082=(a082*a017);
+  a069=(a069+a082);
+  a069=(-a069);
+  if (res[0]!=0) res[0][3]=a069;
+  a069=-2.0000000000000004e+00;
+  a082=(a069*a001);
+  a082=(a082*a003);
+  a083=(a069*a004);
+  a083=(a083*a006);
+  a082=(a082+a083);
+  a083=(a069*a005);
+  a083=(a083*a008);
+  a082=(a082+a083);
+  a083=1.1111093861665576e-01;
+  a083=(a083*a009);
+  a083=(a083*a010);
+  a083=(a083*a017);
+  a084=(a083*a033);
+  a082=(a082+a084);
+  a084=7.8595017504389155e-03;
+  a085=(a084*a037);
+  a085=(a085*a010);
+  a085=(a085*a029);
+  a085=(a085*a017);
+  a082=(a082+a085);
+  a085=arg[2]? arg[2][4] : 0;
+  a086=(a012*a085);
+  a086=(a057*a086);
+  a086=(a086*a017);
+  a082=(a082+a086);
+  a086=arg[2]? arg[2][12] : 0;
+  a087=(a000*a086);
+  a087=(a087*a021);
+  a088=arg[1]? arg[1][4] : 0;
+  a089=(a088*a023);
+  a090=(a088*a026);
+  a089=(a089+a090);
+  a087=(a087-a089);
+  a089=arg[1]? arg[1][12] : 0;
+  a090=(a089*a027);
+  a090=(a090*a025);
+  a087=(a087+a090);
+  a087=(a060*a087);
+  a082=(a082+a087);
+  a087=1.9607382573686225e+03;
+  a087=(a087*a028);
+  a087=(a087/a030);
+  a090=(a031*a085);
+  a090=(a088+a090);
+  a090=(a087*a090);
+  a090=(a090*a015);
+  a082=(a082+a090);
+  a090=-1.1111093861665576e-01;
+  a090=(a090*a009);
+  a090=(a090*a010);
+  a090=(a090*a017);
+  a091=(a090*a040);
+  a082=(a082+a091);
+  a084=(a084*a010);
+  a084=(a084*a021);
+  a091=(a084*a027);
+  a091=(a091*a029);
+  a091=(a091*a017);
+  a082=(a082+a091);
+  a091=(a068*a089);
+  a091=(a091*a010);
+  a091=(a091*a017);
+  a082=(a082+a091);
+  a082=(-a082);
+  if (res[0]!=0) res[0][4]=a082;
+  a082=2.0000000000000022e+00;
+  a091=(a082*a001);
+  a091=(a091*a003);
+  a092=(a082*a004);
+  a092=(a092*a006);
+  a091=(a091+a092);
+  a092=(a082*a005);
+  a092=(a092*a008);
+  a091=(a091+a092);
+  a092=arg[2]? arg[2][5] : 0;
+  a093=(a012*a092);
+  a093=(a071*a093);
+  a093=(a093*a017);
+  a091=(a091+a093);
+  a093=arg[2]? arg[2][13] : 0;
+  a094=(a000*a093);
+  a094=(a094*a021);
+  a095=arg[1]? arg[1][5] : 0;
+  a096=(a095*a023);
+  a097=(a095*a026);
+  a096=(a096+a097);
+  a094=(a094-a096);
+  a096=arg[1]? arg[1][13] : 0;
+  a097=(a096*a027);
+  a097=(a097*a025);
+  a094=(a094+a097);
+  a094=(a073*a094);
+  a091=(a091+a094);
+  a094=4.3754239647989643e+03;
+  a094=(a094*a028);
+  a094=(a094/a030);
+  a097=(a031*a092);
+  a097=(a095+a097);
+  a097=(a094*a097);
+  a097=(a097*a015);
+  a091=(a091+a097);
+  a097=5.2613204709465291e-03;
+  a098=(a097*a037);
+  a098=(a098*a010);
+  a098=(a098*a029);
+  a098=(a098*a017);
+  a091=(a091+a098);
+  a098=9.0909096934708236e-02;
+  a098=(a098*a009);
+  a098=(a098*a010);
+  a098=(a098*a017);
+  a099=(a098*a033);
+  a091=(a091+a099);
+  a099=-9.0909096934708236e-02;
+  a099=(a099*a009);
+  a099=(a099*a010);
+  a099=(a099*a017);
+  a100=(a099*a040);
+  a091=(a091+a100);
+  a097=(a097*a010);
+  a097=(a097*a021);
+  a100=(a097*a027);
+  a100=(a100*a029);
+  a100=(a100*a017);
+  a091=(a091+a100);
+  a081=(a081*a096);
+  a081=(a081*a010);
+  a081=(a081*a017);
+  a091=(a091+a081);
+  a091=(-a091);
+  if (res[0]!=0) res[0][5]=a091;
+  a091=3.7669809005845770e-03;
+  a081=(a091*a037);
+  a081=(a081*a010);
+  a081=(a081*a029);
+  a081=(a081*a017);
+  a002=(a002+a081);
+  a081=8.5353791228398368e+03;
+  a081=(a081*a028);
+  a081=(a081/a030);
+  a100=arg[1]? arg[1][6] : 0;
+  a101=arg[2]? arg[2][6] : 0;
+  a102=(a031*a101);
+  a102=(a100+a102);
+  a102=(a081*a102);
+  a102=(a102*a015);
+  a002=(a002+a102);
+  a102=(a012*a101);
+  a102=(a057*a102);
+  a102=(a102*a017);
+  a002=(a002+a102);
+  a102=arg[2]? arg[2][14] : 0;
+  a103=(a000*a102);
+  a103=(a103*a021);
+  a104=(a100*a023);
+  a105=(a100*a026);
+  a104=(a104+a105);
+  a103=(a103-a104);
+  a104=arg[1]? arg[1][14] : 0;
+  a105=(a104*a027);
+  a105=(a105*a025);
+  a103=(a103+a105);
+  a103=(a060*a103);
+  a002=(a002+a103);
+  a103=7.6923076704601176e-02;
+  a103=(a103*a009);
+  a103=(a103*a010);
+  a103=(a103*a017);
+  a105=(a103*a033);
+  a002=(a002+a105);
+  a105=-7.6923076704601176e-02;
+  a105=(a105*a009);
+  a105=(a105*a010);
+  a105=(a105*a017);
+  a106=(a105*a040);
+  a002=(a002+a106);
+  a091=(a091*a010);
+  a091=(a091*a021);
+  a106=(a091*a027);
+  a106=(a106*a029);
+  a106=(a106*a017);
+  a002=(a002+a106);
+  a068=(a068*a104);
+  a068=(a068*a010);
+  a068=(a068*a017);
+  a002=(a002+a068);
+  a002=(-a002);
+  if (res[0]!=0) res[0][6]=a002;
+  a002=2.0000000000000031e+00;
+  a001=(a002*a001);
+  a001=(a001*a003);
+  a004=(a002*a004);
+  a004=(a004*a006);
+  a001=(a001+a004);
+  a005=(a002*a005);
+  a005=(a005*a008);
+  a001=(a001+a005);
+  a005=1.5129147013620259e+04;
+  a005=(a005*a028);
+  a005=(a005/a030);
+  a030=arg[1]? arg[1][7] : 0;
+  a028=arg[2]? arg[2][7] : 0;
+  a004=(a031*a028);
+  a004=(a030+a004);
+  a004=(a005*a004);
+  a004=(a004*a015);
+  a001=(a001+a004);
+  a004=2.8294212105504308e-03;
+  a037=(a004*a037);
+  a037=(a037*a010);
+  a037=(a037*a029);
+  a037=(a037*a017);
+  a001=(a001+a037);
+  a037=(a012*a028);
+  a037=(a047*a037);
+  a037=(a037*a017);
+  a001=(a001+a037);
+  a037=arg[2]? arg[2][15] : 0;
+  a068=(a000*a037);
+  a068=(a068*a021);
+  a106=(a030*a023);
+  a026=(a030*a026);
+  a106=(a106+a026);
+  a068=(a068-a106);
+  a106=arg[1]? arg[1][15] : 0;
+  a026=(a106*a027);
+  a026=(a026*a025);
+  a068=(a068+a026);
+  a068=(a049*a068);
+  a001=(a001+a068);
+  a068=6.6666666674797842e-02;
+  a068=(a068*a009);
+  a068=(a068*a010);
+  a068=(a068*a017);
+  a033=(a068*a033);
+  a001=(a001+a033);
+  a033=-6.6666666674797842e-02;
+  a033=(a033*a009);
+  a033=(a033*a010);
+  a033=(a033*a017);
+  a040=(a033*a040);
+  a001=(a001+a040);
+  a004=(a004*a010);
+  a004=(a004*a021);
+  a040=(a004*a027);
+  a040=(a040*a029);
+  a040=(a040*a017);
+  a001=(a001+a040);
+  a056=(a056*a106);
+  a056=(a056*a010);
+  a056=(a056*a017);
+  a001=(a001+a056);
+  a001=(-a001);
+  if (res[0]!=0) res[0][7]=a001;
+  a001=arg[3]? arg[3][5] : 0;
+  a056=(a000*a001);
+  a056=(a056*a003);
+  a040=arg[3]? arg[3][8] : 0;
+  a009=(a000*a040);
+  a009=(a009*a006);
+  a056=(a056+a009);
+  a009=arg[3]? arg[3][11] : 0;
+  a026=(a000*a009);
+  a026=(a026*a008);
+  a056=(a056+a026);
+  a026=arg[4]? arg[4][8] : 0;
+  a000=(a000*a026);
+  a107=0.;
+  a108=arg[0]? arg[0][0] : 0;
+  a109=arg[4]? arg[4][9] : 0;
+  a108=(a108-a109);
+  a109=(a107<a108);
+  a110=1.;
+  a110=(a109?a110:0);
+  a109=(!a109);
+  a108=(a108<a107);
+  a108=(!a108);
+  a107=5.0000000000000000e-01;
+  a108=(a108?a107:0);
+  a109=(a109?a108:0);
+  a110=(a110+a109);
+  a000=(a000*a110);
+  a056=(a056+a000);
+  a000=(a012*a019);
+  a011=(a011*a000);
+  a011=(a011*a017);
+  a011=(a056+a011);
+  a013=(2.*a013);
+  a013=(a013*a021);
+  a000=(a024*a023);
+  a109=casadi_sq(a027);
+  a108=(a024*a109);
+  a000=(a000+a108);
+  a013=(a013-a000);
+  a000=(a022*a027);
+  a000=(a000*a025);
+  a013=(a013+a000);
+  a018=(a018*a013);
+  a011=(a011+a018);
+  a019=(a031*a019);
+  a024=(a024+a019);
+  a020=(a020*a024);
+  a020=(a020*a015);
+  a011=(a011+a020);
+  a016=(a001*a016);
+  a034=(a040*a034);
+  a016=(a016+a034);
+  a035=(a009*a035);
+  a016=(a016+a035);
+  a032=(a032*a016);
+  a011=(a011+a032);
+  a039=(a001*a039);
+  a041=(a040*a041);
+  a039=(a039+a041);
+  a042=(a009*a042);
+  a039=(a039+a042);
+  a038=(a038*a039);
+  a011=(a011+a038);
+  a038=-4.4675469440295157e-01;
+  a042=arg[3]? arg[3][22] : 0;
+  a038=(a038*a042);
+  a038=(a038*a010);
+  a038=(a038*a029);
+  a038=(a038*a017);
+  a011=(a011+a038);
+  a007=(a007*a044);
+  a007=(a007*a022);
+  a007=(a007*a010);
+  a007=(a007*a017);
+  a011=(a011+a007);
+  a036=(a036*a025);
+  a036=(a036*a029);
+  a036=(a036*a017);
+  a011=(a011+a036);
+  a011=(-a011);
+  if (res[0]!=0) res[0][8]=a011;
+  a011=(a014*a001);
+  a011=(a011*a003);
+  a036=(a014*a040);
+  a036=(a036*a006);
+  a011=(a011+a036);
+  a036=(a014*a009);
+  a036=(a036*a008);
+  a011=(a011+a036);
+  a014=(a014*a026);
+  a014=(a014*a110);
+  a011=(a011+a014);
+  a045=(a045*a016);
+  a011=(a011+a045);
+  a045=(a012*a050);
+  a045=(a047*a045);
+  a045=(a045*a017);
+  a011=(a011+a045);
+  a048=(2.*a048);
+  a048=(a048*a021);
+  a045=(a053*a023);
+  a014=(a053*a109);
+  a045=(a045+a014);
+  a048=(a048-a045);
+  a045=(a052*a027);
+  a045=(a045*a025);
+  a048=(a048+a045);
+  a048=(a049*a048);
+  a011=(a011+a048);
+  a050=(a031*a050);
+  a053=(a053+a050);
+  a054=(a054*a053);
+  a054=(a054*a015);
+  a011=(a011+a054);
+  a055=(a055*a039);
+  a011=(a011+a055);
+  a055=-7.1288067718055695e-02;
+  a055=(a055*a042);
+  a055=(a055*a010);
+  a055=(a055*a029);
+  a055=(a055*a017);
+  a011=(a011+a055);
+  a046=(a046*a044);
+  a052=(a046*a052);
+  a052=(a052*a010);
+  a052=(a052*a017);
+  a011=(a011+a052);
+  a051=(a051*a025);
+  a051=(a051*a029);
+  a051=(a051*a017);
+  a011=(a011+a051);
+  a011=(-a011);
+  if (res[0]!=0) res[0][9]=a011;
+  a011=(a012*a061);
+  a011=(a057*a011);
+  a011=(a011*a017);
+  a011=(a056+a011);
+  a058=(2.*a058);
+  a058=(a058*a021);
+  a051=(a064*a023);
+  a052=(a064*a109);
+  a051=(a051+a052);
+  a058=(a058-a051);
+  a051=(a063*a027);
+  a051=(a051*a025);
+  a058=(a058+a051);
+  a058=(a060*a058);
+  a011=(a011+a058);
+  a062=(a062*a016);
+  a011=(a011+a062);
+  a061=(a031*a061);
+  a064=(a064+a061);
+  a066=(a066*a064);
+  a066=(a066*a015);
+  a011=(a011+a066);
+  a067=(a067*a039);
+  a011=(a011+a067);
+  a067=-2.5459760894001569e-02;
+  a067=(a067*a042);
+  a067=(a067*a010);
+  a067=(a067*a029);
+  a067=(a067*a017);
+  a011=(a011+a067);
+  a043=(a043*a044);
+  a063=(a043*a063);
+  a063=(a063*a010);
+  a063=(a063*a017);
+  a011=(a011+a063);
+  a065=(a065*a025);
+  a065=(a065*a029);
+  a065=(a065*a017);
+  a011=(a011+a065);
+  a011=(-a011);
+  if (res[0]!=0) res[0][10]=a011;
+  a011=(a059*a001);
+  a011=(a011*a003);
+  a065=(a059*a040);
+  a065=(a065*a006);
+  a011=(a011+a065);
+  a065=(a059*a009);
+  a065=(a065*a008);
+  a011=(a011+a065);
+  a059=(a059*a026);
+  a059=(a059*a110);
+  a011=(a011+a059);
+  a059=(a012*a074);
+  a059=(a071*a059);
+  a059=(a059*a017);
+  a011=(a011+a059);
+  a072=(2.*a072);
+  a072=(a072*a021);
+  a059=(a077*a023);
+  a065=(a077*a109);
+  a059=(a059+a065);
+  a072=(a072-a059);
+  a059=(a076*a027);
+  a059=(a059*a025);
+  a072=(a072+a059);
+  a072=(a073*a072);
+  a011=(a011+a072);
+  a078=(a078*a016);
+  a011=(a011+a078);
+  a074=(a031*a074);
+  a077=(a077+a074);
+  a079=(a079*a077);
+  a079=(a079*a015);
+  a011=(a011+a079);
+  a079=-1.2992319543681186e-02;
+  a079=(a079*a042);
+  a079=(a079*a010);
+  a079=(a079*a029);
+  a079=(a079*a017);
+  a011=(a011+a079);
+  a080=(a080*a039);
+  a011=(a011+a080);
+  a070=(a070*a044);
+  a076=(a070*a076);
+  a076=(a076*a010);
+  a076=(a076*a017);
+  a011=(a011+a076);
+  a075=(a075*a025);
+  a075=(a075*a029);
+  a075=(a075*a017);
+  a011=(a011+a075);
+  a011=(-a011);
+  if (res[0]!=0) res[0][11]=a011;
+  a011=(a069*a001);
+  a011=(a011*a003);
+  a075=(a069*a040);
+  a075=(a075*a006);
+  a011=(a011+a075);
+  a075=(a069*a009);
+  a075=(a075*a008);
+  a011=(a011+a075);
+  a069=(a069*a026);
+  a069=(a069*a110);
+  a011=(a011+a069);
+  a083=(a083*a016);
+  a011=(a011+a083);
+  a083=(a012*a086);
+  a083=(a057*a083);
+  a083=(a083*a017);
+  a011=(a011+a083);
+  a085=(2.*a085);
+  a085=(a085*a021);
+  a083=(a089*a023);
+  a069=(a089*a109);
+  a083=(a083+a069);
+  a085=(a085-a083);
+  a083=(a088*a027);
+  a083=(a083*a025);
+  a085=(a085+a083);
+  a085=(a060*a085);
+  a011=(a011+a085);
+  a086=(a031*a086);
+  a089=(a089+a086);
+  a087=(a087*a089);
+  a087=(a087*a015);
+  a011=(a011+a087);
+  a090=(a090*a039);
+  a011=(a011+a090);
+  a090=-7.8595017504389155e-03;
+  a090=(a090*a042);
+  a090=(a090*a010);
+  a090=(a090*a029);
+  a090=(a090*a017);
+  a011=(a011+a090);
+  a084=(a084*a025);
+  a084=(a084*a029);
+  a084=(a084*a017);
+  a011=(a011+a084);
+  a088=(a043*a088);
+  a088=(a088*a010);
+  a088=(a088*a017);
+  a011=(a011+a088);
+  a011=(-a011);
+  if (res[0]!=0) res[0][12]=a011;
+  a011=(a082*a001);
+  a011=(a011*a003);
+  a088=(a082*a040);
+  a088=(a088*a006);
+  a011=(a011+a088);
+  a088=(a082*a009);
+  a088=(a088*a008);
+  a011=(a011+a088);
+  a082=(a082*a026);
+  a082=(a082*a110);
+  a011=(a011+a082);
+  a082=(a012*a093);
+  a071=(a071*a082);
+  a071=(a071*a017);
+  a011=(a011+a071);
+  a092=(2.*a092);
+  a092=(a092*a021);
+  a071=(a096*a023);
+  a082=(a096*a109);
+  a071=(a071+a082);
+  a092=(a092-a071);
+  a071=(a095*a027);
+  a071=(a071*a025);
+  a092=(a092+a071);
+  a073=(a073*a092);
+  a011=(a011+a073);
+  a093=(a031*a093);
+  a096=(a096+a093);
+  a094=(a094*a096);
+  a094=(a094*a015);
+  a011=(a011+a094);
+  a098=(a098*a016);
+  a011=(a011+a098);
+  a098=-5.2613204709465291e-03;
+  a098=(a098*a042);
+  a098=(a098*a010);
+  a098=(a098*a029);
+  a098=(a098*a017);
+  a011=(a011+a098);
+  a099=(a099*a039);
+  a011=(a011+a099);
+  a070=(a070*a095);
+  a070=(a070*a010);
+  a070=(a070*a017);
+  a011=(a011+a070);
+  a097=(a097*a025);
+  a097=(a097*a029);
+  a097=(a097*a017);
+  a011=(a011+a097);
+  a011=(-a011);
+  if (res[0]!=0) res[0][13]=a011;
+  a011=(a031*a102);
+  a011=(a104+a011);
+  a081=(a081*a011);
+  a081=(a081*a015);
+  a056=(a056+a081);
+  a102=(a012*a102);
+  a057=(a057*a102);
+  a057=(a057*a017);
+  a056=(a056+a057);
+  a101=(2.*a101);
+  a101=(a101*a021);
+  a057=(a104*a023);
+  a104=(a104*a109);
+  a057=(a057+a104);
+  a101=(a101-a057);
+  a057=(a100*a027);
+  a057=(a057*a025);
+  a101=(a101+a057);
+  a060=(a060*a101);
+  a056=(a056+a060);
+  a103=(a103*a016);
+  a056=(a056+a103);
+  a103=-3.7669809005845770e-03;
+  a103=(a103*a042);
+  a103=(a103*a010);
+  a103=(a103*a029);
+  a103=(a103*a017);
+  a056=(a056+a103);
+  a105=(a105*a039);
+  a056=(a056+a105);
+  a091=(a091*a025);
+  a091=(a091*a029);
+  a091=(a091*a017);
+  a056=(a056+a091);
+  a043=(a043*a100);
+  a043=(a043*a010);
+  a043=(a043*a017);
+  a056=(a056+a043);
+  a056=(-a056);
+  if (res[0]!=0) res[0][14]=a056;
+  a001=(a002*a001);
+  a001=(a001*a003);
+  a040=(a002*a040);
+  a040=(a040*a006);
+  a001=(a001+a040);
+  a009=(a002*a009);
+  a009=(a009*a008);
+  a001=(a001+a009);
+  a002=(a002*a026);
+  a002=(a002*a110);
+  a001=(a001+a002);
+  a031=(a031*a037);
+  a031=(a106+a031);
+  a005=(a005*a031);
+  a005=(a005*a015);
+  a001=(a001+a005);
+  a012=(a012*a037);
+  a047=(a047*a012);
+  a047=(a047*a017);
+  a001=(a001+a047);
+  a028=(2.*a028);
+  a028=(a028*a021);
+  a023=(a106*a023);
+  a106=(a106*a109);
+  a023=(a023+a106);
+  a028=(a028-a023);
+  a027=(a030*a027);
+  a027=(a027*a025);
+  a028=(a028+a027);
+  a049=(a049*a028);
+  a001=(a001+a049);
+  a068=(a068*a016);
+  a001=(a001+a068);
+  a068=-2.8294212105504308e-03;
+  a068=(a068*a042);
+  a068=(a068*a010);
+  a068=(a068*a029);
+  a068=(a068*a017);
+  a001=(a001+a068);
+  a033=(a033*a039);
+  a001=(a001+a033);
+  a004=(a004*a025);
+  a004=(a004*a029);
+  a004=(a004*a017);
+  a001=(a001+a004);
+  a046=(a046*a030);
+  a046=(a046*a010);
+  a046=(a046*a017);
+  a001=(a001+a046);
+  a001=(-a001);
+  if (res[0]!=0) res[0][15]=a001;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f4(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void exp_force_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_in(void) { return 6;}
+
+CASADI_SYMBOL_EXPORT casadi_int exp_force_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real exp_force_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "t";
+    case 1: return "q";
+    case 2: return "qd";
+    case 3: return "b";
+    case 4: return "p";
+    case 5: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "f";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s1;
+    case 4: return casadi_s0;
+    case 5: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int exp_force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 6*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* init:(t,q[16],qd[16],b[24],p[16],u[3])->(x0[64]) */
+static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+1, w2, *w5=w+115, *w6=w+118;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr3, *wr4;
   wr0 = arg[1] ? arg[1] : casadi_zeros;
@@ -6498,7 +7597,7 @@ static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int init(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f4(arg, res, iw, w, mem);
+  return casadi_f5(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int init_checkout(void) {
@@ -6579,7 +7678,7 @@ CASADI_SYMBOL_EXPORT int init_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* step_acc10:(x[64],t1[1x10],integ[2x10],b1[24x10],p[16x10],u1[3x10])->(x1[64x10],y1[10x10]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+200, w01, *w02=w+264, *w05=w+266, *w06=w+269, *w07=w+333, *w08=w+343, *w09=w+353, *w10=w+363, *w11=w+373, *w12=w+383;
   casadi_real *w13=w+393, *w14=w+403, *w15=w+413, *w16=w+423;
   const casadi_real **arg1=arg+6, *wr00, *wr03, *wr04;
@@ -6748,7 +7847,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10:(x[64],t1[1x100],integ[2x100],b1[24x100],p[16x100],u1[3x100])->(x1[64x100],y1[10x100]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+474, *w06=w+538, *w07=w+1178, *w08=w+1278, *w09=w+1378, *w10=w+1478, *w11=w+1578, *w12=w+1678, *w13=w+1778, *w14=w+1878, *w15=w+1978;
   casadi_real *w16=w+2078;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -6766,7 +7865,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 640, res[0]);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+10 : casadi_zeros;
@@ -6782,7 +7881,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+640);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+20 : casadi_zeros;
@@ -6798,7 +7897,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+1280);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+30 : casadi_zeros;
@@ -6814,7 +7913,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+1920);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+40 : casadi_zeros;
@@ -6830,7 +7929,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+2560);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+50 : casadi_zeros;
@@ -6846,7 +7945,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+3200);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+60 : casadi_zeros;
@@ -6862,7 +7961,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+3840);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+70 : casadi_zeros;
@@ -6878,7 +7977,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+4480);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+80 : casadi_zeros;
@@ -6894,7 +7993,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+5120);
   casadi_copy(w06+576, 64, w00);
   wr01 = arg[1] ? arg[1]+90 : casadi_zeros;
@@ -6910,7 +8009,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f9(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 640, res[0]+5760);
   casadi_copy(w07, 100, res[1]);
   if (res[1]) casadi_copy(w08, 100, res[1]+100);
@@ -6926,7 +8025,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* step_acc10_acc10_acc10:(x[64],t1[1x1000],integ[2x1000],b1[24x1000],p[16x1000],u1[3x1000])->(x1[64x1000],y1[10x1000]) */
-static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real **res1=res+2, *w00=w+2638, *w06=w+2702, *w07=w+9102, *w08=w+10102, *w09=w+11102, *w10=w+12102, *w11=w+13102, *w12=w+14102, *w13=w+15102, *w14=w+16102, *w15=w+17102;
   casadi_real *w16=w+18102;
   const casadi_real **arg1=arg+6, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05;
@@ -6944,7 +8043,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w07;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w06, 6400, res[0]);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+100 : casadi_zeros;
@@ -6960,7 +8059,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w08;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+6400);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+200 : casadi_zeros;
@@ -6976,7 +8075,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w09;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+12800);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+300 : casadi_zeros;
@@ -6992,7 +8091,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w10;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+19200);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+400 : casadi_zeros;
@@ -7008,7 +8107,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w11;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+25600);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+500 : casadi_zeros;
@@ -7024,7 +8123,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w12;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+32000);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+600 : casadi_zeros;
@@ -7040,7 +8139,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w13;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+38400);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+700 : casadi_zeros;
@@ -7056,7 +8155,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w14;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+44800);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+800 : casadi_zeros;
@@ -7072,7 +8171,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w15;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+51200);
   casadi_copy(w06+6336, 64, w00);
   wr01 = arg[1] ? arg[1]+900 : casadi_zeros;
@@ -7088,7 +8187,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr05;
   res1[0]=w06;
   res1[1]=w16;
-  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f8(arg1, res1, iw, w, 0)) return 1;
   if (res[0]) casadi_copy(w06, 6400, res[0]+57600);
   casadi_copy(w07, 1000, res[1]);
   if (res[1]) casadi_copy(w08, 1000, res[1]+1000);
@@ -7104,7 +8203,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 /* batch:(x[64],t1[1x1000],integ[2],b1[24x1000],p[16],u1[3x1000])->(X[64x1000],Y[10x1000]) */
-static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real **res1=res+2, *w2=w+23702, *w3=w+23704, *w6=w+25704, *w8=w+41704, *w9=w+105704;
   const casadi_real **arg1=arg+6, *wr0, *wr1, *wr4, *wr5, *wr7;
@@ -7128,14 +8227,14 @@ static int casadi_f5(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   arg1[5]=wr7;
   res1[0]=w8;
   res1[1]=w9;
-  if (casadi_f6(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f7(arg1, res1, iw, w, 0)) return 1;
   casadi_copy(w8, 64000, res[0]);
   casadi_copy(w9, 10000, res[1]);
   return 0;
 }
 
 CASADI_SYMBOL_EXPORT int batch(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f5(arg, res, iw, w, mem);
+  return casadi_f6(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int batch_checkout(void) {
@@ -7221,7 +8320,8 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen C prelude (needlegen/codegen/c/prelude.c, appended by the generator to model.c before
- * the drivers): what drivers.c and exponential.c share.
+ * the drivers): what drivers.c and exponential.c share (the function pointer type, the geodesic
+ * interpolation of the base kinematics between ticks).
  *
  * The drivers are hand-written loops around the functions CasADi generated above, so that many
  * steps cost one call from the host: needlegen_tick (drivers.c) advances the generalised-alpha
@@ -7232,6 +8332,7 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * and CasADi buffers as the generated code expects.
  * ---------------------------------------------------------------------------------------------- */
 
+#include <math.h>
 #include <string.h>
 
 #define NG_B 24 /* size of the base kinematics b: R (3), A (9, row-major), Rd, omega, Rdd, alpha */
@@ -7240,12 +8341,6 @@ CASADI_SYMBOL_EXPORT int batch_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
  * a direct call of `step` from here binds, in a shared library, to the first `step` the dynamic
  * linker knows, which is glibc's legacy regexp step(3), not this file's. */
 typedef int (*ng_function)(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem);
-
-
-/* ------------------------------------------------------------------------------------------------
- * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
- * generalised-alpha step, and the geodesic interpolation of the base kinematics it uses.
- * ---------------------------------------------------------------------------------------------- */
 
 /* Base kinematics at s in [0, 1] of the way from b0 to b1: R, Rd, omega, Rdd and alpha linear in
  * s; the orientation along the geodesic A(s) = A0 exp(s log(A0^T A1)) (Rodrigues' formula, with
@@ -7291,6 +8386,11 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
     for (c = 0; c < 3; ++c)
       b[3 + 3 * r + c] = A0[3 * r] * E[c] + A0[3 * r + 1] * E[3 + c] + A0[3 * r + 2] * E[6 + c];
 }
+
+/* ------------------------------------------------------------------------------------------------
+ * needlegen_tick (needlegen/codegen/c/drivers.c, after prelude.c): the haptic tick of the
+ * generalised-alpha step.
+ * ---------------------------------------------------------------------------------------------- */
 
 /* A tick: what needlegen_tick reads and updates, in one struct so that the host's call passes one
  * pointer (each argument of a ctypes call costs about 0.1 us). Every field is 8 bytes. */
@@ -7353,33 +8453,43 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
 
 /* ------------------------------------------------------------------------------------------------
  * needlegen exponential step (needlegen/codegen/c/exponential.c, appended by the generator after
- * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the derivation is
- * in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live entries of the
- * base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
+ * prelude.c to the model.c of every model that has it). The matrices come from the run's setup; the
+ * derivation is in needlegen/runtime/exponential.py. With z = [q, qd] and w the inputs (the live
+ * entries of the base kinematics b and the tip input u), step k (t_{k-1} -> t_k = t0 + k h) is
  *
  *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
  *
- * and at output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB, then y_k = exp_out(t_k,
- * q_k, qd_k, qdd_k, b_k, p, u_k) (the function generated above, called through the pointer `out`
- * the host passes, as in drivers.c; its p is the caller's).
+ * (exact for the tabulated forcing), plus, where the base rotates at either end of the step (or
+ * at every step, when the forcing depends on time otherwise), the remainder r (the acceleration
+ * the tabulation misses) by the second-order exponential Runge-Kutta step of Cox and Matthews:
  *
- * dims: n (= 2 nf), nf, m, ny, kj, then idx (m): the entries of [b (24), u (3)] that make w.
+ *   a = z_k + G0 r(t_{k-1}, z_{k-1}),   z_k <- a + G1 (r(t_k, a) - r(t_{k-1}, z_{k-1})),
+ *   r(t, z) = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB   (f: exp_force).
+ *
+ * At output steps qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (+ r(t_k, z_k)), then
+ * y_k = exp_out(t_k, q_k, qd_k, qdd_k, b_k, p, u_k). The generated functions are called through
+ * the pointers the host passes (as in drivers.c), each with its own buffers (p filled).
+ *
+ * dims: n (= 2 nf), nf, m, ny, kj, rem (0: no remainder, a rotating base is refused; 1: where the
+ *   base rotates; 2: every step), then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the base orientation, fixed) | t0 | h | t_B | runaway.
- * st: k (steps taken) | z (n) | w of the last step (m) | scratch: w_k (m), z_k (n), qdd_k (nf).
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | t0 | h | t_B | runaway |
+ *   with rem > 0: Minv (nf x nf) | G0 (n x nf) | G1 (n x nf).
+ * st: k (steps taken) | z (n) | w of the last step (m) | scratch w_k (m) | [b (24), u (3)] of the
+ *   last step | scratch: z_k (n), qdd_k (nf), [b, u] of step k (27), r0 (nf), r1 (nf).
  * ---------------------------------------------------------------------------------------------- */
 
 #define NG_BAD_ARGUMENTS 2147483647
 
-/* y (+)= A x for a row-major r x c matrix A; four partial sums a row (they break the chain of
- * dependent additions, which otherwise sets the speed) */
-static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int add) {
+/* y = A x (mode 0), y += A x (1) or y -= A x (-1) for a row-major r x c matrix A; four partial
+ * sums a row (they break the chain of dependent additions, which otherwise sets the speed) */
+static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi_real* x, casadi_real* y, int mode) {
   casadi_int i, j;
   casadi_real s0, s1, s2, s3;
   const casadi_real* a;
   for (i = 0; i < r; ++i) {
     a = A + i * c;
-    s0 = add ? y[i] : 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (j = 0; j + 3 < c; j += 4) {
       s0 += a[j] * x[j];
       s1 += a[j + 1] * x[j + 1];
@@ -7387,7 +8497,8 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
       s3 += a[j + 3] * x[j + 3];
     }
     for (; j < c; ++j) s0 += a[j] * x[j];
-    y[i] = (s0 + s1) + (s2 + s3);
+    s0 = (s0 + s1) + (s2 + s3);
+    y[i] = mode == 0 ? s0 : (mode > 0 ? y[i] + s0 : y[i] - s0);
   }
 }
 
@@ -7408,9 +8519,9 @@ static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
 
 /* What needlegen_exp_steps reads and updates (one pointer per call; every field is 8 bytes). */
 typedef struct {
-  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, idx (m) */
+  const casadi_int* dims; /* n (= 2 nf), nf, m, ny, kj, rem, idx (m) */
   const casadi_real* S;   /* the setup's matrices (above) */
-  casadi_real* st;        /* k | z (n) | w of the last step (m) | scratch (m + n + nf) */
+  casadi_real* st;        /* the state and scratch (above) */
   const casadi_real* B;   /* base kinematics: N x 24 (mode 0) or 24 (the tick's end) */
   const casadi_real* U;   /* tip input: N x 3 or 3 */
   casadi_int N, mode, every;
@@ -7421,68 +8532,134 @@ typedef struct {
   casadi_real** res;
   casadi_int* iw;
   casadi_real* w;
+  ng_function force;      /* exp_force and the buffers of one call (p filled); unused when rem = 0 */
+  const casadi_real** farg;
+  casadi_real** fres;
+  casadi_int* fiw;
+  casadi_real* fw;
 } needlegen_exp_t;
+
+/* The setup's matrices the remainder needs. */
+typedef struct {
+  casadi_int nf, m;
+  const casadi_int* idx;
+  const casadi_real *A2, *Gw, *gk, *gB, *Mi;
+  casadi_real tB;
+} ng_rem_t;
+
+/* r = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB at the state z with the inputs
+ * bu = [b (24), u (3)] (w: their live entries); 0, or 1 when exp_force failed */
+static int ng_remainder(const needlegen_exp_t* x, const ng_rem_t* c, casadi_real t, const casadi_real* z,
+                        const casadi_real* bu, casadi_real* r) {
+  casadi_int i, nf = c->nf;
+  casadi_real w[NG_B + 3], H = t > c->tB ? 1.0 : (t < c->tB ? 0.0 : 0.5);
+  const casadi_real** arg = x->farg;
+  *(casadi_real*)arg[0] = t;
+  memcpy((casadi_real*)arg[1], z, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[2], z + nf, nf * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[3], bu, NG_B * sizeof(casadi_real));
+  memcpy((casadi_real*)arg[5], bu + NG_B, 3 * sizeof(casadi_real));
+  if (x->force(arg, x->fres, x->fiw, x->fw, 0)) return 1;
+  ng_mv(nf, nf, c->Mi, x->fres[0], r, 0);
+  ng_mv(nf, 2 * nf, c->A2, z, r, -1);
+  for (i = 0; i < c->m; ++i) w[i] = bu[c->idx[i]];
+  ng_mv(nf, c->m, c->Gw, w, r, -1);
+  for (i = 0; i < nf; ++i) r[i] -= c->gk[i] + H * c->gB[i];
+  return 0;
+}
 
 /* needlegen_exp_steps: N exponential steps.
  *
  * mode 0: a run; B (N x 24) and U (N x 3) hold every step's base kinematics and tip input.
- * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates w
- * linearly from the last step's, mode 2 holds it (the first substep's first-order hold still
- * starts from the last step's w). Outputs at every `every`-th step (mode 0: of the run's own
- * count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0 for the residual
- * slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0; j in 1 .. N: step
- * j gave a value that is not finite or, at an output step, a tip farther than `runaway` [m] from
- * the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the base at step j
- * rotates (the state is that after step j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27 inputs, nothing
- * done. */
+ * mode 1 and 2: a tick of N substeps to the inputs (B, U) (one row each); mode 1 interpolates them
+ * from the last step's (ng_interpolate_base, u linearly), mode 2 holds them (the first substep's
+ * first-order hold still starts from the last step's). Outputs at every `every`-th step (mode 0:
+ * of the run's own count, k; modes 1, 2: the last substep): row r of Y (ny + 1 wide: y, then 0
+ * for the residual slot of the step's outputs) and, if Z is not NULL, of Z (n wide). Returns 0;
+ * j in 1 .. N: step j gave a value that is not finite or, at an output step, a tip farther than
+ * `runaway` [m] from the clamp (the divergence test of needlegen/runtime/divergence.py); -j: the
+ * base at step j rotates and the setup has no remainder (rem = 0) (the state is that after step
+ * j - 1 in both cases); NG_BAD_ARGUMENTS: N outside 1 .. 2^30 or every below 1 or more than 27
+ * inputs, nothing done. */
 CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int *dims = x->dims, N = x->N, mode = x->mode, every = x->every;
   const casadi_real *S = x->S, *B = x->B, *U = x->U;
   casadi_real *st = x->st, *Y = x->Y, *Z = x->Z, **res = x->res;
   const casadi_real** arg = x->arg;
-  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], *idx = dims + 5;
+  const casadi_int n = dims[0], nf = dims[1], m = dims[2], ny = dims[3], kj = dims[4], rem = dims[5];
+  const casadi_int* idx = dims + 6;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
   const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
-  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *z1 = wj + m, *a = z1 + n;
+  const casadi_real *Mi = A0 + 13, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
+  casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *bl = wj + m, *z1 = bl + NG_B + 3;
+  casadi_real *a = z1 + n, *bj = a + nf, *r0 = bj + NG_B + 3, *r1 = r0 + nf;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
   casadi_real *bo = (casadi_real*)arg[4], *uo = (casadi_real*)arg[6], *t = (casadi_real*)arg[0];
-  casadi_real w0[NG_B + 3], s, H, sum, *yr;
-  const casadi_real *b, *u, *J;
+  casadi_real bs[NG_B + 3], s, H, sum, tk, *yr;
+  const casadi_real* J;
+  ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j;
-  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1) return NG_BAD_ARGUMENTS;
-  memcpy(w0, wl, m * sizeof(casadi_real));
+  int j, rot_l, rot_j;
+  if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
+  rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
+  memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
+  rot_l = rem == 2 || ng_orientation(bl, A0) < 0;
   for (j = 1; j <= N; ++j) {
     k = (casadi_int)kk[0] + 1;
-    b = mode == 0 ? B + (j - 1) * NG_B : B;
-    u = mode == 0 ? U + (j - 1) * 3 : U;
-    i = ng_orientation(b, A0);
-    if (i) return i > 0 ? j : -j;
-    s = (casadi_real)j / (casadi_real)N;
-    for (i = 0; i < m; ++i) {
-      wj[i] = idx[i] < NG_B ? b[idx[i]] : u[idx[i] - NG_B];
-      if (mode == 1 && j < N) wj[i] = w0[i] + s * (wj[i] - w0[i]); /* the end's exactly */
+    tk = t0 + (casadi_real)k * h;
+    if (mode == 0) {
+      memcpy(bj, B + (j - 1) * NG_B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U + (j - 1) * 3, 3 * sizeof(casadi_real));
+    } else if (mode == 1 && j < N) {
+      s = (casadi_real)j / (casadi_real)N;
+      ng_interpolate_base(bs, B, s, bj);
+      for (i = 0; i < 3; ++i) bj[NG_B + i] = bs[NG_B + i] + s * (U[i] - bs[NG_B + i]);
+    } else { /* held, or the tick's end: exactly the inputs given */
+      memcpy(bj, B, NG_B * sizeof(casadi_real));
+      memcpy(bj + NG_B, U, 3 * sizeof(casadi_real));
     }
+    i = ng_orientation(bj, A0);
+    if (i > 0) return j;
+    if (i < 0 && rem == 0) return -j;
+    rot_j = rem == 2 || i < 0;
+    for (i = 0; i < m; ++i) wj[i] = bj[idx[i]];
     ng_mv(n, n + 2 * m, M, z, z1, 0); /* [z; wl; wj] are consecutive in st */
     J = k < kj ? c : (k == kj ? Jt : Jf); /* c + the tip step's share (set up so) */
-    sum = 0.0;
-    for (i = 0; i < n; ++i) {
-      z1[i] += J[i];
-      sum += z1[i];
+    for (i = 0; i < n; ++i) z1[i] += J[i];
+    if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
+      if (rot_l) {
+        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+      } else {
+        memset(r0, 0, nf * sizeof(casadi_real));
+      }
+      ng_mv(n, nf, G0, r0, z1, 1); /* the predictor a */
+      if (rot_j) {
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+      } else {
+        memset(r1, 0, nf * sizeof(casadi_real));
+      }
+      for (i = 0; i < nf; ++i) r1[i] -= r0[i];
+      ng_mv(n, nf, G1, r1, z1, 1);
     }
+    sum = 0.0;
+    for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
     if (mode == 0 ? k % every == 0 : j == N) {
       ng_mv(nf, n, A2, z1, a, 0);
       ng_mv(nf, m, Gw, wj, a, 1);
-      t[0] = t0 + (casadi_real)k * h;
-      H = t[0] > tB ? 1.0 : (t[0] < tB ? 0.0 : 0.5);
+      t[0] = tk;
+      H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
+      if (rot_j) { /* the remainder at the step's end */
+        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
       memcpy(qdd, a, nf * sizeof(casadi_real));
-      memcpy(bo, b, NG_B * sizeof(casadi_real));
-      memcpy(uo, u, 3 * sizeof(casadi_real));
+      memcpy(bo, bj, NG_B * sizeof(casadi_real));
+      memcpy(uo, bj + NG_B, 3 * sizeof(casadi_real));
       if (x->out(arg, res, x->iw, x->w, 0)) return j;
       yr = Y + r * (ny + 1);
       for (i = 0; i < ny; ++i) {
@@ -7496,10 +8673,12 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     }
     memcpy(z, z1, n * sizeof(casadi_real));
     memcpy(wl, wj, m * sizeof(casadi_real));
+    memcpy(bl, bj, (NG_B + 3) * sizeof(casadi_real));
     kk[0] = (casadi_real)k;
+    rot_l = rot_j;
   }
   return 0;
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"522a3a5b997f5dfe4cc973a49b0d71c1c53a8fa8b4ed4f69f6d778d4c130e023\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"a87ff56cc7c30f1b2c43acea51a1278413759da2fb5a93edae69855b60e71bb0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9c701e0da8e72d87864af7f0f41200d59ca940edc2778f17c2430b2bda89b1f4\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"64287973881003c1112d5c9935565d6d031fcf2800ae43f9a731a22c62cc72ab\"}"; }

@@ -59,6 +59,10 @@ class ModelFunctions:
     state_names: tuple[str, ...] = ()  #: the loads' internal states z
     memory_names: tuple[str, ...] = ()  #: the loads' memory m
     output_names: tuple[str, ...] = ()  #: the loads' output columns (after Y_NAMES in y)
+    #: whether the exponential step takes its remainder at every step, not only where the base
+    #: rotates: the model has loads beyond the standard ones (their forcing need not be affine in
+    #: the base's translation), or its equations depend on time other than through the tip step
+    exp_remainder_every_step: bool = False
 
     def by_name(self) -> dict[str, ca.Function]:
         return {f.name(): f for f in self.functions}
@@ -94,8 +98,10 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     mapping.update({sym: ms[i] for i, sym in enumerate(s.m)})
 
     Fr, Mr = d.reaction()
+    sym_r = list(d.elastic_residual())
+    every_step = bool(spec.loads) or _in_time_beyond_the_step(sym_r, s)
     sym_out = {
-        "r": list(d.elastic_residual()),
+        "r": sym_r,
         "F": list(Fr),
         "M": list(Mr),
         "tip": list(d.tip_F()),
@@ -352,8 +358,9 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         fns.append(adj_one)
         fns.append(_adjoint_batch(adj_one, step, spec.batch_steps))
 
-    # the exact step of linear models with only the standard loads, for a base that does not rotate
-    if linear and not stateful and not spec.loads:
+    # the exponential step of linear models whose loads have no states (exact for a base that does
+    # not rotate with the standard loads; the rest as a remainder)
+    if linear and not stateful:
         out_f = ca.Function("outputs9", [t, q, qd, qdd, b, p, u], [ca.vertcat(F, M, tip)])
         fns += _exponential_functions(r, _cse(out_f), (t, q, qd, qdd, b, p, u))
 
@@ -419,7 +426,19 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         state_names=tuple(d.z_names),
         memory_names=tuple(d.m_names),
         output_names=tuple(d.output_names),
+        exp_remainder_every_step=every_step,
     )
+
+
+def _in_time_beyond_the_step(residual: list, s) -> bool:
+    """Whether the SymPy residual depends on t other than through H(t - t_B) (SymPy's Heaviside with
+    value 1/2 at 0, the standard tip step): structurally, with that step replaced by a symbol."""
+    import sympy as sp
+
+    if "t_B" not in s.p:
+        return any(s.t in sp.sympify(e).free_symbols for e in residual)
+    step = {sp.Heaviside(s.t - s.p["t_B"], sp.S.Half): sp.Dummy("H")}
+    return any(s.t in sp.sympify(e).xreplace(step).free_symbols for e in residual)
 
 
 def _sensitivity_step(K, newton, iters, linear, ins, a_s, Ra, xa, guess, jqv=None) -> ca.Function:
@@ -702,6 +721,9 @@ def _exponential_functions(r, out_f: ca.Function, syms) -> list:
     forcing at rest (r = M qdd + C qd + K q - f), with its exact Jacobians in b and u (SX, small);
     the setup solves M g = f once and tabulates g = Gw w + gk + H gB, which is exact for a base that
     does not rotate (g is affine in the base's translation and the tip input at a fixed orientation).
+    ``exp_force(t, q, qd, b, p, u) -> f``: the generalised force -r(t, q, qd, 0, b, p, u) at a state
+    (M is constant for a prescribed base: M qdd = f), whose part the tabulation misses (what the
+    base's rotation adds) the loop integrates as a remainder on a rotating base.
     """
     t, q, qd, qdd, b, p, u = syms
     rest = ca.vertcat(q, qd, qdd)
@@ -713,5 +735,7 @@ def _exponential_functions(r, out_f: ca.Function, syms) -> list:
         ["t", "b", "p", "u"],
         ["f", "df_db", "df_du"],
     )
+    f_state = -ca.substitute(r, qdd, ca.DM.zeros(qdd.shape))
+    force = ca.Function("exp_force", [t, q, qd, b, p, u], [f_state], ["t", "q", "qd", "b", "p", "u"], ["f"])
     names = ["t", "q", "qd", "qdd", "b", "p", "u"]
-    return [ca.Function("exp_out", out_f.sx_in(), out_f.call(out_f.sx_in()), names, ["y"]), forcing]
+    return [ca.Function("exp_out", out_f.sx_in(), out_f.call(out_f.sx_in()), names, ["y"]), forcing, force]

@@ -88,6 +88,7 @@ def _layout(spec: ModelSpec, mf) -> dict:
             else {}
         ),
         "linear": bool(mf.linear),
+        "exp_remainder_every_step": bool(mf.exp_remainder_every_step),
         "newton_iterations": int(mf.newton_iterations),
         "linear_solver": mf.linear_solver,
         "batch_steps": spec.batch_steps,

@@ -43,6 +43,7 @@ def tool_versions() -> dict[str, str]:
 #: Functions generated into model.c (compiled with optimisation); the rest go to model_aux.c.
 HOT_FUNCTIONS: tuple[str, ...] = ("tip", "ode", "step", "init", "batch", "sens_step", "sens_batch", "sens_out")
 HOT_FUNCTIONS += ("sens_out_map", "adj_step", "adj_batch", "out_adj", "init_sens", "init_adj", "exp_out")
+HOT_FUNCTIONS += ("exp_force",)
 #: Functions also stored as serialised CasADi functions (``casadi.json``), for use on symbolic MX
 #: in a user's own optimal control or estimation problem (differentiable to any order).
 SERIALIZED_FUNCTIONS = ("ode", "reaction", "tip", "step", "init")

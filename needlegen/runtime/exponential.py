@@ -1,49 +1,73 @@
-"""Exact discretisation of the elastic equations for a base that does not rotate (the exponential step).
+"""The exponential step: exact discretisation of the linear elastic equations where the base does
+not rotate, and the rest (what the base's rotation and the loads add) to second order.
 
-For a base that is fixed or translates (orientation constant, omega = alpha = 0), the linear
-elastic equations of every model without load plugins are
+Linear models (elastic equations linear in q, qd, qdd) whose loads have no internal states are
 
-    M qdd + C qd + K q = f(t) = f_c(t) + H(t - t_B) f_B,
+    M qdd + C qd + K q = f(t, q, qd, b, u),
 
-with constant M, C, K (for given parameters p) and a force f that depends on time only through the
-base acceleration, the tip input u, gravity (f_c, continuous) and the paper's tip step (a jump of
-f_B at t_B). In first-order form, with z = [q, qd] and g = M^-1 f,
+with M constant for a prescribed base (the floating frame's mass matrix of the elastic
+coordinates). Split the force at the base's initial orientation A0, not rotating (omega = alpha =
+0), into its linear part in the state, a tabulated part, and a remainder:
 
-    z' = A z + B g(t),   A = [[0, I], [-M^-1 K, -M^-1 C]],   B = [[0], [I]].
+    f = -K q - C qd + f_c(t) + H(t - t_B) f_B + M rho(t, q, qd),
 
-Over a step [t0, t1] of length h, with g_c held to first order (linear between its values g0, g1 at
-the ends; exact for base accelerations and inputs linear in time), the exact solution is
+where f_c (continuous) is affine in the inputs w (the entries of [b, u] it depends on: the
+base's translation and acceleration, the tip input u, gravity) and H(t - t_B) f_B is the
+paper's tip step. For a base that does not rotate, with the standard loads only, rho = 0 exactly.
+In first-order form, with z = [q, qd] and g = M^-1 (f_c + H f_B),
+
+    z' = A z + B (g(t) + rho),   A = [[0, I], [-M^-1 K, -M^-1 C]],   B = [[0], [I]].
+
+The tabulated part. Over a step [t0, t1] of length h, with g_c held to first order (linear
+between its values g0, g1 at the ends; exact for base accelerations and inputs linear in time),
+the exact solution of z' = A z + B g is
 
     z1 = Phi z0 + G0 g0 + G1 (g1 - g0) + J,
-    Phi = e^{A h},   G0 = int_0^h e^{A s} ds B,   G1 = int_0^h e^{A (h - s)} (s / h) ds B,
+    Phi = e^{A h},   G0 = int_0^h e^{A s} ds B = h phi_1(h A) B,
+    G1 = int_0^h e^{A (h - s)} (s / h) ds B = h phi_2(h A) B,
 
-(the linear equations give the acceleration at the step's end as qdd1 = A2 z1 + g(t1)),
+(phi_1, phi_2 the exponential integrators' phi functions), and the step's jump adds
+J = int_{t_B}^{t1} e^{A (t1 - s)} ds B g_B = G0(tau) g_B (tau = t1 - t_B) in the step that
+contains t_B, G0 g_B in every later one, nothing before: the jump is placed exactly, wherever t_B
+falls between steps. Phi, G0 and G1 come from one matrix exponential of an augmented matrix (Van
+Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23, 1978):
+expm([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Phi, G0, G1], [0, I, I], [0, 0, I]].
+With g = Gw w + gk + H(t - t_B) gB (Gw, gk, gB from the model's compiled ``exp_forcing``: the
+forcing at rest with its exact Jacobians; M g = f solved once) the step is all matrices,
 
-and the step's jump adds J = int_{t_B}^{t1} e^{A (t1 - s)} ds B g_B = G0(tau) g_B (tau = t1 - t_B)
-in the step that contains t_B, G0 g_B in every later one, nothing before: the jump is placed
-exactly, wherever t_B falls between steps. Phi, G0 and G1 come from one matrix exponential of an
-augmented matrix (Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC 23,
-1978): expm([[A h, B h, 0], [0, 0, I], [0, 0, 0]]) = [[Phi, G0, G1], [0, I, I], [0, 0, I]].
+    z_k = Phi z_{k-1} + W0 w_{k-1} + W1 w_k + c + J_k,   W0 = (G0 - G1) Gw,  W1 = G1 Gw,  c = G0 gk.
 
-Tabulated for the compiled loop. With A fixed and omega = alpha = 0, the forcing is affine in
-the inputs w (the entries of [b, u] it depends on: the base's translation and acceleration, the tip
-input) and jumps at t_B: g(t) = Gw w(t) + gk + H(t - t_B) gB, with Gw, gk, gB from the model's
-compiled ``exp_forcing`` (the forcing f at rest with its exact Jacobians; g = M^-1 f solved once).
-Then the step is all matrices,
+Without a remainder, G0 and G1 are needed only on the m + 2 directions [Gw, gk, gB], so the Van
+Loan matrix is built with B [Gw, gk, gB] in place of B (size n + 2 (m + 2), not 2 n: for 8
+elements 112, not 192).
 
-    z_k = Phi z_{k-1} + W0 w_{k-1} + W1 w_k + c + J_k,   W0 = (G0 - G1) Gw,  W1 = G1 Gw,  c = G0 gk,
+The remainder, rho(t, z) = M^-1 f(t, z, b, u) - A2 z - g(t) (A2 = the rows [-M^-1 K, -M^-1 C]; f
+from the compiled ``exp_force``), is what the tabulation misses: the centrifugal, Coriolis and
+Euler terms and the turning of gravity and base acceleration in f when the base rotates; for a
+model with other loads or a force that depends on time otherwise, whatever of theirs is not the
+linear part (``layout["exp_remainder_every_step"]``). It is integrated by the second-order
+exponential Runge-Kutta step of Cox and Matthews (ETD2RK; J. Comput. Phys. 176:430-455, 2002;
+Hochbruck and Ostermann, Acta Numerica 19:209-286, 2010, whose stiff order conditions it meets at
+order 2), around the exact step above:
 
-where G0 and G1 are needed only on the m + 2 directions [Gw, gk, gB], so the Van Loan matrix is
-built with B [Gw, gk, gB] in place of B (size n + 2 (m + 2), not 2 n: for 8 elements 112, not 192);
+    a   = z_k + G0 rho(t_{k-1}, z_{k-1}),          (z_k: the tabulated step)
+    z_k <- a + G1 (rho(t_k, a) - rho(t_{k-1}, z_{k-1})),
 
-and at output samples qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB (exact: the equations are
-linear), then y_k from the compiled ``exp_out`` (the reaction moment is bilinear in q and the base
-acceleration: evaluated, never tabulated). The setup (:class:`ExponentialStep`) depends on p, h, t0
-and the base orientation only and is done once per run or Stepper (SciPy's ``expm``, scaling and
-squaring); the loop over steps (``needlegen_exp_steps`` in ``needlegen/codegen/c/exponential.c``,
-compiled into the model's library) is one call for a whole run or a haptic tick. The error of the
-scheme is the first-order hold of w alone: zero for a fixed base, O(h^2) in the forcing of a
-smoothly moving one, with no phase error at any step.
+with G0 and G1 on every direction of B. The stiff linear part stays exact (no phase error at any
+step, A-stable); the error is O(h^2) in the remainder alone, which is small and smooth for a base
+turning at rates well below the shaft's frequencies: rocking by 0.3 sin(2 pi t) rad, 1e-6 of the
+peak force at h = 1 ms (tests/test_exponential.py). The remainder is explicit: a base spinning
+so fast that h times its rate approaches 1 needs a smaller step (the divergence test stops it).
+The step is skipped where the base does not rotate at both ends (rho = 0 there), so a base at
+rest pays nothing for it.
+
+At output samples qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB + rho(t_k, z_k) (exact: M qdd =
+f), then y_k from the compiled ``exp_out`` (the reaction moment is bilinear in q and the base
+acceleration: evaluated, never tabulated). The setup (:class:`ExponentialStep`) depends on p, h,
+t0 and the base's initial orientation only and is done once per run or Stepper (SciPy's
+``expm``, scaling and squaring); the loop over steps (``needlegen_exp_steps`` in
+``needlegen/codegen/c/exponential.c``, compiled into the model's library) is one call for a
+whole run or a haptic tick.
 """
 
 from __future__ import annotations
@@ -65,7 +89,7 @@ __all__ = ["ExponentialStep", "InputBuffer", "supports_exponential", "van_loan",
 
 
 def supports_exponential(model: Model) -> bool:
-    """Whether the model has the exponential step (linear elastic equations, only the standard loads)."""
+    """Whether the model has the exponential step (linear elastic equations; loads without states)."""
     return "exp_out" in model.meta["functions"]
 
 
@@ -107,10 +131,11 @@ def _rotates(b: np.ndarray) -> bool:
 
 
 def rotation_refused(t: float) -> CaseError:
-    """The error of a base that rotates under the exponential step."""
+    """The error of a base that rotates under an exponential step set up without the remainder."""
     return CaseError(
         f"step to t = {t:.6g} s: the base rotates (omega or alpha is not zero, or its orientation changed), "
-        "which the exponential step does not model; use integrator='generalised-alpha'"
+        "and this exponential step was set up for a base that does not (rotation=False); set it up with "
+        "rotation=True"
     )
 
 
@@ -146,44 +171,60 @@ class ExponentialStep:
     b = InputBuffer("The base kinematics (24,) of the next tick's end.")
     u = InputBuffer("The tip input (3,) [N] in F of the next tick's end.")
 
-    def __init__(self, model: Model, p, h: float, t0: float, q0, qd0, b0, u0):
+    def __init__(self, model: Model, p, h: float, t0: float, q0, qd0, b0, u0, rotation: bool = True):
         if not supports_exponential(model):
             raise CaseError(
-                f"model {model.model_id} has no exponential step (it has load plugins or nonlinear elastic "
-                "equations): use integrator='generalised-alpha'"
+                f"model {model.model_id} has no exponential step (its equations are nonlinear or its loads "
+                "have internal states): use integrator='generalised-alpha'"
             )
         nf, n = model.nf, 2 * model.nf
         p = np.asarray(p, float).ravel()
         b0 = np.asarray(b0, float).ravel()
         u0 = np.asarray(u0, float).ravel()
-        if _rotates(b0):
+        every = bool(model.layout.get("exp_remainder_every_step", False))
+        rem = 2 if every else (1 if rotation else 0)  # the loop's remainder: never, where it rotates, always
+        if rem == 0 and _rotates(b0):
             raise rotation_refused(t0)
         self.h, self.t0 = float(h), float(t0)
+        # the constant part: the equations at b0's orientation, not rotating (omega = alpha = 0)
+        bs = b0.copy()
+        bs[15:18] = bs[21:24] = 0.0
         z = np.zeros(nf)
-        jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=b0, p=p)
+        jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p)
         A = np.zeros((n, n))
         A[:nf, nf:] = np.eye(nf)
         A[nf:, :nf] = jac["dqdd_dq"]
         A[nf:, nf:] = jac["dqdd_dqd"]
-        # the forcing at rest, tabulated: g = Gw w + gk + H(t - t_B) gB (before the jump: H = 0)
+        # the forcing at rest, tabulated: g = Gw w + gk + H(t - t_B) gB, from its values just before
+        # and just after t_B (one ulp either side: what else depends on time has not moved)
         t_B = float(p[model.params.index["t_B"]])
         zero3 = np.zeros(3)
-        before = model.evaluate("exp_forcing", t=t_B - 1.0, b=b0, p=p, u=zero3)
-        after = model.evaluate("exp_forcing", t=t_B + 1.0, b=b0, p=p, u=zero3)
+        before = model.evaluate("exp_forcing", t=np.nextafter(t_B, -np.inf), b=bs, p=p, u=zero3)
+        after = model.evaluate("exp_forcing", t=np.nextafter(t_B, np.inf), b=bs, p=p, u=zero3)
         J = np.hstack([before["df_db"], before["df_du"]])
         live = [j for j in _CANDIDATES if np.any(J[:, j] != 0.0)]
         self.live = tuple(live)  #: the entries of [b, u] that make the inputs w
         m = len(live)
         f_before = before["f"].ravel()
-        fk = f_before - J[:, live] @ np.concatenate([b0, zero3])[live]
+        fk = f_before - J[:, live] @ np.concatenate([bs, zero3])[live]
         Mff = model.evaluate("elastic_matrices", q=z, p=p)["Mff"]
         g = np.linalg.solve(Mff, np.column_stack([J[:, live], fk, after["f"].ravel() - f_before]))
         Gw, gk, gB = g[:, :m], g[:, m], g[:, m + 1]
-        # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential of
-        # size n + 2 (m + 2) gives G0 and G1 applied to them
         F = np.zeros((n, m + 2))
         F[nf:] = np.column_stack([Gw, gk, gB])
-        Phi, G0F, G1F = van_loan(A, F, self.h)
+        if rem:
+            # the remainder takes any acceleration: G0 and G1 on every direction B (n + 2 nf), and
+            # the forcing's from them
+            Bv = np.zeros((n, nf))
+            Bv[nf:] = np.eye(nf)
+            Phi, G0B, G1B = van_loan(A, Bv, self.h)
+            G0F, G1F = G0B @ F[nf:], G1B @ F[nf:]
+            extra = [np.linalg.inv(Mff), G0B, G1B]
+        else:
+            # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential
+            # of size n + 2 (m + 2) gives G0 and G1 applied to them
+            Phi, G0F, G1F = van_loan(A, F, self.h)
+            extra = []
         # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
         # came before the run, every step takes all of it); the loops mend the floor's rounding
         kj = math.floor((t_B - t0) / h) + 1
@@ -195,24 +236,32 @@ class ExponentialStep:
         jump = G0F[:, m + 1]  # G0 gB
         within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
         self.Phi, self.A2, self.Gw, self.gk, self.gB, self.k_jump = Phi, A[nf:].copy(), Gw, gk, gB, kj
+        self.remainder = rem  #: 0: none (a rotating base is refused), 1: where the base rotates, 2: always
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
         blocks = [np.hstack([Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + jump, c + within]
-        blocks += [A[nf:], Gw, gk, gB, b0[3:12]]
+        blocks += [A[nf:], Gw, gk, gB, bs[3:12]]
         runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
-        self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks] + [np.array([t0, h, t_B, runaway])])
+        tail = [np.array([t0, h, t_B, runaway]), *extra]
+        self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks + tail])
         self.ny = int(model.meta["functions"]["exp_out"]["outputs"][0]["shape"][0])
-        self._dims = np.array([n, nf, m, self.ny, kj, *live], dtype=np.int64)
-        # the loop's state: k | z | w of the last step | scratch (w_k, z_k, qdd_k)
-        self._st = np.zeros(1 + n + m + m + n + nf)
+        self._dims = np.array([n, nf, m, self.ny, kj, rem, *live], dtype=np.int64)
+        # the loop's state: k | z | w of the last step | w_k | [b, u] of the last step | scratch
+        # (z_k, qdd_k, [b, u]_k, r0, r1)
+        self._st = np.zeros(1 + n + 2 * m + 27 + n + nf + 27 + 2 * nf)
         self._st[1 : 1 + nf], self._st[1 + nf : 1 + n] = np.asarray(q0, float).ravel(), np.asarray(qd0, float).ravel()
-        self._st[1 + n : 1 + n + m] = np.concatenate([b0, u0])[live]
+        bu0 = np.concatenate([b0, u0])
+        self._st[1 + n : 1 + n + m] = bu0[live]
+        self._st[1 + n + 2 * m : 1 + n + 2 * m + 27] = bu0
         self._n, self._m = n, m
         out = model.new_cfunction("exp_out")
         out.set("p", p)
-        self._out = out
+        force = model.new_cfunction("exp_force")
+        force.set("p", p)
+        self._out, self._force = out, force  # own the buffers the loop's struct points into
         self._fn = model.driver("needlegen_exp_steps")
         self._b, self._u = b0.copy(), u0.copy()  # the next tick's end inputs (the loop holds their addresses)
         self.y = np.zeros(self.ny + 1)  #: the outputs of the last tick: y, then 0 (the residual slot)
+        vp = ctypes.c_void_p
         self._x = _Exp(
             dims=self._dims.ctypes.data,
             S=self._S.ctypes.data,
@@ -224,11 +273,16 @@ class ExponentialStep:
             every=1,
             Y=self.y.ctypes.data,
             Z=None,
-            out=ctypes.cast(out.fn, ctypes.c_void_p),
-            arg=ctypes.cast(out.arg, ctypes.c_void_p),
-            res=ctypes.cast(out.res, ctypes.c_void_p),
+            out=ctypes.cast(out.fn, vp),
+            arg=ctypes.cast(out.arg, vp),
+            res=ctypes.cast(out.res, vp),
             iw=out.iw.ctypes.data,
             w=out.w.ctypes.data,
+            force=ctypes.cast(force.fn, vp),
+            farg=ctypes.cast(force.arg, vp),
+            fres=ctypes.cast(force.res, vp),
+            fiw=force.iw.ctypes.data,
+            fw=force.w.ctypes.data,
         )
         self._ptr = ctypes.byref(self._x)
         self._tick_key = (1, 1)
@@ -298,4 +352,5 @@ class _Exp(ctypes.Structure):
         *((name, ctypes.c_void_p) for name in ("dims", "S", "st", "B", "U")),
         *((name, ctypes.c_longlong) for name in ("N", "mode", "every")),
         *((name, ctypes.c_void_p) for name in ("Y", "Z", "out", "arg", "res", "iw", "w")),
+        *((name, ctypes.c_void_p) for name in ("force", "farg", "fres", "fiw", "fw")),
     ]

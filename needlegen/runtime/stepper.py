@@ -36,11 +36,11 @@ class Stepper:
     last step's, or held) and returns the tick's last y.
 
     ``integrator="generalised-alpha"``: the compiled ``step``; the state :attr:`x` is
-    ``model.layout["x"]``. ``"exponential"`` (a model without load plugins on a base that does not
-    rotate; :mod:`needlegen.runtime.exponential`): the exact step, set up once here; :attr:`x` is
-    [q, qd]. A Stepper is one trajectory and owns its buffers: use one per thread; a step called
-    while another thread's step on the same Stepper runs raises
-    :class:`~needlegen.errors.ConcurrentUseError`.
+    ``model.layout["x"]``. ``"exponential"`` (a linear model, loads without states;
+    :mod:`needlegen.runtime.exponential`): the exponential step (exact while the base does not
+    rotate), set up once here; :attr:`x` is [q, qd]. A Stepper is one trajectory and owns its
+    buffers: use one per thread; a step called while another thread's step on the same Stepper runs
+    raises :class:`~needlegen.errors.ConcurrentUseError`.
     """
 
     b = InputBuffer("The base kinematics (24,) of the next step or tick's end (write into it, or assign).")

@@ -42,14 +42,15 @@ def simulate(
     ``inputs`` (n_steps + 1, 3) [N]: optional tip force in F at every internal step time.
     ``trajectory``: a :class:`~needlegen.simulation.trajectory.Trajectory` replacing the case's base motion.
     ``integrator`` (default: the case's): ``"generalised-alpha"`` (compiled batches of steps, any
-    base), ``"exponential"`` (exact for a base that does not rotate, any step;
-    :mod:`needlegen.runtime.exponential`) or ``"auto"`` (exponential where it applies).
+    base, any model), ``"exponential"`` (linear models whose loads have no states: exact for a base that
+    does not rotate, any step; the rotation's share of the forcing to second order;
+    :mod:`needlegen.runtime.exponential`) or ``"auto"`` (exponential where the model has it).
     ``progress(done, total)``: called with the steps done after every batch of steps.
     Raises :class:`DivergenceError` naming the time and state if a step fails; a run that would
     not fit in memory is refused before it starts (:func:`~needlegen.simulation.run.check_size`).
     """
     run = prepare(model, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
-    if resolve_integrator(model, run.traj, integrator or run.case.integrator) == "exponential":
+    if resolve_integrator(model, integrator or run.case.integrator) == "exponential":
         return _simulate_exponential(model, run, progress)
     p, times = run.p, run.times
     b0 = run.traj.kinematics(times[:1])[0]
@@ -84,22 +85,21 @@ def _result(model: Model, run, X: np.ndarray, Y: np.ndarray, info: dict) -> Simu
     )
 
 
-def resolve_integrator(model: Model, traj: Trajectory, name: str) -> str:
-    """The integrator a run uses: ``name``, checked against the model and the base motion; ``"auto"``:
-    the exponential step where it applies (a model without load plugins, a base that does not rotate)."""
+def resolve_integrator(model: Model, name: str) -> str:
+    """The integrator a run uses: ``name``, checked against the model; ``"auto"``: the exponential
+    step where the model has it (linear, loads without states), else generalised-alpha."""
     from ..errors import CaseError
     from ..runtime.exponential import supports_exponential
 
     if name not in INTEGRATORS:
         raise CaseError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {name!r}")
-    fits = supports_exponential(model) and not traj.rotates
+    fits = supports_exponential(model)
     if name == "auto":
         return "exponential" if fits else "generalised-alpha"
     if name == "exponential" and not fits:
-        why = "its base rotates" if traj.rotates else f"model {model.model_id} has load plugins or nonlinear equations"
         raise CaseError(
-            f"the exponential step is for linear models on a base that does not rotate; {why}: use "
-            "integrator='generalised-alpha' (or 'auto')"
+            f"the exponential step is for linear models whose loads have no states; model {model.model_id} has "
+            "nonlinear equations or load states: use integrator='generalised-alpha' (or 'auto')"
         )
     return name
 
@@ -112,7 +112,7 @@ def _simulate_exponential(model: Model, run, progress) -> SimulationResult:
     times, every, p = run.times, run.every, run.p
     B = run.traj.kinematics(times[:1])
     x0 = model.initial_state(times[0], run.q0, run.qd0, B[0], p, run.U[0])
-    st = ExponentialStep(model, p, run.dt, times[0], run.q0, run.qd0, B[0], run.U[0])
+    st = ExponentialStep(model, p, run.dt, times[0], run.q0, run.qd0, B[0], run.U[0], rotation=run.traj.rotates)
     rows = run.n // every + 1
     X, Y = np.empty((rows, 2 * model.nf)), np.empty((rows, st.ny + 1))
     X[0] = x0[: 2 * model.nf]
