@@ -399,8 +399,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument(
         "--integrator",
         choices=("auto", "generalised-alpha", "exponential"),
-        help="fixed-step scheme (default: the case's, generalised-alpha): exponential is exact at any step for a "
-        "base that does not rotate; auto picks it where it applies",
+        help="fixed-step scheme (default: the case's, auto): exponential (linear models, loads without states) is "
+        "exact at any step for a base that does not rotate and second order in what rotation adds; auto picks it "
+        "where the model has it, generalised-alpha elsewhere",
     )
     s.add_argument("--reference", action="store_true", help="use the tight-tolerance reference integrator")
     s.add_argument("--out", default="results", help="output folder")

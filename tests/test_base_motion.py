@@ -55,16 +55,22 @@ def _first_modes(m):
     return q
 
 
-def test_undamped_fixed_base_energy_is_conserved_by_the_trapezoidal_member(basis_model):
+@pytest.mark.parametrize("integrator,dt", [("generalised-alpha", 1e-4), ("exponential", 1e-3)])
+def test_undamped_fixed_base_energy_is_conserved(basis_model, integrator, dt):
+    """By the trapezoidal member of generalised-alpha (rho_inf = 1), and by the exponential step
+    (the exact flow of the linear equations) at one step per millisecond."""
     m = basis_model
     p = m.parameters(mu=0.0, kappa=0.0, F_B=0.0)
     q0 = _deflected(m)
     case = ng.Case(
-        name="free", t_end=1.0, dt=1e-4, output_dt=1e-3, rho_inf=1.0, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
+        name="free", t_end=1.0, dt=dt, output_dt=1e-3, rho_inf=1.0, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
     )
-    res = m.simulate(case, q0=q0)
+    res = m.simulate(case, q0=q0, integrator=integrator)
+    assert res.info["method"] == integrator
     E, _ = _energy(m, res, case, p)
-    assert np.max(np.abs(E / E[0] - 1)) < 1e-10
+    # the exponential step's only error is the round-off of e^{A h} (about 1e-13 a step for the
+    # elements' kHz modes, accumulated over 1000 steps)
+    assert np.max(np.abs(E / E[0] - 1)) < (1e-10 if integrator == "generalised-alpha" else 1e-9)
 
 
 def test_numerical_dissipation_vanishes_at_the_scheme_order(basis_model):
@@ -77,7 +83,7 @@ def test_numerical_dissipation_vanishes_at_the_scheme_order(basis_model):
         case = ng.Case(
             name="free", t_end=0.5, dt=dt, output_dt=1e-3, rho_inf=0.8, params={"mu": 0.0, "kappa": 0.0, "F_B": 0.0}
         )
-        res = m.simulate(case, q0=q0)
+        res = m.simulate(case, q0=q0, integrator="generalised-alpha")
         E, _ = _energy(m, res, case, p)
         errs.append(abs(E[-1] / E[0] - 1))
     orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
@@ -102,7 +108,7 @@ def test_power_balance_with_a_moving_rotating_base(basis_model):
             position=("0.01*sin(3*t)", "0.02*(1 - cos(5*t))", "0.05*sin(2*pi*2*t)"),
             euler_zyx=("0.3*sin(2*pi*t)", "0.2*sin(3*t)", "0.1*t"),
         )
-        res = m.simulate(case)
+        res = m.simulate(case, integrator="generalised-alpha")
         E, B = _energy(m, res, case, p)
         A = B[:, 3:12].reshape(-1, 3, 3)
         omega_F = np.einsum("nij,nj->ni", A, B[:, 15:18])

@@ -61,7 +61,7 @@ def test_12_plus_12_modes_stable_and_accurate_at_1ms(models):
 
 def test_single_step_path_reproduces_the_batch_path(model4):
     case = ng.cases.paper_moving()
-    res = model4.simulate(case, dt=1e-4, output_dt=1e-4, t_end=1.2)
+    res = model4.simulate(case, dt=1e-4, output_dt=1e-4, t_end=1.2, integrator="generalised-alpha")
     p = model4.parameters(case.params)
     B = case.trajectory().kinematics(res.t)
     st = model4.stepper(p=p, dt=1e-4, rho_inf=case.rho_inf, b0=B[0])
@@ -79,8 +79,10 @@ def test_tip_input_force_in_F_equals_the_step_load(model4):
     t = np.arange(n + 1) * case.dt
     U = np.zeros((n + 1, 3))
     U[:, 2] = 0.05 * np.where(t > 1.0, 1.0, np.where(t == 1.0, 0.5, 0.0))
-    a = model4.simulate(case, inputs=U)
-    b = model4.simulate(ng.cases.paper_fixed(F_B=0.05))
+    # generalised-alpha samples both at the step times (the exponential step places the load's jump
+    # exactly and holds the input to first order across its step, so there they differ by design)
+    a = model4.simulate(case, inputs=U, integrator="generalised-alpha")
+    b = model4.simulate(ng.cases.paper_fixed(F_B=0.05), integrator="generalised-alpha")
     np.testing.assert_allclose(a.F, b.F, atol=1e-12)
 
 

@@ -165,7 +165,9 @@ def test_a_failed_substep_leaves_the_state_of_the_last_good_one(model4):
     ex = model4.stepper(dt=1e-3, integrator="exponential")
     ex.tick(substeps=2)
     good = ex.x.copy()
-    with pytest.raises(ng.DivergenceError, match=r"t = 0\.003 s failed: a value is not finite"):
+    with pytest.raises(
+        ng.DivergenceError, match=r"diverged at t = 0\.003 s \(step 3, dt = 0\.001 s\): a value is not finite"
+    ):
         ex.tick(None, [0.0, np.inf, 0.0], substeps=4)  # u_y: the forcing sees it
     np.testing.assert_array_equal(ex.x, good)
     assert ex.k == 2

@@ -17728,4 +17728,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a2ca18f7f2ca6b7cdc2e737801b177daa479f2003d07936f789721b32a2e9d6e\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"1b8ec7ae522b8b24d04974a39b0d8a7d9f23f34d18a41b1e16c5d51ab6ed3e12\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e9fa9d548a72fd940994140d5d6d2ae60753db912e1141c92589b7880f4d057f\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"1dc87e80d4caeb44a604da976659befe38d10b7eaaab0d2a7cef80486086ab80\"}"; }

@@ -33020,4 +33020,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2930019551e3f418cda076fd95ad281012c18f909fcd6c01e14a41dabb54a280\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"62a643266db2d23b1d6fb01767aed4a7212b1463b81f5a96c0112dc751cdd356\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"32e9785ef4300c31b106508f06d8952e8bc74893c899ab334d5e412e475ec583\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"09483704a508ac8b1313fc6c0494ea2a378d9699f10e82db478204a63df0aae5\"}"; }

@@ -3552,4 +3552,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"aa0d79ded78f3a29bfe68c5ed0f198b56c14546c5255dff03237c9ef5462c476\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"28bf2893327efecc3986312b1816b1100e5483d542dc6f4ceaf09911bade9016\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dd3e5c52cbcb57634e079a21e184dbb1b17be7952f91c7e013872eb6e718f0bc\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"47a54d0ba711079f077411a717634b0dcfcaeec3455bc5a5b20f223bed14bf4f\"}"; }

@@ -4201,4 +4201,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ce4761b49c815a1a236ceb77a06598a455903dd0b5a17d4051097734641b4b51\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"d673cf77b3a3fb46aaf1f696e4c8d0ccc36dd702492628880469c347ec0d0b40\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3599a131ebe02f02cfed2c6c73e05a6f00b6dd3155aa1b7b1dc3408490849f32\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"63d39ed80cdfbd05e51efa1af2c4dc49c603e40b702b5204a771bab0a8650713\"}"; }

@@ -5692,4 +5692,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d9629ca4e5aacdb6790aea59e9b63f7687d4f4e89db9458c4c29b60ac88becfe\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"258d8d2593c99e3afd421be9aaa655d98d874463d3d0adb35ca65506e67c5d15\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"cce7e9596ac0336c43f10866196b553bf0f0d6412d88a4a9a2bd1374bb3696b9\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7cdd7cf30f49b318372faeff4ed43e38aea57a1dc471859fbbbbd0a95595e56c\"}"; }

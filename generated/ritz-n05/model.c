@@ -6437,4 +6437,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c4ca8b8ee2f4ce62c5b8802dd84553083c43d7c59dbb1c854a52b98e7426cb6d\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"716049f2729504f2a4cfb83a587cf00a077978c1d078e8be1cd5deab5215fde6\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3aefa0d11c9ee705e1f8ee526aecf2a99c8eea0879f2adcab1e7a74e1abbe65b\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"57c92ab8ba888f94e819525e03e5233ab562ef31f680f7fc84fb2065d3dc0f2f\"}"; }

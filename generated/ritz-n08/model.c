@@ -8681,4 +8681,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9c701e0da8e72d87864af7f0f41200d59ca940edc2778f17c2430b2bda89b1f4\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"64287973881003c1112d5c9935565d6d031fcf2800ae43f9a731a22c62cc72ab\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"69c75f83e98b00c0767c0508c4c52c3f97ac34553f0c4186c8cb7e1205471a23\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"b99c156e9c1d9806acdb58633b2a20dc959c30b9b8ce2247fc9a6e7c49359737\"}"; }

@@ -11677,4 +11677,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"bf0ef7ddf7d9a8476916f0e1ca0cd353529253695a97615af61b8d670b7bad18\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"2d1548daccee55c147717efcc5794b4267553d7b777892cd02b37fa1e3d3cb71\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9eff5d341166b4ab772df4708bf2090dd9158c62c1f30b2c3dc7352a41704c2a\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"ac252c05d25b911654c6ebd37d51312c7f38fd3f80f6bb2fc4d14a7e02cd7858\"}"; }

@@ -724,6 +724,8 @@ def _exponential_functions(r, out_f: ca.Function, syms) -> list:
     ``exp_force(t, q, qd, b, p, u) -> f``: the generalised force -r(t, q, qd, 0, b, p, u) at a state
     (M is constant for a prescribed base: M qdd = f), whose part the tabulation misses (what the
     base's rotation adds) the loop integrates as a remainder on a rotating base.
+    ``exp_out_jac``: the exact Jacobians of ``exp_out`` in q, qd, qdd and p (the outputs'
+    sensitivities, :mod:`needlegen.simulation.exp_sensitivity`).
     """
     t, q, qd, qdd, b, p, u = syms
     rest = ca.vertcat(q, qd, qdd)
@@ -738,4 +740,13 @@ def _exponential_functions(r, out_f: ca.Function, syms) -> list:
     f_state = -ca.substitute(r, qdd, ca.DM.zeros(qdd.shape))
     force = ca.Function("exp_force", [t, q, qd, b, p, u], [f_state], ["t", "q", "qd", "b", "p", "u"], ["f"])
     names = ["t", "q", "qd", "qdd", "b", "p", "u"]
-    return [ca.Function("exp_out", out_f.sx_in(), out_f.call(out_f.sx_in()), names, ["y"]), forcing, force]
+    ins = out_f.sx_in()
+    y = out_f.call(ins)[0]
+    jac = ca.Function(
+        "exp_out_jac",
+        ins,
+        [ca.jacobian(y, v) for v in (ins[1], ins[2], ins[3], ins[5])],
+        names,
+        ["dy_dq", "dy_dqd", "dy_dqdd", "dy_dp"],
+    )
+    return [ca.Function("exp_out", ins, [y], names, ["y"]), forcing, force, jac]

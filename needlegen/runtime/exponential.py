@@ -75,6 +75,7 @@ from __future__ import annotations
 import ctypes
 import math
 import operator
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -85,7 +86,16 @@ from .divergence import RUNAWAY_LENGTHS, one_line
 if TYPE_CHECKING:
     from .model import Model
 
-__all__ = ["ExponentialStep", "InputBuffer", "supports_exponential", "van_loan", "rotation_refused", "whole_substeps"]
+__all__ = [
+    "ExpSetup",
+    "ExponentialStep",
+    "exponential_setup",
+    "InputBuffer",
+    "supports_exponential",
+    "van_loan",
+    "rotation_refused",
+    "whole_substeps",
+]
 
 
 def supports_exponential(model: Model) -> bool:
@@ -157,15 +167,116 @@ class InputBuffer:
         getattr(obj, self.slot)[:] = value
 
 
+@dataclass
+class ExpSetup:
+    """The exponential step's matrices for parameters p, step h from t0 at a base orientation (module
+    docstring): what the compiled loop reads, and what its sensitivities differentiate."""
+
+    h: float
+    t0: float
+    t_B: float
+    live: tuple[int, ...]  #: the entries of [b (24), u (3)] that make the inputs w
+    remainder: int  #: 0: none (a rotating base is refused), 1: where the base rotates, 2: every step
+    bs: np.ndarray  #: the base kinematics of the tabulation (b0, omega = alpha = 0)
+    A: np.ndarray  #: (n, n) the first-order system's matrix at bs
+    F: np.ndarray  #: (n, m + 2) B [Gw, gk, gB]
+    Mff: np.ndarray  #: (nf, nf) the elastic mass matrix
+    Phi: np.ndarray  #: e^{A h}
+    G0F: np.ndarray  #: G0 applied to F (n, m + 2)
+    G1F: np.ndarray  #: G1 applied to F
+    G0B: np.ndarray | None  #: G0 on every direction of B (n, nf), with a remainder
+    G1B: np.ndarray | None
+    k_jump: int  #: the step (t_{k-1}, t_k] that holds t_B
+    tau: float  #: t_{k_jump} - t_B [s]
+    within: np.ndarray  #: the tip step's share of its own step, G0(tau) gB
+
+    @property
+    def m(self) -> int:
+        return len(self.live)
+
+    @property
+    def A2(self) -> np.ndarray:
+        return self.A[self.A.shape[0] // 2 :]
+
+
+def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.ndarray, rotation: bool) -> ExpSetup:
+    """The step's matrices (module docstring): the forcing tabulated at b0's orientation, not rotating;
+    with a remainder where the base rotates (``rotation``) or at every step (the model's
+    ``exp_remainder_every_step``)."""
+    nf, n = model.nf, 2 * model.nf
+    every = bool(model.layout.get("exp_remainder_every_step", False))
+    rem = 2 if every else (1 if rotation else 0)
+    # the constant part: the equations at b0's orientation, not rotating (omega = alpha = 0)
+    bs = b0.copy()
+    bs[15:18] = bs[21:24] = 0.0
+    z = np.zeros(nf)
+    jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p)
+    A = np.zeros((n, n))
+    A[:nf, nf:] = np.eye(nf)
+    A[nf:, :nf] = jac["dqdd_dq"]
+    A[nf:, nf:] = jac["dqdd_dqd"]
+    # the forcing at rest, tabulated: g = Gw w + gk + H(t - t_B) gB: the jump from its values just
+    # before and just after t_B (one ulp either side: what else depends on time has not moved), the
+    # rest at t0 (exact there; what else depends on time is the remainder's)
+    t_B = float(p[model.params.index["t_B"]])
+    zero3 = np.zeros(3)
+    with np.errstate(all="ignore"):
+        before = model.evaluate("exp_forcing", t=np.nextafter(t_B, -np.inf), b=bs, p=p, u=zero3)
+        after = model.evaluate("exp_forcing", t=np.nextafter(t_B, np.inf), b=bs, p=p, u=zero3)
+        start = model.evaluate("exp_forcing", t=t0, b=bs, p=p, u=zero3)
+        fB = after["f"].ravel() - before["f"].ravel()
+        if rem == 2 and not np.all(np.isfinite(fB)):
+            fB = np.zeros(nf)  # a load that overflows at t_B: the remainder carries all of it
+        J = np.hstack([start["df_db"], start["df_du"]])
+        live = [j for j in _CANDIDATES if np.any(J[:, j] != 0.0)]
+        m = len(live)
+        H0 = 1.0 if t0 > t_B else (0.0 if t0 < t_B else 0.5)
+        fk = start["f"].ravel() - H0 * fB - J[:, live] @ np.concatenate([bs, zero3])[live]
+        Mff = model.evaluate("elastic_matrices", q=z, p=p)["Mff"]
+        parts = [A, J, fk, fB, Mff]
+        if not all(np.all(np.isfinite(a)) for a in parts):
+            raise ParameterError(
+                f"the exponential step's setup at t0 = {t0:g} s is not finite (the equations or the forcing at "
+                "rest overflow, or a parameter is not a number): check the parameters and loads"
+            )
+        g = np.linalg.solve(Mff, np.column_stack([J[:, live], fk, fB]))
+    F = np.zeros((n, m + 2))
+    F[nf:] = g
+    G0B = G1B = None
+    if rem:
+        # the remainder takes any acceleration: G0 and G1 on every direction of B (n + 2 nf), and
+        # the forcing's from them
+        Bv = np.zeros((n, nf))
+        Bv[nf:] = np.eye(nf)
+        Phi, G0B, G1B = van_loan(A, Bv, h)
+        G0F, G1F = G0B @ g, G1B @ g
+    else:
+        # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential of
+        # size n + 2 (m + 2) gives G0 and G1 applied to them
+        Phi, G0F, G1F = van_loan(A, F, h)
+    # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
+    # came before the run, every step takes all of it); the loops mend the floor's rounding
+    kj = math.floor((t_B - t0) / h) + 1
+    while t0 + (kj - 1) * h > t_B:
+        kj -= 1
+    while t0 + kj * h <= t_B:
+        kj += 1
+    tau = t0 + kj * h - t_B
+    jump = G0F[:, m + 1]  # G0 gB
+    within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
+    return ExpSetup(h, t0, t_B, tuple(live), rem, bs, A, F, Mff, Phi, G0F, G1F, G0B, G1B, kj, tau, within)
+
+
 class ExponentialStep:
-    """The exponential step of one run: its setup (module docstring) and state, advanced by the
-    model's compiled loop, a whole run (:meth:`run`) or a haptic tick (:meth:`tick`) per call.
+    """The exponential step of one run: its setup (:func:`exponential_setup`) and state, advanced by
+    the model's compiled loop, a whole run (:meth:`run`) or a haptic tick (:meth:`tick`) per call.
 
     Built for parameters ``p``, step ``h`` [s] from ``t0`` [s] and the initial state (q0, qd0) with
-    the base kinematics b0 (24,) and tip input u0 (3,) [N] at t0; b0's orientation is the run's
-    (it must not change, and omega and alpha must stay zero). The state :attr:`z` = [q, qd] and the
-    step count :attr:`k` (t_k = t0 + k h). One instance is one trajectory (its buffers are the
-    loop's state): not for concurrent use.
+    the base kinematics b0 (24,) and tip input u0 (3,) [N] at t0. ``rotation``: set up the
+    remainder for a base that rotates (else a rotating base is refused: a run whose base does not
+    rotate saves the larger setup). The state :attr:`z` = [q, qd] and the step count :attr:`k`
+    (t_k = t0 + k h). One instance is one trajectory (its buffers are the loop's state): not for
+    concurrent use.
     """
 
     b = InputBuffer("The base kinematics (24,) of the next tick's end.")
@@ -181,67 +292,22 @@ class ExponentialStep:
         p = np.asarray(p, float).ravel()
         b0 = np.asarray(b0, float).ravel()
         u0 = np.asarray(u0, float).ravel()
-        every = bool(model.layout.get("exp_remainder_every_step", False))
-        rem = 2 if every else (1 if rotation else 0)  # the loop's remainder: never, where it rotates, always
-        if rem == 0 and _rotates(b0):
+        if not rotation and not model.layout.get("exp_remainder_every_step", False) and _rotates(b0):
             raise rotation_refused(t0)
         self.h, self.t0 = float(h), float(t0)
-        # the constant part: the equations at b0's orientation, not rotating (omega = alpha = 0)
-        bs = b0.copy()
-        bs[15:18] = bs[21:24] = 0.0
-        z = np.zeros(nf)
-        jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p)
-        A = np.zeros((n, n))
-        A[:nf, nf:] = np.eye(nf)
-        A[nf:, :nf] = jac["dqdd_dq"]
-        A[nf:, nf:] = jac["dqdd_dqd"]
-        # the forcing at rest, tabulated: g = Gw w + gk + H(t - t_B) gB, from its values just before
-        # and just after t_B (one ulp either side: what else depends on time has not moved)
-        t_B = float(p[model.params.index["t_B"]])
-        zero3 = np.zeros(3)
-        before = model.evaluate("exp_forcing", t=np.nextafter(t_B, -np.inf), b=bs, p=p, u=zero3)
-        after = model.evaluate("exp_forcing", t=np.nextafter(t_B, np.inf), b=bs, p=p, u=zero3)
-        J = np.hstack([before["df_db"], before["df_du"]])
-        live = [j for j in _CANDIDATES if np.any(J[:, j] != 0.0)]
-        self.live = tuple(live)  #: the entries of [b, u] that make the inputs w
-        m = len(live)
-        f_before = before["f"].ravel()
-        fk = f_before - J[:, live] @ np.concatenate([bs, zero3])[live]
-        Mff = model.evaluate("elastic_matrices", q=z, p=p)["Mff"]
-        g = np.linalg.solve(Mff, np.column_stack([J[:, live], fk, after["f"].ravel() - f_before]))
-        Gw, gk, gB = g[:, :m], g[:, m], g[:, m + 1]
-        F = np.zeros((n, m + 2))
-        F[nf:] = np.column_stack([Gw, gk, gB])
-        if rem:
-            # the remainder takes any acceleration: G0 and G1 on every direction B (n + 2 nf), and
-            # the forcing's from them
-            Bv = np.zeros((n, nf))
-            Bv[nf:] = np.eye(nf)
-            Phi, G0B, G1B = van_loan(A, Bv, self.h)
-            G0F, G1F = G0B @ F[nf:], G1B @ F[nf:]
-            extra = [np.linalg.inv(Mff), G0B, G1B]
-        else:
-            # g lies in the span of [Gw, gk, gB] (m + 2 columns, not nf): one Van Loan exponential
-            # of size n + 2 (m + 2) gives G0 and G1 applied to them
-            Phi, G0F, G1F = van_loan(A, F, self.h)
-            extra = []
-        # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
-        # came before the run, every step takes all of it); the loops mend the floor's rounding
-        kj = math.floor((t_B - t0) / h) + 1
-        while t0 + (kj - 1) * h > t_B:
-            kj -= 1
-        while t0 + kj * h <= t_B:
-            kj += 1
-        tau = t0 + kj * h - t_B
-        jump = G0F[:, m + 1]  # G0 gB
-        within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
-        self.Phi, self.A2, self.Gw, self.gk, self.gB, self.k_jump = Phi, A[nf:].copy(), Gw, gk, gB, kj
-        self.remainder = rem  #: 0: none (a rotating base is refused), 1: where the base rotates, 2: always
+        su = self.setup = exponential_setup(model, p, self.h, self.t0, b0, rotation)
+        m, live, rem, kj = su.m, list(su.live), su.remainder, su.k_jump
+        self.live, self.remainder, self.k_jump = su.live, rem, kj
+        self.Phi, self.A2 = su.Phi, su.A2
+        self.Gw, self.gk, self.gB = su.F[nf:, :m], su.F[nf:, m], su.F[nf:, m + 1]
+        G0F, G1F = su.G0F, su.G1F
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
-        blocks = [np.hstack([Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + jump, c + within]
-        blocks += [A[nf:], Gw, gk, gB, bs[3:12]]
+        blocks = [np.hstack([su.Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + G0F[:, m + 1], c + su.within]
+        blocks += [su.A2, self.Gw, self.gk, self.gB, su.bs[3:12]]
         runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
-        tail = [np.array([t0, h, t_B, runaway]), *extra]
+        tail = [np.array([su.t0, su.h, su.t_B, runaway])]
+        if rem:
+            tail += [np.linalg.inv(su.Mff), su.G0B, su.G1B]
         self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks + tail])
         self.ny = int(model.meta["functions"]["exp_out"]["outputs"][0]["shape"][0])
         self._dims = np.array([n, nf, m, self.ny, kj, rem, *live], dtype=np.int64)
@@ -340,8 +406,9 @@ class ExponentialStep:
         if code < 0:
             raise rotation_refused(t)
         raise DivergenceError(
-            f"the exponential step to t = {t:.6g} s failed: a value is not finite or the tip ran beyond "
-            f"{RUNAWAY_LENGTHS:g} free lengths; state before x = {one_line(self.z)}; check the inputs and parameters"
+            f"the exponential step diverged at t = {t:.6g} s (step {self.k + 1}, dt = {self.h} s): a value is not "
+            f"finite or the tip ran beyond {RUNAWAY_LENGTHS:g} free lengths; state before = {one_line(self.z)}; "
+            "check the inputs, parameters and loads, or reduce dt (the base's rotation is explicit in the step)"
         )
 
 

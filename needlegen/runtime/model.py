@@ -440,8 +440,10 @@ class Model:
         integrator: str = "generalised-alpha",
     ) -> Stepper:
         """A single-step integrator for haptic loops, fixed step ``dt`` [s]: ``"generalised-alpha"``
-        (any base), or ``"exponential"``, exact for a base that does not rotate
-        (:mod:`needlegen.runtime.exponential`; its matrices are set up here, once)."""
+        (any model; the default, whose state x is ``layout["x"]``), ``"exponential"`` (linear models
+        whose loads have no states: exact for a base that does not rotate, second order in what
+        rotation adds; :mod:`needlegen.runtime.exponential`, its matrices set up here, once; x =
+        [q, qd]) or ``"auto"`` (exponential where the model has it)."""
         return Stepper(self, self._p(p), dt, rho_inf, t0, q0, qd0, b0, u0, integrator)
 
     def initial_state(self, t0, q0, qd0, b0, p, u0) -> np.ndarray:

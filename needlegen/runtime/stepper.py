@@ -59,8 +59,12 @@ class Stepper:
         u0 = np.zeros(3) if u0 is None else np.asarray(u0, float)
         q0 = np.zeros(nf) if q0 is None else np.asarray(q0, float)
         qd0 = np.zeros(nf) if qd0 is None else np.asarray(qd0, float)
+        if integrator == "auto":
+            from .exponential import supports_exponential
+
+            integrator = "exponential" if supports_exponential(model) else "generalised-alpha"
         if integrator not in ("generalised-alpha", "exponential"):
-            raise ParameterError(f"integrator must be 'generalised-alpha' or 'exponential', got {integrator!r}")
+            raise ParameterError(f"integrator must be 'generalised-alpha', 'exponential' or 'auto', got {integrator!r}")
         self.integrator = integrator
         self._busy = threading.Lock()
         self._exp: ExponentialStep | None = None

@@ -9,7 +9,7 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
     name = "my-case"
     description = "..."
     [time]      t_end, dt, output_dt, rho_inf, breakpoints (times of discontinuities),
-                integrator ("generalised-alpha", "exponential", "auto")
+                integrator ("auto", the default; "generalised-alpha", "exponential")
     [params]    values of model parameters (names of needlegen.spec.parameters, and loads.params)
     [base]      position = [3 formulas of t] (m, in F); euler_zyx = [3 formulas of t] (rad)
     [[loads.tip]]           frame = "f" | "F"; force = [3 formulas] (N)
@@ -71,7 +71,7 @@ class Case:
     extra_params: tuple[Parameter, ...] = ()
     breakpoints: tuple[float, ...] | None = None  #: None: the standard step time t_B
     loads: tuple[Load, ...] = ()  #: load plugins other than the formula loads
-    integrator: str = "generalised-alpha"  #: "generalised-alpha", "exponential" or "auto" (simulate)
+    integrator: str = "auto"  #: "auto" (exponential where the model has it), "generalised-alpha" or "exponential"
 
     def __post_init__(self) -> None:
         # the name becomes the output file name (<out>/<name>.csv): a plain file name only
@@ -339,7 +339,7 @@ def case_to_toml(case: Case) -> str:
     }
     if case.breakpoints is not None:
         time["breakpoints"] = list(case.breakpoints)
-    if case.integrator != "generalised-alpha":
+    if case.integrator != "auto":
         time["integrator"] = case.integrator
     d["time"] = time
     d["params"] = dict(case.params)

@@ -13,10 +13,16 @@ Adjoint: :func:`misfit_gradient` returns a least-squares misfit of the simulated
 gradient with respect to every parameter from one forward and one reverse sweep (CasADi's reverse
 mode of the compiled step), whatever the number of parameters.
 
-Not offered: t_B, the time of the tip step load H(t - t_B). The fixed-step scheme samples the
-step at the step times, so its outputs are piecewise constant in t_B: the derivative is zero
-almost everywhere and undefined where t_B crosses a step time. Initial values are named
-``q0[i]`` and ``qd0[i]`` (coordinate i of ``model.layout["q"]``).
+Both follow the run's integrator (``integrator``, default the case's; "auto" as in simulate):
+under the exponential step the forward sensitivities are those of that scheme
+(:mod:`needlegen.simulation.exp_sensitivity`), and the misfit's gradient comes from them, with
+every parameter and initial value as a direction.
+
+t_B, the time of the tip step load H(t - t_B): the generalised-alpha scheme samples the step at
+the step times, so its outputs are piecewise constant in t_B (derivative zero almost everywhere,
+undefined where t_B crosses a step time): not offered. The exponential step places the jump
+exactly, so its outputs are differentiable in t_B wherever t_B falls between step times: offered
+there. Initial values are named ``q0[i]`` and ``qd0[i]`` (coordinate i of ``model.layout["q"]``).
 """
 
 from __future__ import annotations
@@ -56,7 +62,7 @@ OUTPUT_COLUMNS = CSV_COLUMNS[1:]
 _INITIAL = re.compile(r"^(q0|qd0)\[(\d+)\]$")
 
 
-def _directions(model: Model, wrt: Sequence[str]):
+def _directions(model: Model, wrt: Sequence[str], allow_t_B: bool = False):
     """Seeds (dq0, dqd0, dp), each (size, K), for the named directions; errors name the problem."""
     if not wrt:
         raise ParameterError("no sensitivities requested: name parameters (e.g. E) or initial values (q0[0])")
@@ -74,7 +80,7 @@ def _directions(model: Model, wrt: Sequence[str]):
                 raise ParameterError(f"{name}: this model has {nf} elastic coordinates (0..{nf - 1})")
             (dq0 if m.group(1) == "q0" else dqd0)[i, k] = 1.0
             continue
-        if name in NOT_OFFERED:
+        if name in NOT_OFFERED and not (allow_t_B and name == "t_B"):
             raise ParameterError(NOT_OFFERED[name])
         if name not in model.params.index:
             raise ParameterError(
@@ -105,18 +111,21 @@ def simulate_sensitivities(
     qd0=None,
     inputs: np.ndarray | None = None,
     trajectory: Trajectory | None = None,
+    integrator: str | None = None,
 ) -> SimulationResult:
     """The simulation of :func:`needlegen.simulation.simulate.simulate` and, in ``res.sens[column][name]``,
     the derivative of every output column (Fx..tip_z, q0..) with respect to each name in ``wrt``
-    (arrays over the output times, units of the column per unit of the parameter)."""
+    (arrays over the output times, units of the column per unit of the parameter), exact for the
+    run's integrator (``integrator``, default the case's)."""
+    args = (params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    if _integrator(model, case, integrator) == "exponential":
+        return _exponential_sensitivities(model, case, wrt, args)
     dq0s, dqd0s, dps = _directions(model, wrt)
     K = len(wrt)
     sm = model.sensitivity_model(K)
-    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "sens_step")
-    _generalised_alpha_only(run.case)
+    run = prepare(sm, case, *args, "sens_step")
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
-    nf = sm.nf
     nx = int(np.prod(sm.meta["functions"]["step"]["inputs"][0]["shape"]))
     b0 = run.traj.kinematics(times[:1])[0]
     x = sm.initial_state(times[0], q0, qd0, b0, p, U[0])
@@ -135,30 +144,57 @@ def simulate_sensitivities(
     Xs[0], DXs[0], Bout[0] = x, dx.T, b0
     t_out = times[::every]
     Y, DY = _outputs(sm, Xs, DXs, t_out, Bout, p, dps, U[::every])
+    info = {"dt": dt, "rho_inf": rho, "steps": n, "method": "generalised-alpha"}
+    return _sensitivity_result(model, run, wrt, Xs, Y, DXs, DY, info, sm.output_names)
+
+
+def _integrator(model: Model, case: Case | None, integrator: str | None) -> str:
+    from .cases import Case
+    from .simulate import resolve_integrator
+
+    return resolve_integrator(model, integrator or (case or Case(name="custom")).integrator)
+
+
+def _sensitivity_result(model: Model, run, wrt, X, Y, DX, DY, info: dict, output_names=()) -> SimulationResult:
+    """The result of a sensitivity run: states X (rows, >= 2 nf) and outputs Y (rows, 9 + loads')
+    at the output samples, their derivatives DX (rows, K, .) and DY (rows, K, .) along ``wrt``."""
+    nf, p = model.nf, run.p
     res = SimulationResult(
-        case=case.name,
+        case=run.case.name,
         model_id=model.model_id,
-        t=t_out,
+        t=run.times[:: run.every],
         F=Y[:, :3],
         M=Y[:, 3:6],
         tip=Y[:, 6:9],
-        q=Xs[:, :nf],
-        qd=Xs[:, nf : 2 * nf],
-        info={"dt": dt, "rho_inf": rho, "steps": n, "method": "generalised-alpha", "wrt": list(wrt)},
-        outputs={name: Y[:, 9 + j] for j, name in enumerate(sm.output_names)},
+        q=X[:, :nf],
+        qd=X[:, nf : 2 * nf],
+        info={**info, "wrt": list(wrt)},
+        outputs={name: Y[:, 9 + j] for j, name in enumerate(output_names)},
     )
     sens: dict[str, dict[str, np.ndarray]] = {}
-    for c, col in enumerate(_columns(sm)):
+    for c, col in enumerate((*OUTPUT_COLUMNS, *output_names)):
         sens[col] = {name: DY[:, k, c] for k, name in enumerate(wrt)}
     for i in range(nf):
-        sens[f"q{i}"] = {name: DXs[:, k, i] for k, name in enumerate(wrt)}
-    zero = [name for k, name in enumerate(wrt) if not np.any(DY[:, k]) and not np.any(DXs[:, k, :nf])]
+        sens[f"q{i}"] = {name: DX[:, k, i] for k, name in enumerate(wrt)}
+    zero = [name for k, name in enumerate(wrt) if not np.any(DY[:, k]) and not np.any(DX[:, k, :nf])]
     if zero:
-        log.warning("the outputs of %s do not depend on %s in this case (sensitivities are 0)", case.name, zero)
+        log.warning("the outputs of %s do not depend on %s in this case (sensitivities are 0)", run.case.name, zero)
     res.info["zero_sensitivities"] = zero
     res.sens = sens
     res.param_values = {name: float(p[model.params.index[name]]) for name in wrt if name in model.params.index}
     return res
+
+
+def _exponential_sensitivities(model: Model, case: Case | None, wrt: Sequence[str], args: tuple) -> SimulationResult:
+    """simulate_sensitivities under the exponential step (:mod:`.exp_sensitivity`)."""
+    from .exp_sensitivity import exponential_sensitivities
+
+    dq0s, dqd0s, dps = _directions(model, wrt, allow_t_B=True)
+    run = prepare(model, case, *args)
+    t_col = list(wrt).index("t_B") if "t_B" in wrt else None
+    X, Y, DX, DY = exponential_sensitivities(model, run, dq0s, dqd0s, dps, t_col)
+    info = {"dt": run.dt, "steps": run.n, "method": "exponential"}
+    return _sensitivity_result(model, run, wrt, X, Y, DX, DY, info)
 
 
 def _columns(model: Model) -> tuple[str, ...]:
@@ -208,33 +244,29 @@ def misfit_gradient(
     qd0=None,
     inputs: np.ndarray | None = None,
     trajectory: Trajectory | None = None,
+    integrator: str | None = None,
 ) -> MisfitResult:
     """J = 1/2 sum_c w_c sum_i (y_c(t_i) - measured_c[i])^2 over output columns c (Fx..tip_z) at the
     output times t_i, and dJ/dp for every parameter, by one forward and one reverse sweep.
 
     Returns a :class:`MisfitResult` (J, the gradient by parameter name, dJ/dq0, dJ/dqd0 and the
-    simulation). The gradient is exact for the discrete scheme (equal to the forward
-    sensitivities' gradient to round-off: a test checks it to 1e-8).
+    simulation). The gradient is exact for the discrete scheme of the run's integrator
+    (``integrator``, default the case's): for generalised-alpha by the adjoint (equal to the forward
+    sensitivities' gradient to round-off: a test checks it to 1e-8); for the exponential step from
+    its forward sensitivities along every parameter and initial value (dJ/dt_B where it exists,
+    NaN where t_B falls on a step time).
     """
+    args = (params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory)
+    if _integrator(model, case, integrator) == "exponential":
+        return _exponential_misfit(model, case, measured, weights, args)
     sm = model if model.spec.sensitivity_directions else model.sensitivity_model(1)
-    run = prepare(sm, case, params, dt, output_dt, t_end, rho_inf, q0, qd0, inputs, trajectory, "step", "all")
-    _generalised_alpha_only(run.case)
+    run = prepare(sm, case, *args, "step", "all")
     case, p, dt, every, n, times = run.case, run.p, run.dt, run.every, run.n, run.times
     rho, U, q0, qd0 = run.rho, run.U, run.q0, run.qd0
     columns = _columns(sm)
     # the step's y is [F, M, tip, res, load outputs]: the index of each output column in it
     y_index = {c: (i if i < 9 else i + 1) for i, c in enumerate(columns)}
-    cols: dict[int, np.ndarray] = {}
-    for c, arr in measured.items():
-        if c not in columns:
-            raise ParameterError(f"measured column {c!r} is not an output; use {', '.join(columns)}")
-        arr = np.asarray(arr, dtype=float)
-        if arr.shape != (n // every + 1,):
-            raise CaseError(f"measured[{c!r}] has shape {arr.shape}; the output times need ({n // every + 1},)")
-        cols[y_index[c]] = arr
-    if not cols:
-        raise ParameterError("misfit_gradient needs at least one measured output column")
-    w = {y_index[c]: float(v) for c, v in (weights or {}).items()}
+    cols, w = _measured(columns, y_index, measured, weights, n // every + 1)
     nf = sm.nf
     x0 = sm.initial_state(times[0], q0, qd0, run.traj.kinematics(times[:1])[0], p, U[0])
     nx = x0.size
@@ -333,12 +365,52 @@ class MisfitResult:
         return self._legacy()[i]
 
 
-def _generalised_alpha_only(case: Case) -> None:
-    """Sensitivities and the adjoint are those of the generalised-alpha scheme (for every case,
-    "auto" included); a case that asks for the exponential step is refused rather than differentiated
-    through another scheme than the one it names."""
-    if case.integrator == "exponential":
-        raise CaseError(
-            f"case {case.name!r} asks for the exponential step; sensitivities and the adjoint are those of the "
-            "generalised-alpha scheme so far: set integrator = 'generalised-alpha' (or 'auto')"
-        )
+def _measured(columns, y_index: dict[str, int], measured: dict, weights: dict | None, rows: int):
+    """The measured columns by their index in y, checked, and their weights (default 1)."""
+    cols: dict[int, np.ndarray] = {}
+    for c, arr in measured.items():
+        if c not in columns:
+            raise ParameterError(f"measured column {c!r} is not an output; use {', '.join(columns)}")
+        arr = np.asarray(arr, dtype=float)
+        if arr.shape != (rows,):
+            raise CaseError(f"measured[{c!r}] has shape {arr.shape}; the output times need ({rows},)")
+        cols[y_index[c]] = arr
+    if not cols:
+        raise ParameterError("misfit_gradient needs at least one measured output column")
+    for c in weights or {}:
+        if c not in columns:
+            raise ParameterError(f"weight for {c!r}, which is not an output; use {', '.join(columns)}")
+    return cols, {y_index[c]: float(v) for c, v in (weights or {}).items()}
+
+
+def _exponential_misfit(model: Model, case: Case | None, measured: dict, weights: dict | None, args) -> MisfitResult:
+    """misfit_gradient under the exponential step: its forward sensitivities along every parameter the
+    model depends on and every initial value (t_B where the outputs are differentiable in it)."""
+    from ..runtime.exponential import exponential_setup
+    from .exp_sensitivity import exponential_sensitivities, t_B_differentiable
+
+    run = prepare(model, case, *args)
+    nf, names = model.nf, model.param_names
+    dep = model.layout.get("depends_on_p") or [True] * len(names)
+    su = exponential_setup(model, run.p, run.dt, float(run.times[0]), run.traj.kinematics(run.times[:1])[0], False)
+    with_t_B = t_B_differentiable(su) is None
+    wrt = [nm for j, nm in enumerate(names) if dep[j] and (nm != "t_B" or with_t_B)]
+    wrt += [f"q0[{i}]" for i in range(nf)] + [f"qd0[{i}]" for i in range(nf)]
+    dq0s, dqd0s, dps = _directions(model, wrt, allow_t_B=True)
+    t_col = wrt.index("t_B") if "t_B" in wrt else None
+    X, Y, DX, DY = exponential_sensitivities(model, run, dq0s, dqd0s, dps, t_col)
+    cols, w = _measured(OUTPUT_COLUMNS, {c: i for i, c in enumerate(OUTPUT_COLUMNS)}, measured, weights, len(Y))
+    J, g = 0.0, np.zeros(len(wrt))
+    for ci, m_c in cols.items():
+        e = Y[:, ci] - m_c
+        wc = w.get(ci, 1.0)
+        J += 0.5 * wc * float(e @ e)
+        g += wc * (DY[:, :, ci].T @ e)
+    grad = {nm: 0.0 for nm in names}
+    grad.update({nm: float(g[k]) for k, nm in enumerate(wrt) if nm in grad})
+    if not with_t_B and "t_B" in grad:
+        grad["t_B"] = float("nan")
+    info = {"dt": run.dt, "steps": run.n, "method": "exponential"}
+    res = _sensitivity_result(model, run, wrt, X, Y, DX, DY, info)
+    res.sens = {}
+    return MisfitResult(J, grad, g[-2 * nf : -nf].copy(), g[-nf:].copy(), res)
