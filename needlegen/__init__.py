@@ -5,12 +5,17 @@ Public API (the runtime never imports SymPy; generation does, on demand)::
     import needlegen as ng
     model = ng.load(basis="ritz", modes=4)           # or ng.load(ng.ModelSpec(...)), ng.load("fem", elements=8)
     res = model.simulate(ng.cases.paper_fixed())
+
+The names below are imported on first use (PEP 562), so ``import needlegen`` (and the command
+line's start) costs a few milliseconds; ``ng.load`` brings NumPy, CasADi and the runtime.
 """
 
 from __future__ import annotations
 
+import importlib
+from typing import TYPE_CHECKING, Any
+
 from . import _compat
-from .api import load, load_for_case, load_spec
 from .errors import (
     CaseError,
     CompilerError,
@@ -26,23 +31,59 @@ from .errors import (
     StaleModelError,
     StoreError,
 )
-from .loads import Load, register_load
-from .loads.formula import DistributedLoad, PointLoad
-from .results.result import SimulationResult
-from .runtime.model import Model, Stepper, identity_base
-from .shafts import BeamElements, Ritz, Shaft, register_shaft
-from .simulation import cases
-from .simulation.cases import Case, case_to_toml, load_case
-from .simulation.sensitivity import MisfitResult, misfit_gradient, simulate_sensitivities
-from .simulation.trajectory import Trajectory
-from .spec.model import BASE_PARAMETERS, ModelSpec
-from .spec.needles import needle_parameters, section
-from .spec.parameters import Parameter
-from .store.folders import list_models, models_root
+
+if TYPE_CHECKING:
+    from .api import load, load_for_case, load_spec
+    from .loads import Load, register_load
+    from .loads.formula import DistributedLoad, PointLoad
+    from .results.result import SimulationResult
+    from .runtime.model import Model, Stepper, identity_base
+    from .shafts import BeamElements, Ritz, Shaft, register_shaft
+    from .simulation import cases
+    from .simulation.cases import Case, case_to_toml, load_case
+    from .simulation.sensitivity import MisfitResult, misfit_gradient, simulate_sensitivities
+    from .simulation.trajectory import Trajectory
+    from .spec.model import BASE_PARAMETERS, ModelSpec
+    from .spec.needles import needle_parameters, section
+    from .spec.parameters import Parameter
+    from .store.folders import list_models, models_root
 
 __version__ = "0.1.0"
 
 _compat.install()
+
+#: the public names that are imported on first use, and the module of each
+_LAZY: dict[str, str] = {
+    **dict.fromkeys(("load", "load_for_case", "load_spec"), ".api"),
+    **dict.fromkeys(("Load", "register_load"), ".loads"),
+    **dict.fromkeys(("DistributedLoad", "PointLoad"), ".loads.formula"),
+    "SimulationResult": ".results.result",
+    **dict.fromkeys(("Model", "Stepper", "identity_base"), ".runtime.model"),
+    **dict.fromkeys(("BeamElements", "Ritz", "Shaft", "register_shaft"), ".shafts"),
+    "cases": ".simulation.cases",  # the module itself
+    **dict.fromkeys(("Case", "case_to_toml", "load_case"), ".simulation.cases"),
+    **dict.fromkeys(("MisfitResult", "misfit_gradient", "simulate_sensitivities"), ".simulation.sensitivity"),
+    "Trajectory": ".simulation.trajectory",
+    **dict.fromkeys(("BASE_PARAMETERS", "ModelSpec"), ".spec.model"),
+    **dict.fromkeys(("needle_parameters", "section"), ".spec.needles"),
+    "Parameter": ".spec.parameters",
+    **dict.fromkeys(("list_models", "models_root"), ".store.folders"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    where = _LAZY.get(name)
+    if where is None:
+        raise AttributeError(f"module 'needlegen' has no attribute {name!r}")
+    module = importlib.import_module(where, __name__)
+    value = module if name == "cases" else getattr(module, name)
+    globals()[name] = value  # once imported, an ordinary attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))
+
 
 __all__ = [
     "BASE_PARAMETERS",
@@ -75,6 +116,7 @@ __all__ = [
     "Trajectory",
     "case_to_toml",
     "cases",
+    "generate",
     "identity_base",
     "list_models",
     "load",
@@ -96,6 +138,3 @@ def generate(spec: ModelSpec, **kwargs):
     from .codegen.pipeline import generate as _generate
 
     return _generate(spec, **kwargs)
-
-
-__all__.append("generate")

@@ -259,6 +259,8 @@ def cmd_sensitivity(args) -> int:
     from .results.plotting import plot_sensitivities
 
     case, model, kw = _case_model(args)
+    if args.integrator is not None:
+        kw["integrator"] = args.integrator
     t0 = time.perf_counter()
     res = model.simulate(case, sensitivities=args.wrt, **kw)
     wall = time.perf_counter() - t0
@@ -280,7 +282,10 @@ def cmd_sensitivity(args) -> int:
         "dFz_dp_at_peak": peak,
         "zero_sensitivities": res.info.get("zero_sensitivities", []),
     }
-    lines = [f"{case.name} with {model.model_id}: sensitivities of {len(res.columns()) - 1} outputs in {wall:.3f} s"]
+    lines = [
+        f"{case.name} with {model.model_id}: sensitivities of {len(res.columns()) - 1} outputs in {wall:.3f} s "
+        f"({res.info['method']})"
+    ]
     lines += [f"  d(Fz)/d({n}) = {v:.6g} at the peak |Fz| (t = {res.t[i]:.4g} s)" for n, v in peak.items()]
     lines.append(f"  wrote {csv}" + (f" and {png}" if png else ""))
     _emit(args, data, "\n".join(lines))
@@ -417,6 +422,11 @@ def build_parser() -> argparse.ArgumentParser:
     se.add_argument("--dt", type=float, help="internal time step [s]")
     se.add_argument("--output-dt", type=float, help="output interval [s]")
     se.add_argument("--t-end", type=float, help="end time [s]")
+    se.add_argument(
+        "--integrator",
+        choices=("auto", "generalised-alpha", "exponential"),
+        help="the scheme whose exact derivative is taken (default: the case's, auto)",
+    )
     se.add_argument("--out", default="results", help="output folder")
     se.add_argument("--no-plot", action="store_true")
     common(se)

@@ -63,8 +63,16 @@ def test_a_constant_base_acceleration_is_exact(model4):
     assert np.max(np.abs(res.q - q)) < 1e-10 * np.max(np.abs(q))
 
 
-@pytest.mark.parametrize("spec", [dict(modes=12), pytest.param(dict(basis="fem", elements=8), marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "spec",
+    [
+        dict(modes=12),
+        pytest.param(dict(modes=20), marks=pytest.mark.slow),  # generated here; its 20th mode near 27.9 kHz
+        pytest.param(dict(basis="fem", elements=8), marks=pytest.mark.slow),
+    ],
+)
 def test_the_answer_does_not_depend_on_the_step(spec):
+    """A-stable and exact at one step per millisecond, whatever the highest mode (12+12: 10 kHz)."""
     m = ng.load(**spec)
     case = ng.cases.paper_fixed(F_B=0.05, t_B=0.2003).with_time(t_end=0.6, output_dt=1e-2)
     coarse = m.simulate(case, dt=1e-3, integrator="exponential")
@@ -73,6 +81,8 @@ def test_the_answer_does_not_depend_on_the_step(spec):
         a, b = coarse.column(col), fine.column(col)
         assert np.max(np.abs(a - b)) < 1e-9 * np.max(np.abs(b)), col
     assert np.all(np.isfinite(coarse.q)) and np.max(np.abs(coarse.q)) < 1.0  # A-stable at 1 ms
+    ga = m.simulate(case, dt=1e-3, integrator="generalised-alpha")  # A-stable too (but not exact)
+    assert np.all(np.isfinite(ga.q)) and np.max(np.abs(ga.q)) < 2 * np.max(np.abs(fine.q))
 
 
 @pytest.mark.slow

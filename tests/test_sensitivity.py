@@ -19,8 +19,10 @@ COLS = ("Fz", "My", "tip_z")
 
 
 def _case():
-    """paper-moving shortened: the base moves (so the hub mass matters) and the tip step hits at 1 s."""
-    return ng.cases.paper_moving(F_B=F, m_h=2e-3).with_time(t_end=1.3)
+    """paper-moving shortened: the base moves (so the hub mass matters) and the tip step hits at 1 s.
+    Generalised-alpha: this file checks its companion models and adjoint (the exponential step's
+    sensitivities are in tests/test_exp_sensitivity.py)."""
+    return ng.cases.paper_moving(F_B=F, m_h=2e-3).with_time(t_end=1.3, integrator="generalised-alpha")
 
 
 def _fd(model, case, name, rel):
@@ -103,16 +105,21 @@ def test_sensitivities_converge_to_cvodes_as_the_step_shrinks(models):
     J = ca.Function("J", [P], [ca.jacobian(ca.vertcat(*fz), P)])(p).full()
     iE, ik = m.params.index["E"], m.params.index["kappa"]
     errs = []
+    ref = J[:, [iE, ik]]
     for dt in (2e-4, 1e-4, 5e-5, 2.5e-5):
         case = ng.Case(name="free", t_end=0.2, dt=dt, output_dt=0.05, rho_inf=1.0, params=params)
-        res = m.simulate(case, sensitivities=["E", "kappa"], q0=q0)
+        res = m.simulate(case, sensitivities=["E", "kappa"], q0=q0, integrator="generalised-alpha")
         d = np.column_stack([res.sens["Fz"]["E"][1:], res.sens["Fz"]["kappa"][1:]])
-        ref = J[:, [iE, ik]]
         errs.append(np.abs(d - ref).max(axis=0) / np.abs(ref).max(axis=0))
     errs = np.array(errs)
     # the discrete phase error of mode 2 (ratio (omega h)^2 / 12 per radian) dominates d/d kappa
     assert np.all(errs[-1] < 1e-2), errs
     assert np.all(errs[:-1] / errs[1:] > 3.0), errs  # second order in dt
+    # the exponential step is the exact flow of these equations: its sensitivities are CVODES' at 1 ms
+    case = ng.Case(name="free", t_end=0.2, dt=1e-3, output_dt=0.05, params=params)
+    res = m.simulate(case, sensitivities=["E", "kappa"], q0=q0, integrator="exponential")
+    d = np.column_stack([res.sens["Fz"]["E"][1:], res.sens["Fz"]["kappa"][1:]])
+    assert np.all(np.abs(d - ref).max(axis=0) / np.abs(ref).max(axis=0) < 1e-6)
 
 
 @pytest.mark.slow
@@ -198,7 +205,9 @@ def test_bad_sensitivity_requests(models):
     with pytest.raises(ng.ParameterError, match="unknown parameter 'EE'"):
         m.simulate(case, sensitivities=["EE"])
     with pytest.raises(ng.ParameterError, match="piecewise constant in t_B"):
-        m.simulate(case, sensitivities=["t_B"])
+        m.simulate(case, sensitivities=["t_B"], integrator="generalised-alpha")
+    with pytest.raises(ng.ParameterError, match="falls on a step time"):
+        m.simulate(case, sensitivities=["t_B"])  # the exponential step, t_B = 1 s on the grid
     with pytest.raises(ng.ParameterError, match="does not depend on 'nu'"):
         m.simulate(case, sensitivities=["nu"])  # Rayleigh-Ritz has no torsion
     with pytest.raises(ng.ParameterError, match="elastic coordinates"):

@@ -17398,6 +17398,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -17728,4 +17731,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e9fa9d548a72fd940994140d5d6d2ae60753db912e1141c92589b7880f4d057f\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"1dc87e80d4caeb44a604da976659befe38d10b7eaaab0d2a7cef80486086ab80\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7279497e0856cb25499ad6fc99b8e09fd8ba3d0e8187b5e6a87367ff7cbac09e\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"dfc3d50860485a8a8eb8da8c795d9f0582ebe8b565e16a8b9f6a51f59e63146a\"}"; }

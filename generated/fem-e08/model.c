@@ -32690,6 +32690,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -33020,4 +33023,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"32e9785ef4300c31b106508f06d8952e8bc74893c899ab334d5e412e475ec583\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"09483704a508ac8b1313fc6c0494ea2a378d9699f10e82db478204a63df0aae5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"19c8758007c56e9c6ea4210d599d88c6cb2ed60fa5fb03286ff8b29beadeee89\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"2af50f7abe6eaa9f921b5d2746d6d76cacb9c7f27f80b2fffe1ba3389d44b616\"}"; }

@@ -3222,6 +3222,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -3552,4 +3555,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dd3e5c52cbcb57634e079a21e184dbb1b17be7952f91c7e013872eb6e718f0bc\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"47a54d0ba711079f077411a717634b0dcfcaeec3455bc5a5b20f223bed14bf4f\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f0de87431c8ee213b0573740d8b1ae5c3922b7239003c63ae92f394d399339ff\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"3f247cd1fb35bef34353c7b19003594994cf87667e6da6384a2f00276ddc70e9\"}"; }

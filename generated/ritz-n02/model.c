@@ -3871,6 +3871,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -4201,4 +4204,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3599a131ebe02f02cfed2c6c73e05a6f00b6dd3155aa1b7b1dc3408490849f32\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"63d39ed80cdfbd05e51efa1af2c4dc49c603e40b702b5204a771bab0a8650713\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5cd3485e2e6895292e4324147b7390c10d48f119802765b4d4649222e3bb4d32\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"d6f02667a2a962eb43e0a89d4941d6fdc4abe468b614b309537ed9f099010e50\"}"; }

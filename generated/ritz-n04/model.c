@@ -5362,6 +5362,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -5692,4 +5695,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"cce7e9596ac0336c43f10866196b553bf0f0d6412d88a4a9a2bd1374bb3696b9\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7cdd7cf30f49b318372faeff4ed43e38aea57a1dc471859fbbbbd0a95595e56c\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c10496c1059ee8ca89ada46437731e2ed60b4071f7e6e9792fc996f19e3360ac\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"cdddadf8548e80773e8ed9db32e82fadb88552b88c9004ffb7666cacf5c9f0d6\"}"; }

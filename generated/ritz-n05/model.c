@@ -6107,6 +6107,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -6437,4 +6440,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3aefa0d11c9ee705e1f8ee526aecf2a99c8eea0879f2adcab1e7a74e1abbe65b\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"57c92ab8ba888f94e819525e03e5233ab562ef31f680f7fc84fb2065d3dc0f2f\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2d83adb2b77c14da74560a0341ff19848b7614c39bd278d2fa44d7ef21a7cdba\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"d47a602ef7a9ff4104ca259214d799bced9f035ea727e4da669aaa2ef7578fe5\"}"; }

@@ -8351,6 +8351,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -8681,4 +8684,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"69c75f83e98b00c0767c0508c4c52c3f97ac34553f0c4186c8cb7e1205471a23\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"b99c156e9c1d9806acdb58633b2a20dc959c30b9b8ce2247fc9a6e7c49359737\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"40cf0ffc4212ef8f8dc718ca088da8ccacc7dbbc7ba0d18d578ded1e6ac76c85\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"f7ca3eb39e324d8ae6389e9fac8374e35c3f8b6d7aea88f7eb938438ad493dfe\"}"; }

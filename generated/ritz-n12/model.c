@@ -11347,6 +11347,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
@@ -11677,4 +11680,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9eff5d341166b4ab772df4708bf2090dd9158c62c1f30b2c3dc7352a41704c2a\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"ac252c05d25b911654c6ebd37d51312c7f38fd3f80f6bb2fc4d14a7e02cd7858\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"79e46420c72af545a6fc24295dc0c32a6659d3b2efb3a643ffdafd323dd024c5\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"04d959c1071878564296b09bf03b09770bcc2969a5f5520ddbdb07349417ebe3\"}"; }

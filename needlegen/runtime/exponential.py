@@ -306,7 +306,7 @@ class ExponentialStep:
         blocks += [su.A2, self.Gw, self.gk, self.gB, su.bs[3:12]]
         runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
         tail = [np.array([su.t0, su.h, su.t_B, runaway])]
-        if rem:
+        if su.G0B is not None and su.G1B is not None:  # with a remainder
             tail += [np.linalg.inv(su.Mff), su.G0B, su.G1B]
         self._S = np.concatenate([np.ascontiguousarray(a).ravel() for a in blocks + tail])
         self.ny = int(model.meta["functions"]["exp_out"]["outputs"][0]["shape"][0])

@@ -55,10 +55,11 @@ def t_B_differentiable(su: ExpSetup) -> str | None:
             "the model's forcing depends on time beyond the tip step (or has loads beyond the standard ones), "
             "so its tabulation moves with t_B; sensitivities with respect to t_B are not offered for it"
         )
-    if not 0.0 < su.tau < su.h:
+    if not 1e-9 * su.h < su.tau < (1.0 - 1e-9) * su.h:  # on a step time, to the times' rounding
         return (
             f"t_B = {su.t_B:g} s falls on a step time (or outside the run), where the outputs are not "
-            "differentiable in t_B (its one-sided derivatives differ): move t_B off the step grid"
+            "differentiable in t_B (its one-sided derivatives differ); sensitivities with respect to t_B are not "
+            "offered there: move t_B off the step grid"
         )
     return None
 
@@ -202,15 +203,15 @@ def exponential_sensitivities(
     dF = np.zeros((K, n, m + 2))
     dF[:, nf:] = dg
     dG0B = dG1B = None
-    if rem:
+    if su.G0B is not None and su.G1B is not None:  # with a remainder
         Bv = np.zeros((n, nf))
         Bv[nf:] = np.eye(nf)
         _, dPhi, dG0B, dG1B = _frechet(su.A, Bv, h, dA, np.zeros((K, n, nf)))
-        dG0F = dG0B @ g + np.einsum("ij,kjl->kil", su.G0B, dg)
-        dG1F = dG1B @ g + np.einsum("ij,kjl->kil", su.G1B, dg)
+        dG0F = dG0B @ g + su.G0B @ dg
+        dG1F = dG1B @ g + su.G1B @ dg
     else:
         _, dPhi, dG0F, dG1F = _frechet(su.A, su.F, h, dA, dF)
-    if 0.0 < su.tau < h:
+    if 0.0 < su.tau < h:  # as the setup's within (t_B on a step time to rounding: no t_B direction)
         eAt, _, dW, _ = _frechet(su.A, su.F[:, m + 1 :], su.tau, dA, dF[:, :, m + 1 :])
         dwithin = dW[:, :, 0].copy()
         if t_B_column is not None:

@@ -15,10 +15,12 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from ..errors import ParameterError
+
+if TYPE_CHECKING:  # NumPy is imported where vectors are made (the command line starts without it)
+    import numpy as np
 
 __all__ = [
     "Parameter",
@@ -126,9 +128,13 @@ class ParameterTable:
                 "inputs): give them in the case's [params] or [loads.params.NAME] value, or as parameters"
             )
         validate_physical(merged)
+        import numpy as np
+
         return np.array([merged[n] for n in self.names], dtype=float)
 
     def as_dict(self, p: Sequence[float] | np.ndarray) -> dict[str, float]:
+        import numpy as np
+
         arr = np.asarray(p, dtype=float).ravel()
         if arr.size != len(self):
             raise ParameterError(f"parameter vector has {arr.size} entries, this model has {len(self)}")

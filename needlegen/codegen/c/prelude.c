@@ -32,6 +32,9 @@ static void ng_interpolate_base(const casadi_real* b0, const casadi_real* b1, ca
   casadi_real Q[9], v[3], ax[3], phi[3], th2, sth, cth, th, f, a, d, K[9], K2[9], E[9];
   const casadi_real *A0 = b0 + 3, *A1 = b1 + 3;
   for (i = 0; i < NG_B; ++i) b[i] = b0[i] + s * (b1[i] - b0[i]);
+  for (i = 0; i < 9 && A0[i] == A1[i]; ++i) {
+  }
+  if (i == 9) return; /* the same orientation at both ends: the linear part is all (A0 exactly) */
   for (r = 0; r < 3; ++r)
     for (c = 0; c < 3; ++c) Q[3 * r + c] = A0[r] * A1[c] + A0[3 + r] * A1[3 + c] + A0[6 + r] * A1[6 + c];
   /* the rotation vector of Q = A0^T A1: theta from atan2 (accurate at every angle), the axis
