@@ -109,12 +109,16 @@ def van_loan(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.nda
     from scipy.linalg import expm
 
     n, m = B.shape
+    # G0 and G1 are linear in B: each column is scaled to unit size first (a forcing column of
+    # 1e4 m/s^2 would otherwise set the norm, and with it expm's squarings), then scaled back
+    scale = np.max(np.abs(B), axis=0)
+    scale[scale == 0.0] = 1.0
     E = np.zeros((n + 2 * m, n + 2 * m))
     E[:n, :n] = A * h
-    E[:n, n : n + m] = B * h
+    E[:n, n : n + m] = (B / scale) * h
     E[n : n + m, n + m :] = np.eye(m)
     F = expm(E)
-    return F[:n, :n], F[:n, n : n + m], F[:n, n + m :]
+    return F[:n, :n], F[:n, n : n + m] * scale, F[:n, n + m :] * scale
 
 
 #: entries of [b (24), u (3)] the forcing may depend on at a fixed orientation (omega = alpha = 0):

@@ -19,6 +19,7 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 import tomllib
@@ -121,13 +122,21 @@ class Case:
         )
 
     def trajectory(self) -> Trajectory:
-        return Trajectory.from_text(self.position, self.euler_zyx)
+        """The base motion of the case's formulas (parsed once per distinct set of formulas)."""
+        return _trajectory_of(tuple(self.position), tuple(self.euler_zyx))
 
     def with_params(self, **values: float) -> Case:
         return replace(self, params={**self.params, **values})
 
     def with_time(self, **kw) -> Case:
         return replace(self, **kw)
+
+
+@functools.lru_cache(maxsize=64)
+def _trajectory_of(position: tuple[str, ...], euler_zyx: tuple[str, ...]) -> Trajectory:
+    """Trajectory.from_text, cached: parsing and building the CasADi functions costs milliseconds,
+    and a Trajectory is not changed by its users (its functions are evaluated, never modified)."""
+    return Trajectory.from_text(position, euler_zyx)
 
 
 def paper_fixed(**params: float) -> Case:
