@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import ParameterError
-from ..runtime.exponential import ExpSetup, exponential_setup
+from ..runtime.exponential import ExpSetup, exponential_setup, one_blas_thread
 
 if TYPE_CHECKING:
     from ..runtime.model import Model
@@ -140,19 +140,20 @@ def _frechet(A: np.ndarray, Bm: np.ndarray, h: float, dA: np.ndarray, dB: np.nda
     K = len(dA)
     dPhi, dG0, dG1 = np.zeros((K, n, n)), np.zeros((K, n, m)), np.zeros((K, n, m))
     eA = np.eye(n)
-    for k in range(K):
-        dE = np.zeros((N, N))
-        dE[:n, :n] = dA[k] * h
-        dE[:n, n : n + m] = dB[k] * h
-        if not np.any(dE):
-            continue
-        F, L = expm_frechet(E, dE)
-        eA = F[:n, :n]
-        dPhi[k], dG0[k], dG1[k] = L[:n, :n], L[:n, n : n + m], L[:n, n + m :]
-    if not K or not np.any(dA):
-        from scipy.linalg import expm
+    with one_blas_thread():
+        for k in range(K):
+            dE = np.zeros((N, N))
+            dE[:n, :n] = dA[k] * h
+            dE[:n, n : n + m] = dB[k] * h
+            if not np.any(dE):
+                continue
+            F, L = expm_frechet(E, dE)
+            eA = F[:n, :n]
+            dPhi[k], dG0[k], dG1[k] = L[:n, :n], L[:n, n : n + m], L[:n, n + m :]
+        if not K or not np.any(dA):
+            from scipy.linalg import expm
 
-        eA = expm(A * h)
+            eA = expm(A * h)
     return eA, dPhi, dG0, dG1
 
 
