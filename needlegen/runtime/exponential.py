@@ -124,27 +124,19 @@ def van_loan(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.nda
     from scipy.linalg import expm
 
     n, m = B.shape
-    # The norm of the augmented matrix sets expm's squarings (and its rounding): balanced first by
-    # a diagonal similarity D (expm(D^-1 E D) = D^-1 expm(E) D). For z = [q, qd], A = [[0, I],
-    # [A21, A22]] with |A21| ~ omega_max^2: the velocities are measured in units of omega_max
-    # (D = diag(1, s), s = omega_max), so both off-diagonal blocks are of size omega_max; G0 and
-    # G1 are linear in B, whose columns are scaled to unit size and back.
-    d = np.ones(n)
-    nf = n // 2
-    if n % 2 == 0 and not np.any(A[:nf, :nf]) and np.array_equal(A[:nf, nf:], np.eye(nf)):
-        big = float(np.max(np.abs(A[nf:, :nf]))) if nf else 0.0
-        d[nf:] = math.sqrt(big) if big > 1.0 else 1.0
-    Bs = B / d[:, None]
-    scale = np.max(np.abs(Bs), axis=0)
+    # G0 and G1 are linear in B: each column is scaled to unit size first (a forcing column of
+    # 1e4 m/s^2 would otherwise set the norm, and with it expm's squarings), then scaled back. (A
+    # similarity scaling of the velocities by omega_max was tried: it made the elements' step
+    # ten times less accurate, their axial modes being far above the bending ones.)
+    scale = np.max(np.abs(B), axis=0)
     scale[scale == 0.0] = 1.0
     E = np.zeros((n + 2 * m, n + 2 * m))
-    E[:n, :n] = (A / d[:, None]) * d[None, :] * h
-    E[:n, n : n + m] = (Bs / scale) * h
+    E[:n, :n] = A * h
+    E[:n, n : n + m] = (B / scale) * h
     E[n : n + m, n + m :] = np.eye(m)
     with one_blas_thread():
         F = expm(E)
-    Phi = F[:n, :n] * d[:, None] / d[None, :]
-    return Phi, F[:n, n : n + m] * d[:, None] * scale, F[:n, n + m :] * d[:, None] * scale
+    return F[:n, :n], F[:n, n : n + m] * scale, F[:n, n + m :] * scale
 
 
 #: entries of [b (24), u (3)] the forcing may depend on at a fixed orientation (omega = alpha = 0):
