@@ -47,6 +47,8 @@ if TYPE_CHECKING:
     from .spec.needles import needle_parameters, section
     from .spec.parameters import Parameter
     from .store.folders import list_models, models_root
+    from .studies import Study, StudyResult, load_study, read_results
+    from .studies import run_study as study
 
 __version__ = "0.1.0"
 
@@ -68,6 +70,8 @@ _LAZY: dict[str, str] = {
     **dict.fromkeys(("needle_parameters", "section"), ".spec.needles"),
     "Parameter": ".spec.parameters",
     **dict.fromkeys(("list_models", "models_root"), ".store.folders"),
+    **dict.fromkeys(("Study", "StudyResult", "load_study", "read_results"), ".studies"),
+    "study": ".studies",  # run_study
 }
 
 
@@ -76,7 +80,7 @@ def __getattr__(name: str) -> Any:
     if where is None:
         raise AttributeError(f"module 'needlegen' has no attribute {name!r}")
     module = importlib.import_module(where, __name__)
-    value = module if name == "cases" else getattr(module, name)
+    value = module if name == "cases" else getattr(module, "run_study" if name == "study" else name)
     globals()[name] = value  # once imported, an ordinary attribute
     return value
 
@@ -113,6 +117,8 @@ __all__ = [
     "StaleModelError",
     "StoreError",
     "Stepper",
+    "Study",
+    "StudyResult",
     "Trajectory",
     "case_to_toml",
     "cases",
@@ -123,13 +129,16 @@ __all__ = [
     "load_case",
     "load_for_case",
     "load_spec",
+    "load_study",
     "misfit_gradient",
     "models_root",
     "needle_parameters",
+    "read_results",
     "register_load",
     "register_shaft",
     "section",
     "simulate_sensitivities",
+    "study",
 ]
 
 

@@ -333,6 +333,52 @@ def cmd_bench(args) -> int:
     return 0
 
 
+def cmd_study(args) -> int:
+    from .studies import run_study
+    from .studies.report import summary
+
+    res = run_study(
+        args.study,
+        out=args.out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        max_chunks=args.max_chunks,
+        report=not args.no_report,
+        progress=sys.stderr.isatty() and not args.json,
+    )
+    info = res.info
+    out = Path(args.out)
+    name = res.study.name
+    if info.get("chunks_missing"):
+        data = {**info, "parts": str(res.path)}
+        text = (
+            f"study {name}: {info['chunks'] - info['chunks_missing']} of {info['chunks']} chunks done in {res.path}; "
+            "run the same command again to resume"
+        )
+        _emit(args, data, text)
+        return 0
+    report = {} if args.no_report else summary(res)
+    data = {
+        **info,
+        "parquet": str(res.path),
+        "png": None if args.no_report else str(out / f"{name}.png"),
+        "summary": None if args.no_report else str(out / f"{name}-summary.json"),
+        "statistics": report.get("statistics", {}),
+        "sobol": report.get("sobol", {}),
+    }
+    lines = [
+        f"study {name}: {info['runs']} runs ({info.get('failed', 0)} failed), {info['chunks_run']} of "
+        f"{info['chunks']} chunks run on {info['workers']} workers in {info.get('seconds', 0.0):.1f} s: {res.path}"
+    ]
+    for s, st in report.get("statistics", {}).items():
+        if st.get("n"):
+            lines.append(
+                f"  {s}: mean {st['mean']:.6g}, std {st['std']:.3g}, 5-95 % [{st['p05']:.6g}, {st['p95']:.6g}]"
+            )
+    _emit(args, data, "\n".join(lines))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = _Parser(
         prog="needlegen",
@@ -437,6 +483,16 @@ def build_parser() -> argparse.ArgumentParser:
     cs = csub.add_parser("show", help="print a built-in case as TOML")
     cs.add_argument("name")
     cs.set_defaults(func=cmd_case_show)
+
+    st = sub.add_parser("study", help="a parameter sweep or Monte Carlo study of a case on Dask; Parquet and report")
+    st.add_argument("study", help="a study file (.toml; see examples/study.toml)")
+    st.add_argument("--workers", type=int, help="worker processes of the local Dask cluster (default: one per core)")
+    st.add_argument("--scheduler", help="address of an existing Dask scheduler (tcp://host:8786) instead")
+    st.add_argument("--out", default="results", help="output folder (the results, the report, resumable parts)")
+    st.add_argument("--max-chunks", type=int, help="run at most this many chunks, then stop (resume later)")
+    st.add_argument("--no-report", action="store_true", help="skip the report PNG and the summary JSON")
+    st.add_argument("--json", action="store_true", help="print the outcome as JSON")
+    st.set_defaults(func=cmd_study)
 
     b = sub.add_parser("bench", help="benchmark generation and step times against a SymPy/SciPy baseline")
     shaft(b, many=True)

@@ -128,6 +128,7 @@ STAGES = (
     ("needlegen.runtime",),
     ("needlegen.results",),  # what a run returns: the data types the simulation stage fills
     ("needlegen.simulation",),
+    ("needlegen.studies",),  # many runs of the simulation stage, on Dask
     ("needlegen.api", "needlegen.bench", "needlegen.cli", "needlegen"),
 )
 #: Imports against the stage order, each lazy (inside a function) and made on purpose:
