@@ -102,3 +102,38 @@ def test_the_misfit_gradient_equals_differences_of_the_misfit(model4):
     assert got.gradient["nu"] == 0.0  # the Rayleigh-Ritz shaft has no torsion
     on_grid = model4.misfit_gradient(case.with_params(t_B=0.05), measured, integrator="exponential")
     assert np.isnan(on_grid.gradient["t_B"]) and np.isfinite(on_grid.gradient["E"])
+
+
+def test_a_diverging_run_is_refused_by_the_sensitivities_too(model4):
+    case = _case("fixed")
+    n = int(round(case.t_end / case.dt))
+    U = np.zeros((n + 1, 3))
+    U[20:, 1] = np.nan  # a tip input that is not a number from step 20
+    with pytest.raises(ng.DivergenceError, match=r"diverged at t = 0\.02 s"):
+        model4.simulate(case, inputs=U, integrator="exponential")
+    with pytest.raises(ng.DivergenceError, match=r"diverged at t = 0\.02 s"):
+        model4.simulate(case, inputs=U, sensitivities=["E"], integrator="exponential")
+
+
+def test_t_B_outside_the_run_has_a_zero_derivative(model4):
+    case = _case("fixed").with_params(t_B=1.0)  # after t_end = 0.15 s (and on the grid)
+    res = model4.simulate(case, sensitivities=["t_B", "E"], integrator="exponential")
+    assert not np.any(res.sens["Fz"]["t_B"]) and "t_B" in res.info["zero_sensitivities"]
+
+
+@pytest.mark.slow
+def test_the_sensitivities_of_a_model_that_takes_the_remainder_at_every_step(tmp_path):
+    """A tip load of time and a tip spring (formula loads): the remainder at every step."""
+    load = ng.PointLoad(("0", "0.01*sin(40*t) - k_s*uy", "0"))
+    case = ng.Case(
+        name="shaken",
+        t_end=0.1,
+        dt=1e-3,
+        output_dt=1e-3,
+        params={"F_B": 0.05, "t_B": 0.0504},
+        tip_loads=(load,),
+        extra_params=(ng.Parameter("k_s", "N/m", 5.0, "tip spring"),),
+    )
+    model = ng.load_for_case(case, modes=2, root=tmp_path)
+    assert model.layout["exp_remainder_every_step"]
+    _check(model, case, ["E", "t_B", "k_s", "F_B", "q0[1]"], 1e-6)

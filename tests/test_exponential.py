@@ -136,6 +136,44 @@ def test_a_rotating_base_converges_at_second_order_and_is_right_at_one_milliseco
     )  # the check can tell a right step from a second-order one at 1 ms
 
 
+@pytest.mark.parametrize("roll", ["20*t", "100*t", "10*t**2"])
+def test_a_needle_spinning_about_its_axis(model4, roll):
+    """Roll about x_f couples the two bending planes (Coriolis). At a constant rate the setup's
+    linearisation holds it exactly (20 and 100 rad/s: to round-off at 1 ms); spun up from rest
+    (0 -> 20 rad/s in 1 s) the change of the rate is the remainder's, at second order."""
+    case = ng.cases.paper_fixed(F_B=0.05, t_B=0.2003).with_time(
+        name="roll", t_end=1.0, output_dt=1e-2, euler_zyx=("0", "0", roll)
+    )
+    ref = model4.simulate_reference(case)
+    peak = np.max(np.abs(ref.column("Fz")))
+    errs = [
+        np.max(np.abs(model4.simulate(case, dt=dt, integrator="exponential").column("Fz") - ref.column("Fz"))) / peak
+        for dt in (1e-3, 5e-4, 2.5e-4)
+    ]
+    if roll.endswith("*t"):
+        assert max(errs) < 1e-7, errs
+    else:
+        orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+        assert np.all(orders > 1.8) and errs[0] < 2e-3, (errs, orders)
+
+
+def test_a_far_tip_step_and_bad_step_times(model4):
+    """t_B far beyond any run (a way to say "no step") gives the run without the step, far before it
+    the run with the load on from the start; a t_B that is not a number is refused."""
+    case = ng.cases.paper_fixed(F_B=0.05).with_time(t_end=0.05, output_dt=1e-3)
+    none = model4.simulate(case, params={"F_B": 0.0}, integrator="exponential")
+    for t_B in (1e300, 1e17, -1e300):
+        r = model4.simulate(case, params={"t_B": t_B}, integrator="exponential")
+        if t_B > 0:
+            np.testing.assert_array_equal(r.column("Fz"), none.column("Fz"))
+        else:  # the step came long before: the load is on from the start
+            assert np.all(np.isfinite(r.column("Fz"))) and abs(r.column("Fz")[-1]) > 0
+    p = model4.parameters(case.params)
+    p[model4.params.index["t_B"]] = np.nan
+    with pytest.raises(ng.ParameterError, match="t_B"):
+        ExponentialStep(model4, p, 1e-3, 0.0, np.zeros(model4.nf), np.zeros(model4.nf), ng.identity_base(), np.zeros(3))
+
+
 def test_the_stepper_equals_simulate_on_a_rotating_base(model4):
     case = ng.cases.paper_moving(F_B=0.05, t_B=0.0504).with_time(t_end=0.1, output_dt=1e-3, euler_zyx=ROCKING)
     res = model4.simulate(case, dt=1e-3, integrator="exponential")

@@ -197,6 +197,16 @@ def test_an_exponential_tick_on_a_turning_base_is_its_substeps(model4, interpola
     assert st.k == 5 * k
 
 
+def test_auto_picks_the_exponential_stepper_where_the_model_has_it(model4):
+    st = model4.stepper(dt=1e-3, integrator="auto")
+    assert st.integrator == "exponential" and st.x.size == 2 * model4.nf
+    for bad in (0.0, -1e-3, float("inf"), float("nan")):
+        with pytest.raises(ng.ParameterError, match="time step dt"):
+            model4.stepper(dt=bad)
+    with pytest.raises(ng.ParameterError, match="t0"):
+        model4.stepper(dt=1e-3, t0=float("nan"), integrator="exponential")
+
+
 @pytest.mark.parametrize("bad", [0, -1, 2.5, 3.0, True, 1 << 31, 1 << 64, "3"])
 def test_bad_substep_counts_are_refused(model4, bad):
     for integrator in ("generalised-alpha", "exponential"):

@@ -3333,9 +3333,10 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
  *
  *   z_k = [Phi | W0 | W1] [z_{k-1}; w_{k-1}; w_k] + c + J_k,   J_k = 0 (k < kj), Jtau (k = kj), Jfull (k > kj)
  *
- * (exact for the tabulated forcing), plus, where the base rotates at either end of the step (or
- * at every step, when the forcing depends on time otherwise), the remainder r (the acceleration
- * the tabulation misses) by the second-order exponential Runge-Kutta step of Cox and Matthews:
+ * (exact for the tabulated forcing), plus, where the base is not as at the setup at either end of
+ * the step (its orientation or angular rates changed; or at every step, when the forcing depends
+ * on time otherwise), the remainder r (the acceleration the tabulation misses) by the second-order
+ * exponential Runge-Kutta step of Cox and Matthews:
  *
  *   a = z_k + G0 r(t_{k-1}, z_{k-1}),   z_k <- a + G1 (r(t_k, a) - r(t_{k-1}, z_{k-1})),
  *   r(t, z) = Minv f(t, z, b, u) - A2 z - Gw w - gk - H(t - t_B) gB   (f: exp_force).
@@ -3347,7 +3348,8 @@ CASADI_SYMBOL_EXPORT int needlegen_tick(needlegen_tick_t* s) {
  * dims: n (= 2 nf), nf, m, ny, kj, rem (0: no remainder, a rotating base is refused; 1: where the
  *   base rotates; 2: every step), then idx (m): the entries of [b (24), u (3)] that make w.
  * S (row-major): [Phi | W0 | W1] (n x (n + 2 m)) | c (n) | c + Jfull (n) | c + Jtau (n) | A2 (nf x n) |
- *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | t0 | h | t_B | runaway |
+ *   Gw (nf x m) | gk (nf) | gB (nf) | A0 (9: the setup's base orientation) | omega0 (3) | alpha0 (3)
+ *   (the setup's angular rates) | t0 | h | t_B | runaway |
  *   with rem > 0: Minv (nf x nf) | G0 (n x nf) | G1 (n x nf).
  * st: k (steps taken) | z (n) | w of the last step (m) | scratch w_k (m) | [b (24), u (3)] of the
  *   last step | scratch: z_k (n), qdd_k (nf), [b, u] of step k (27), r0 (nf), r1 (nf).
@@ -3376,8 +3378,8 @@ static void ng_mv(casadi_int r, casadi_int c, const casadi_real* A, const casadi
   }
 }
 
-/* 0 when the base at b does not rotate (omega = alpha = 0 and the orientation the setup's A0);
- * 1 when one of them is not finite; -1 when it rotates */
+/* 0 when the base at b is as the setup's (its orientation A0 and its rates omega0, alpha0, which
+ * follow A0 in S): the tabulation is then exact; 1 when one of them is not finite; -1 otherwise */
 static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
   casadi_int i;
   for (i = 3; i < 12; ++i)
@@ -3385,7 +3387,7 @@ static int ng_orientation(const casadi_real* b, const casadi_real* A0) {
   for (i = 0; i < 3; ++i)
     if (!isfinite(b[15 + i]) || !isfinite(b[21 + i])) return 1;
   for (i = 0; i < 3; ++i)
-    if (b[15 + i] != 0.0 || b[21 + i] != 0.0) return -1;
+    if (b[15 + i] != A0[9 + i] || b[21 + i] != A0[12 + i]) return -1;
   for (i = 0; i < 9; ++i)
     if (fabs(b[3 + i] - A0[i]) > 1e-12) return -1;
   return 0;
@@ -3464,8 +3466,8 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_int* idx = dims + 6;
   const casadi_real *M = S, *c = M + n * (n + 2 * m), *Jf = c + n, *Jt = Jf + n;
   const casadi_real *A2 = Jt + n, *Gw = A2 + nf * n, *gk = Gw + nf * m, *gB = gk + nf, *A0 = gB + nf;
-  const casadi_real t0 = A0[9], h = A0[10], tB = A0[11], runaway = A0[12];
-  const casadi_real *Mi = A0 + 13, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
+  const casadi_real t0 = A0[15], h = A0[16], tB = A0[17], runaway = A0[18];
+  const casadi_real *Mi = A0 + 19, *G0 = Mi + nf * nf, *G1 = G0 + n * nf;
   casadi_real *kk = st, *z = st + 1, *wl = z + n, *wj = wl + m, *bl = wj + m, *z1 = bl + NG_B + 3;
   casadi_real *a = z1 + n, *bj = a + nf, *r0 = bj + NG_B + 3, *r1 = r0 + nf;
   casadi_real *q = (casadi_real*)arg[1], *qd = (casadi_real*)arg[2], *qdd = (casadi_real*)arg[3];
@@ -3555,4 +3557,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f0de87431c8ee213b0573740d8b1ae5c3922b7239003c63ae92f394d399339ff\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"3f247cd1fb35bef34353c7b19003594994cf87667e6da6384a2f00276ddc70e9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b69ba69f0543d75dbfb1ac3c13a57210d5d7210a1b598a52e612faa1af2c5dcc\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"3de99ccc40a2d9ec79ceade29f5a2301d7dadaf6dd81dc0821e71964e36c428e\"}"; }

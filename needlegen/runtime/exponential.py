@@ -6,8 +6,9 @@ Linear models (elastic equations linear in q, qd, qdd) whose loads have no inter
     M qdd + C qd + K q = f(t, q, qd, b, u),
 
 with M constant for a prescribed base (the floating frame's mass matrix of the elastic
-coordinates). Split the force at the base's initial orientation A0, not rotating (omega = alpha =
-0), into its linear part in the state, a tabulated part, and a remainder:
+coordinates). Split the force at the base's initial orientation A0 and angular rates (omega0,
+alpha0; zero for a base at rest) into its linear part in the state (stiffness and damping, with
+the Coriolis and centrifugal terms of those rates), a tabulated part, and a remainder:
 
     f = -K q - C qd + f_c(t) + H(t - t_B) f_B + M rho(t, q, qd),
 
@@ -42,24 +43,28 @@ Loan matrix is built with B [Gw, gk, gB] in place of B (size n + 2 (m + 2), not 
 elements 112, not 192).
 
 The remainder, rho(t, z) = M^-1 f(t, z, b, u) - A2 z - g(t) (A2 = the rows [-M^-1 K, -M^-1 C]; f
-from the compiled ``exp_force``), is what the tabulation misses: the centrifugal, Coriolis and
-Euler terms and the turning of gravity and base acceleration in f when the base rotates; for a
-model with other loads or a force that depends on time otherwise, whatever of theirs is not the
-linear part (``layout["exp_remainder_every_step"]``). It is integrated by the second-order
-exponential Runge-Kutta step of Cox and Matthews (ETD2RK; J. Comput. Phys. 176:430-455, 2002;
-Hochbruck and Ostermann, Acta Numerica 19:209-286, 2010, whose stiff order conditions it meets at
-order 2), around the exact step above:
+from the compiled ``exp_force``), is what the tabulation misses: the change of the base's
+angular rates from the setup's (their Coriolis, centrifugal and Euler terms) and the turning of
+gravity and base acceleration in f; for a model with other loads or a force that depends on time
+otherwise, whatever of theirs is not the linear part (``layout["exp_remainder_every_step"]``).
+It is integrated by the second-order exponential Runge-Kutta step of Cox and Matthews (ETD2RK;
+J. Comput. Phys. 176:430-455, 2002; Hochbruck and Ostermann, Acta Numerica 19:209-286, 2010,
+whose stiff order conditions it meets at order 2), around the exact step above:
 
     a   = z_k + G0 rho(t_{k-1}, z_{k-1}),          (z_k: the tabulated step)
     z_k <- a + G1 (rho(t_k, a) - rho(t_{k-1}, z_{k-1})),
 
 with G0 and G1 on every direction of B. The stiff linear part stays exact (no phase error at any
-step, A-stable); the error is O(h^2) in the remainder alone, which is small and smooth for a base
-turning at rates well below the shaft's frequencies: rocking by 0.3 sin(2 pi t) rad, 1e-6 of the
-peak force at h = 1 ms (tests/test_exponential.py). The remainder is explicit: a base spinning
-so fast that h times its rate approaches 1 needs a smaller step (the divergence test stops it).
-The step is skipped where the base does not rotate at both ends (rho = 0 there), so a base at
-rest pays nothing for it.
+step, A-stable); the error is O(h^2) in the remainder alone. Measured against the reference at
+h = 1 ms (tests/test_exponential.py, 4+4 modes): a needle rolling about its axis at a constant
+20 or 100 rad/s, 1e-9 of the peak force (the rates are the setup's: nothing is left to the
+remainder); rocking by 0.3 sin(2 pi t) rad about y_f, 1e-6; spun up from rest to 20 rad/s in
+1 s, 7e-4 (the change of the rate couples the bending planes through the Coriolis term at the
+high modes' frequencies, where the remainder's linear interpolation is coarse; 4e-5 at 0.25 ms).
+The remainder is explicit: a rate that changes by a good part of the shaft's frequencies within
+a step needs a smaller step (the divergence test stops a run that blows up). The remainder is
+skipped where the base is as at the setup at both ends of a step (rho = 0 there), so a base at
+rest, or turning at a constant rate about a fixed axis with no gravity, pays nothing for it.
 
 At output samples qdd_k = A2 z_k + Gw w_k + gk + H(t_k - t_B) gB + rho(t_k, z_k) (exact: M qdd =
 f), then y_k from the compiled ``exp_out`` (the reaction moment is bilinear in q and the base
@@ -228,9 +233,10 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
     nf, n = model.nf, 2 * model.nf
     every = bool(model.layout.get("exp_remainder_every_step", False))
     rem = 2 if every else (1 if rotation else 0)
-    # the constant part: the equations at b0's orientation, not rotating (omega = alpha = 0)
+    # the constant part: the equations at b0's orientation and angular rates (with them the
+    # Coriolis and centrifugal terms of a base spinning at a constant rate are in the exact step,
+    # not in the remainder: the remainder is then the change of the rates, and the turning of f)
     bs = b0.copy()
-    bs[15:18] = bs[21:24] = 0.0
     z = np.zeros(nf)
     jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p)
     A = np.zeros((n, n))
@@ -278,12 +284,20 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
         Phi, G0F, G1F = van_loan(A, F, h)
     # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
     # came before the run, every step takes all of it); the loops mend the floor's rounding
-    kj = math.floor((t_B - t0) / h) + 1
-    while t0 + (kj - 1) * h > t_B:
-        kj -= 1
-    while t0 + kj * h <= t_B:
-        kj += 1
-    tau = t0 + kj * h - t_B
+    if math.isnan(t_B):
+        raise ParameterError("t_B (the time of the tip step) is not a number; give a time in s")
+    steps = (t_B - t0) / h
+    if steps >= 2.0**52:  # t_B beyond any run (inf included): the jump never comes
+        kj, tau = 1 << 62, h
+    elif steps < -1.0:  # t_B before the run: every step takes all of it
+        kj, tau = 0, h
+    else:
+        kj = math.floor(steps) + 1
+        while t0 + (kj - 1) * h > t_B:
+            kj -= 1
+        while t0 + kj * h <= t_B:
+            kj += 1
+        tau = t0 + kj * h - t_B
     jump = G0F[:, m + 1]  # G0 gB
     within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
     return ExpSetup(h, t0, t_B, tuple(live), rem, bs, A, F, Mff, Phi, G0F, G1F, G0B, G1B, kj, tau, within)
@@ -325,7 +339,7 @@ class ExponentialStep:
         G0F, G1F = su.G0F, su.G1F
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
         blocks = [np.hstack([su.Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + G0F[:, m + 1], c + su.within]
-        blocks += [su.A2, self.Gw, self.gk, self.gB, su.bs[3:12]]
+        blocks += [su.A2, self.Gw, self.gk, self.gB, su.bs[3:12], su.bs[15:18], su.bs[21:24]]
         runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
         tail = [np.array([su.t0, su.h, su.t_B, runaway])]
         if su.G0B is not None and su.G1B is not None:  # with a remainder
@@ -430,7 +444,8 @@ class ExponentialStep:
         raise DivergenceError(
             f"the exponential step diverged at t = {t:.6g} s (step {self.k + 1}, dt = {self.h} s): a value is not "
             f"finite or the tip ran beyond {RUNAWAY_LENGTHS:g} free lengths; state before = {one_line(self.z)}; "
-            "check the inputs, parameters and loads, or reduce dt (the base's rotation is explicit in the step)"
+            "check the inputs, parameters and loads (on a base turning fast, reduce dt: the step takes the change "
+            "of its rates explicitly)"
         )
 
 

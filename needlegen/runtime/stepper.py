@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ctypes
+import math
 import threading
 from typing import TYPE_CHECKING
 
@@ -48,8 +49,10 @@ class Stepper:
 
     def __init__(self, model: Model, p, dt, rho_inf, t0, q0, qd0, b0, u0, integrator: str = "generalised-alpha"):
         nf = model.nf
-        if not dt > 0:
-            raise ParameterError(f"time step dt must be > 0 s, got {dt}")
+        if not (math.isfinite(dt) and dt > 0):
+            raise ParameterError(f"time step dt must be a finite number > 0 s, got {dt}")
+        if not math.isfinite(t0):
+            raise ParameterError(f"the start time t0 must be a finite number of seconds, got {t0}")
         if not 0.0 <= rho_inf <= 1.0:
             raise ParameterError(f"rho_inf must lie in [0, 1], got {rho_inf}")
         self.model = model

@@ -38,7 +38,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import DivergenceError, ParameterError
+from ..runtime.divergence import RUNAWAY_LENGTHS, one_line
 from ..runtime.exponential import ExpSetup, exponential_setup, one_blas_thread
 
 if TYPE_CHECKING:
@@ -48,18 +49,16 @@ if TYPE_CHECKING:
 __all__ = ["exponential_sensitivities", "t_B_differentiable"]
 
 
-def t_B_differentiable(su: ExpSetup) -> str | None:
-    """None when the discrete outputs are differentiable in t_B, else why not."""
-    if su.remainder == 2:
-        return (
-            "the model's forcing depends on time beyond the tip step (or has loads beyond the standard ones), "
-            "so its tabulation moves with t_B; sensitivities with respect to t_B are not offered for it"
-        )
+def t_B_differentiable(su: ExpSetup, steps: int) -> str | None:
+    """None when the discrete outputs of a run of ``steps`` steps are differentiable in t_B (its
+    derivative is zero when the jump falls before the run or after it), else why not."""
+    if not 1 <= su.k_jump <= steps:
+        return None
     if not 1e-9 * su.h < su.tau < (1.0 - 1e-9) * su.h:  # on a step time, to the times' rounding
         return (
-            f"t_B = {su.t_B:g} s falls on a step time (or outside the run), where the outputs are not "
-            "differentiable in t_B (its one-sided derivatives differ); sensitivities with respect to t_B are not "
-            "offered there: move t_B off the step grid"
+            f"t_B = {su.t_B:g} s falls on a step time, where the outputs are not differentiable in t_B (its "
+            "one-sided derivatives differ); sensitivities with respect to t_B are not offered there: move t_B "
+            "off the step grid"
         )
     return None
 
@@ -158,22 +157,33 @@ def _frechet(A: np.ndarray, Bm: np.ndarray, h: float, dA: np.ndarray, dB: np.nda
 
 
 def exponential_sensitivities(
-    model: Model, run: Run, dq0: np.ndarray, dqd0: np.ndarray, dp: np.ndarray, t_B_column: int | None = None
+    model: Model,
+    run: Run,
+    dq0: np.ndarray,
+    dqd0: np.ndarray,
+    dp: np.ndarray,
+    t_B_column: int | None = None,
+    t_B_strict: bool = True,
 ):
     """States and outputs of the run under the exponential step and their derivatives along K
     directions (seeds dq0, dqd0 (nf, K), dp (npar, K)); ``t_B_column``: the direction that is t_B
-    (its share of the jump added). Returns X (rows, 2 nf), Y (rows, 9), DX (rows, K, 2 nf),
-    DY (rows, K, 9) at the output samples."""
+    (its share of the jump added; where t_B falls on a step time, a ParameterError, or with
+    ``t_B_strict=False`` NaN in that direction). Returns X (rows, 2 nf), Y (rows, 9), DX (rows,
+    K, 2 nf), DY (rows, K, 9) at the output samples. A step that gives a value that is not finite,
+    or a tip beyond the divergence test's distance, raises the compiled loop's DivergenceError."""
     nf, n = model.nf, 2 * model.nf
     p, h, times, every = run.p, run.dt, run.times, run.every
     K = dp.shape[1]
     Ball = run.traj.kinematics(times)
     U = run.U
     su = exponential_setup(model, p, h, float(times[0]), Ball[0], run.traj.rotates)
+    undefined = None  # the t_B direction where it has no derivative (t_B_strict=False): NaN
     if t_B_column is not None:
-        why = t_B_differentiable(su)
-        if why:
+        why = t_B_differentiable(su, run.n)
+        if why and t_B_strict:
             raise ParameterError(why)
+        undefined = t_B_column if why else None
+    within_step = 1 <= su.k_jump <= run.n  # the jump's own step is in the run
     m, live, rem, kj = su.m, list(su.live), su.remainder, su.k_jump
     calls = _Calls(model, p, dp)
     Minv = np.linalg.inv(su.Mff)
@@ -215,7 +225,7 @@ def exponential_sensitivities(
     if 0.0 < su.tau < h:  # as the setup's within (t_B on a step time to rounding: no t_B direction)
         eAt, _, dW, _ = _frechet(su.A, su.F[:, m + 1 :], su.tau, dA, dF[:, :, m + 1 :])
         dwithin = dW[:, :, 0].copy()
-        if t_B_column is not None:
+        if t_B_column is not None and within_step:
             dwithin[t_B_column] -= eAt @ su.F[:, m + 1]  # d/dt_B G0(tau) gB = -e^{A tau} B gB
     else:
         dwithin = dG0F[:, :, m + 1] if su.tau >= h else np.zeros((K, n))
@@ -225,12 +235,11 @@ def exponential_sensitivities(
     c, dc = G0F[:, m], dG0F[:, :, m]
     Js = (c, c + su.within, c + G0F[:, m + 1])
     dJs = (dc, dc + dwithin, dc + dG0F[:, :, m + 1])
-    A0 = bs[3:12]
+    A0, w0, a0 = bs[3:12], bs[15:18], bs[21:24]
 
-    def rotates(b) -> bool:
-        return rem == 2 or bool(
-            np.any(b[15:18] != 0.0) or np.any(b[21:24] != 0.0) or np.any(np.abs(b[3:12] - A0) > 1e-12)
-        )
+    def rotates(b) -> bool:  # as the compiled loop's ng_orientation: not as at the setup
+        turning = np.any(b[15:18] != w0) or np.any(b[21:24] != a0) or np.any(np.abs(b[3:12] - A0) > 1e-12)
+        return rem == 2 or bool(turning)
 
     def H(t) -> float:
         return 1.0 if t > su.t_B else (0.0 if t < su.t_B else 0.5)
@@ -259,28 +268,49 @@ def exponential_sensitivities(
         X[r], Y[r], DX[r] = z, y, S.T
         DY[r] = (Jq @ S[:nf] + Jqd @ S[nf:] + Jqdd @ sqdd + Jp).T
 
+    runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])
+
+    def diverged(k: int, before: np.ndarray) -> None:  # the compiled loop's test and message
+        raise DivergenceError(
+            f"the exponential step diverged at t = {times[k]:.6g} s (step {k}, dt = {h} s): a value is not finite "
+            f"or the tip ran beyond {RUNAWAY_LENGTHS:g} free lengths; state before = {one_line(before)}; check the "
+            "inputs, parameters and loads (on a base turning fast, reduce dt: the step takes the change of its "
+            "rates explicitly)"
+        )
+
     z = np.concatenate([run.q0, run.qd0]).astype(float)
+    zprev = z
     S = np.vstack([dq0, dqd0]).astype(float)
     output(0, times[0], z, S, Ball[0], U[0])
     bu = np.hstack([Ball, U])
-    for k in range(1, run.n + 1):
-        wl, wj = bu[k - 1, live], bu[k, live]
-        i = 0 if k < kj else (1 if k == kj else 2)
-        zl = Phi @ z + W0 @ wl + W1 @ wj + Js[i]
-        Sl = Phi @ S + np.einsum("kij,j->ik", dPhi, z) + np.einsum("kij,j->ik", dW0, wl)
-        Sl += np.einsum("kij,j->ik", dW1, wj) + dJs[i].T
-        rot_l, rot_j = rotates(Ball[k - 1]), rotates(Ball[k])
-        if rot_l or rot_j:
-            assert su.G0B is not None and su.G1B is not None and dG0B is not None and dG1B is not None
-            zero = (np.zeros(nf), np.zeros((nf, K)))
-            r0, dr0 = remainder(times[k - 1], z, S, Ball[k - 1], U[k - 1]) if rot_l else zero
-            a = zl + su.G0B @ r0
-            Sa = Sl + su.G0B @ dr0 + np.einsum("kij,j->ik", dG0B, r0)
-            r1, dr1 = remainder(times[k], a, Sa, Ball[k], U[k]) if rot_j else zero
-            z = a + su.G1B @ (r1 - r0)
-            S = Sa + su.G1B @ (dr1 - dr0) + np.einsum("kij,j->ik", dG1B, r1 - r0)
-        else:
-            z, S = zl, Sl
-        if k % every == 0:
-            output(k // every, times[k], z, S, Ball[k], U[k])
+    with np.errstate(all="ignore"):  # a value that is not finite is the divergence test's, below
+        for k in range(1, run.n + 1):
+            wl, wj = bu[k - 1, live], bu[k, live]
+            i = 0 if k < kj else (1 if k == kj else 2)
+            zl = Phi @ z + W0 @ wl + W1 @ wj + Js[i]
+            Sl = Phi @ S + np.einsum("kij,j->ik", dPhi, z) + np.einsum("kij,j->ik", dW0, wl)
+            Sl += np.einsum("kij,j->ik", dW1, wj) + dJs[i].T
+            rot_l, rot_j = rotates(Ball[k - 1]), rotates(Ball[k])
+            if rot_l or rot_j:
+                assert su.G0B is not None and su.G1B is not None and dG0B is not None and dG1B is not None
+                zero = (np.zeros(nf), np.zeros((nf, K)))
+                r0, dr0 = remainder(times[k - 1], z, S, Ball[k - 1], U[k - 1]) if rot_l else zero
+                a = zl + su.G0B @ r0
+                Sa = Sl + su.G0B @ dr0 + np.einsum("kij,j->ik", dG0B, r0)
+                r1, dr1 = remainder(times[k], a, Sa, Ball[k], U[k]) if rot_j else zero
+                z = a + su.G1B @ (r1 - r0)
+                S = Sa + su.G1B @ (dr1 - dr0) + np.einsum("kij,j->ik", dG1B, r1 - r0)
+            else:
+                z, S = zl, Sl
+            if not np.isfinite(np.sum(z)):
+                diverged(k, zprev)
+            if k % every == 0:
+                output(k // every, times[k], z, S, Ball[k], U[k])
+                y = Y[k // every]
+                if not np.all(np.isfinite(y)) or y[6] ** 2 + y[7] ** 2 + y[8] ** 2 > runaway**2:
+                    diverged(k, zprev)
+            zprev = z
+    if undefined is not None:
+        DX[:, undefined] = np.nan
+        DY[:, undefined] = np.nan
     return X, Y, DX, DY

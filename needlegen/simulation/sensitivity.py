@@ -155,7 +155,9 @@ def _integrator(model: Model, case: Case | None, integrator: str | None) -> str:
     return resolve_integrator(model, integrator or (case or Case(name="custom")).integrator)
 
 
-def _sensitivity_result(model: Model, run, wrt, X, Y, DX, DY, info: dict, output_names=()) -> SimulationResult:
+def _sensitivity_result(
+    model: Model, run, wrt, X, Y, DX, DY, info: dict, output_names=(), quiet: bool = False
+) -> SimulationResult:
     """The result of a sensitivity run: states X (rows, >= 2 nf) and outputs Y (rows, 9 + loads')
     at the output samples, their derivatives DX (rows, K, .) and DY (rows, K, .) along ``wrt``."""
     nf, p = model.nf, run.p
@@ -177,7 +179,7 @@ def _sensitivity_result(model: Model, run, wrt, X, Y, DX, DY, info: dict, output
     for i in range(nf):
         sens[f"q{i}"] = {name: DX[:, k, i] for k, name in enumerate(wrt)}
     zero = [name for k, name in enumerate(wrt) if not np.any(DY[:, k]) and not np.any(DX[:, k, :nf])]
-    if zero:
+    if zero and not quiet:
         log.warning("the outputs of %s do not depend on %s in this case (sensitivities are 0)", run.case.name, zero)
     res.info["zero_sensitivities"] = zero
     res.sens = sens
@@ -385,20 +387,17 @@ def _measured(columns, y_index: dict[str, int], measured: dict, weights: dict | 
 
 def _exponential_misfit(model: Model, case: Case | None, measured: dict, weights: dict | None, args) -> MisfitResult:
     """misfit_gradient under the exponential step: its forward sensitivities along every parameter the
-    model depends on and every initial value (t_B where the outputs are differentiable in it)."""
-    from ..runtime.exponential import exponential_setup
-    from .exp_sensitivity import exponential_sensitivities, t_B_differentiable
+    model depends on and every initial value (dJ/dt_B NaN where t_B falls on a step time)."""
+    from .exp_sensitivity import exponential_sensitivities
 
     run = prepare(model, case, *args)
     nf, names = model.nf, model.param_names
     dep = model.layout.get("depends_on_p") or [True] * len(names)
-    su = exponential_setup(model, run.p, run.dt, float(run.times[0]), run.traj.kinematics(run.times[:1])[0], False)
-    with_t_B = t_B_differentiable(su) is None
-    wrt = [nm for j, nm in enumerate(names) if dep[j] and (nm != "t_B" or with_t_B)]
+    wrt = [nm for j, nm in enumerate(names) if dep[j]]
     wrt += [f"q0[{i}]" for i in range(nf)] + [f"qd0[{i}]" for i in range(nf)]
     dq0s, dqd0s, dps = _directions(model, wrt, allow_t_B=True)
     t_col = wrt.index("t_B") if "t_B" in wrt else None
-    X, Y, DX, DY = exponential_sensitivities(model, run, dq0s, dqd0s, dps, t_col)
+    X, Y, DX, DY = exponential_sensitivities(model, run, dq0s, dqd0s, dps, t_col, t_B_strict=False)
     cols, w = _measured(OUTPUT_COLUMNS, {c: i for i, c in enumerate(OUTPUT_COLUMNS)}, measured, weights, len(Y))
     J, g = 0.0, np.zeros(len(wrt))
     for ci, m_c in cols.items():
@@ -408,9 +407,7 @@ def _exponential_misfit(model: Model, case: Case | None, measured: dict, weights
         g += wc * (DY[:, :, ci].T @ e)
     grad = {nm: 0.0 for nm in names}
     grad.update({nm: float(g[k]) for k, nm in enumerate(wrt) if nm in grad})
-    if not with_t_B and "t_B" in grad:
-        grad["t_B"] = float("nan")
     info = {"dt": run.dt, "steps": run.n, "method": "exponential"}
-    res = _sensitivity_result(model, run, wrt, X, Y, DX, DY, info)
+    res = _sensitivity_result(model, run, wrt, X, Y, DX, DY, info, quiet=True)
     res.sens = {}
     return MisfitResult(J, grad, g[-2 * nf : -nf].copy(), g[-nf:].copy(), res)
