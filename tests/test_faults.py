@@ -141,6 +141,8 @@ def test_ctrl_c_ends_with_one_line_and_writes_nothing(tmp_path):
         "4",
         "--t-end",
         "300",
+        "--integrator",
+        "generalised-alpha",  # about 30 s here (the exponential step would finish within the 3 s)
         "--no-plot",
         "--out",
         str(tmp_path),

@@ -178,3 +178,47 @@ def test_the_example_study_runs_from_the_command_line(tmp_path, capsys):
     assert Path(data["png"]).exists() and Path(data["summary"]).exists()
     assert main(["study", str(tmp_path / "missing.toml")]) == 2
     assert "is not a study file" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_a_worker_without_the_clients_files_gets_the_model_shipped(tmp_path, monkeypatch):
+    """The model's sources travel to a worker that cannot see the client's folder: written to a
+    models root of the worker's own, compiled there, checked by hash."""
+    import dataclasses
+
+    from needlegen.studies import worker
+
+    model = ng.load(modes=2)
+    shipped = dataclasses.replace(worker.ship(model), origin=str(tmp_path / "elsewhere" / model.model_id))
+    monkeypatch.setattr(worker.tempfile, "tempdir", str(tmp_path))
+    monkeypatch.setattr(worker, "_LOADED", {})
+    got = worker.model_of(shipped)
+    assert str(tmp_path) in str(got.path) and got.meta["c_sha256"] == model.meta["c_sha256"]
+    case = ng.cases.paper_fixed().with_time(t_end=0.2, dt=1e-3)
+    a, b = got.simulate(case), model.simulate(case)
+    np.testing.assert_array_equal(a.column("Fz"), b.column("Fz"))
+    bad = dataclasses.replace(shipped, c_sha256="0" * 64)
+    with pytest.raises(ng.CorruptModelError, match="not the client's"):
+        worker.model_of(bad)
+
+
+@pytest.mark.slow
+def test_a_study_on_an_existing_scheduler(tmp_path):
+    """--scheduler: a Dask scheduler started apart (here a LocalCluster of one worker, by address)."""
+    from distributed import LocalCluster
+
+    study = parse_study(_study(sampling={"method": "lhs", "samples": 8, "seed": 1}, run={"chunk": 4}))
+    study = dataclasses_replace(study, case="paper-fixed")
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=":0", processes=True) as cluster:
+        res = run_study(study, out=tmp_path / "a", scheduler=cluster.scheduler_address, report=False)
+    assert res.info["workers"] == 1 and list(res.columns["status"]) == ["ok"] * 8
+    local = run_study(study, out=tmp_path / "b", workers=1, report=False)
+    np.testing.assert_array_equal(local.columns["peak_force"], res.columns["peak_force"])
+    with pytest.raises(ng.CaseError, match="cannot reach the Dask scheduler"):
+        run_study(study, out=tmp_path / "c", scheduler="tcp://127.0.0.1:9", report=False)
+
+
+def dataclasses_replace(obj, **kw):
+    import dataclasses
+
+    return dataclasses.replace(obj, **kw)

@@ -145,11 +145,13 @@ def _client(workers: int | None, scheduler: str | None):
     # Dask sets MALLOC_TRIM_THRESHOLD_ in its workers, which turns off glibc's adaptive mmap
     # threshold: every run's arrays of kinematics and outputs are then mapped and unmapped afresh,
     # and a run costs 40 % more (measured, 9.2 against 6.5 ms). The one-thread settings are kept.
+    # (dashboard_address=None still binds the HTTP server to 8787 and warns when that port is taken;
+    # ":0" takes any free port, quietly.)
     environ = {"OMP_NUM_THREADS": 1, "MKL_NUM_THREADS": 1, "OPENBLAS_NUM_THREADS": 1}
     try:
         with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
             cluster = LocalCluster(
-                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR
+                n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
             )
     except (RuntimeError, OSError) as exc:
         raise CaseError(
