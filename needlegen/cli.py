@@ -349,7 +349,7 @@ def cmd_study(args) -> int:
     info = res.info
     out = Path(args.out)
     name = res.study.name
-    if info.get("chunks_missing"):
+    if not res.complete:
         data = {**info, "parts": str(res.path)}
         text = (
             f"study {name}: {info['chunks'] - info['chunks_missing']} of {info['chunks']} chunks done in {res.path}; "
@@ -366,9 +366,14 @@ def cmd_study(args) -> int:
         "statistics": report.get("statistics", {}),
         "sobol": report.get("sobol", {}),
     }
+    if info.get("already_complete"):
+        how = "already complete"
+    else:
+        w = info["workers"]
+        how = f"{info['chunks_run']} of {info['chunks']} chunks run on {w} worker{'s' if w != 1 else ''}"
     lines = [
-        f"study {name}: {info['runs']} runs ({info.get('failed', 0)} failed), {info['chunks_run']} of "
-        f"{info['chunks']} chunks run on {info['workers']} workers in {info.get('seconds', 0.0):.1f} s: {res.path}"
+        f"study {name}: {info['runs']} runs ({info.get('failed', 0)} failed), {how} in "
+        f"{info.get('seconds', 0.0):.1f} s: {res.path}"
     ]
     for s, st in report.get("statistics", {}).items():
         if st.get("n"):
@@ -489,7 +494,7 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--workers", type=int, help="worker processes of the local Dask cluster (default: one per core)")
     st.add_argument("--scheduler", help="address of an existing Dask scheduler (tcp://host:8786) instead")
     st.add_argument("--out", default="results", help="output folder (the results, the report, resumable parts)")
-    st.add_argument("--max-chunks", type=int, help="run at most this many chunks, then stop (resume later)")
+    st.add_argument("--max-chunks", type=int, help="run at most this many chunks (>= 1), then stop (resume later)")
     st.add_argument("--no-report", action="store_true", help="skip the report PNG and the summary JSON")
     st.add_argument("--json", action="store_true", help="print the outcome as JSON")
     st.set_defaults(func=cmd_study)

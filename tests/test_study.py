@@ -90,6 +90,11 @@ def test_samples_are_seeded_and_follow_their_distributions():
         ({"parameters": {"E": {"values": [1.0]}}}, "needs \\[sampling\\] method = 'grid'"),
         ({"outputs": {"summaries": ["peak_fun"]}}, "unknown summary"),
         ({"parameters": {}}, "at least one parameter"),
+        ({"name": "a\nb"}, "plain file name"),
+        ({"sampling": {"method": "sobol", "samples": 20}}, "power of 2"),
+        ({"sampling": {"method": "grid", "samples": 4}, "parameters": {"E": {"values": [1.0]}}}, "do not apply"),
+        ({"outputs": {"summaries": ["peak_force", "peak_force"]}}, "more than once"),
+        ({"run": {"workers": 3}}, "unknown key\\(s\\) workers"),
     ],
 )
 def test_a_bad_study_is_refused_with_the_reason(change, message):
@@ -134,7 +139,9 @@ def test_a_study_on_a_local_cluster_matches_the_closed_form_records_failures_and
     study = parse_study(text)
     out = tmp_path / "a"
     first = run_study(study, out=out, workers=2, max_chunks=1)  # stopped after one chunk
-    assert first.info["chunks_missing"] == 2 and first.info["chunks_run"] == 1
+    assert first.info["chunks_missing"] == 2 and first.info["chunks_run"] == 1 and not first.complete
+    with pytest.raises(ng.CaseError, match="run it again to finish it"):
+        len(first)
     assert not (out / "stiffness.parquet").exists() and (out / "stiffness.parts").is_dir()
     res = run_study(study, out=out, workers=2)  # resumed: only the two missing chunks run
     assert res.info["chunks_run"] == 2 and not (out / "stiffness.parts").exists()
@@ -158,7 +165,8 @@ def test_a_study_on_a_local_cluster_matches_the_closed_form_records_failures_and
         np.testing.assert_array_equal(one.columns[c], cols[c])
     summary = json.loads((out / "stiffness-summary.json").read_text())
     assert summary["runs"] == 6 and summary["failed"] == 1 and summary["statistics"]["peak_force"]["n"] == 5
-    # a changed study does not mix with another's parts
+    # the parts of another version of the study are not mixed in (with no results file to reuse)
+    (out / "stiffness.parquet").unlink()
     (out / "stiffness.parts").mkdir()
     (out / "stiffness.parts" / "study.json").write_text(json.dumps({"digest": "other"}))
     with pytest.raises(ng.CaseError, match="another version of study"):
@@ -216,6 +224,13 @@ def test_a_study_on_an_existing_scheduler(tmp_path):
     np.testing.assert_array_equal(local.columns["peak_force"], res.columns["peak_force"])
     with pytest.raises(ng.CaseError, match="cannot reach the Dask scheduler"):
         run_study(study, out=tmp_path / "c", scheduler="tcp://127.0.0.1:9", report=False)
+    with pytest.raises(ng.CaseError, match="cannot reach the Dask scheduler"):
+        run_study(study, out=tmp_path / "c", scheduler="bogus", report=False)
+    with pytest.raises(ng.CaseError, match="not both"):
+        run_study(study, out=tmp_path / "c", scheduler="tcp://127.0.0.1:9", workers=2)
+    with pytest.raises(ng.CaseError, match="max_chunks"):
+        run_study(study, out=tmp_path / "c", max_chunks=0)
+    assert not (tmp_path / "c").exists()  # refused before anything was written
 
 
 def dataclasses_replace(obj, **kw):

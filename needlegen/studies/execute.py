@@ -18,12 +18,17 @@ by default, or an existing scheduler by address (``scheduler="tcp://host:8786"``
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import json
 import logging
 import math
 import os
 import shutil
+import signal
+import threading
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -49,12 +54,23 @@ class StudyResult:
     columns: dict[str, np.ndarray]
     t: np.ndarray  #: the output times of the histories [s]
     info: dict[str, Any] = field(default_factory=dict)
+    complete: bool = True  #: False: stopped (max_chunks) with chunks missing; no columns yet
+
+    def _check(self) -> None:
+        if not self.complete:
+            raise CaseError(
+                f"study {self.study.name!r} stopped with {self.info.get('chunks_missing')} chunks missing (its parts "
+                f"are in {self.path}): run it again to finish it"
+            )
 
     @property
     def ok(self) -> np.ndarray:
+        """True for the samples whose run succeeded."""
+        self._check()
         return self.columns["status"] == "ok"
 
     def __len__(self) -> int:
+        self._check()
         return len(self.columns["sample"])
 
 
@@ -71,6 +87,18 @@ def _table(study: Study, part: dict[str, Any], X: np.ndarray):
     for c in study.histories:
         cols[f"history_{c}"] = pa.array(part[f"history_{c}"], pa.list_(pa.float64()))
     return pa.table(cols)
+
+
+def code_digest() -> str:
+    """A hash of the Python code that turns a study's samples into results (needlegen's runtime,
+    simulation, results and studies sources): a study resumed after an upgrade that changed it
+    starts afresh rather than joining parts of two versions."""
+    root = Path(__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for sub in ("runtime", "simulation", "studies", "results"):
+        for f in sorted((root / sub).glob("*.py")):
+            h.update(f.name.encode() + b"\0" + f.read_bytes())
+    return h.hexdigest()
 
 
 def _write_parquet(path: Path, table, meta: dict[str, Any]) -> None:
@@ -125,6 +153,34 @@ def _study_from_json(d: dict[str, Any]) -> Study:
     )
 
 
+@contextlib.contextmanager
+def _sigint_ignored() -> Iterator[None]:
+    """SIGINT ignored while the cluster's processes are started: they inherit it (Python keeps an
+    ignored SIGINT ignored), so a Ctrl-C at the terminal, sent to the whole process group, stops the
+    client alone, which then closes the cluster (and the workers print no tracebacks)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
+
+
+def _dependencies(study: Study) -> None:
+    """The study extra's packages, checked before anything is drawn or written."""
+    import importlib.util
+
+    need = ["dask", "distributed", "pyarrow", *(["SALib"] if study.method == "sobol" else [])]
+    missing = [m for m in need if importlib.util.find_spec(m) is None]
+    if missing:
+        raise CaseError(
+            f"studies need {', '.join(missing)}, which {'is' if len(missing) == 1 else 'are'} not installed: "
+            "pip install 'needlegen[study]'"
+        )
+
+
 def _client(workers: int | None, scheduler: str | None):
     """A Dask client: of a new local cluster of ``workers`` processes, or of the given scheduler."""
     try:
@@ -137,8 +193,10 @@ def _client(workers: int | None, scheduler: str | None):
     if scheduler:
         try:
             return Client(scheduler, timeout="10s"), None
-        except (OSError, TimeoutError) as exc:
-            raise CaseError(f"cannot reach the Dask scheduler at {scheduler}: {exc}; check the address") from None
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise CaseError(
+                f"cannot reach the Dask scheduler at {scheduler!r}: {exc}; check the address (tcp://host:port)"
+            ) from None
     import dask
 
     n = workers or os.cpu_count() or 1
@@ -149,14 +207,15 @@ def _client(workers: int | None, scheduler: str | None):
     # ":0" takes any free port, quietly.)
     environ = {"OMP_NUM_THREADS": 1, "MKL_NUM_THREADS": 1, "OPENBLAS_NUM_THREADS": 1}
     try:
-        with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+        with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}), _sigint_ignored():
             cluster = LocalCluster(
                 n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
             )
     except (RuntimeError, OSError) as exc:
         raise CaseError(
-            f"could not start a local Dask cluster of {n} worker processes ({exc}); run the study from a script "
-            "file or the command line (worker processes re-import the main module), or give --scheduler"
+            f"could not start a local Dask cluster of {n} worker processes ({exc}); the worker processes re-import "
+            'the main module: in a script, call the study under `if __name__ == "__main__":` (or use the command '
+            "line, or give a scheduler)"
         ) from None
     return Client(cluster), cluster
 
@@ -187,6 +246,13 @@ def run_study(
         study = load_study(study)
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or not 1 <= workers <= 1024):
         raise CaseError(f"workers must be a whole number in 1 .. 1024, got {workers!r}")
+    if workers is not None and scheduler:
+        raise CaseError("give either workers (a local cluster) or a scheduler (an existing cluster), not both")
+    if max_chunks is not None and (
+        isinstance(max_chunks, bool) or not isinstance(max_chunks, int) or not 1 <= max_chunks <= 10**9
+    ):
+        raise CaseError(f"max_chunks must be a whole number >= 1, got {max_chunks!r}")
+    _dependencies(study)
     t_start = time.perf_counter()
     case = load_case(study.case)
     model = load_spec(case.model_spec(**study.model))
@@ -204,19 +270,21 @@ def run_study(
             raise CaseError(f"study {study.name!r}: history {c!r} is not an output column ({', '.join(columns)})")
     X = samples(study)
     n = len(X)
-    digest = study.digest(case_to_toml(case) + str(model.meta["c_sha256"]))
+    # what decides the results: the study, the case, the model's sources, the samples drawn (a
+    # SciPy or SALib that draws differently) and the code that runs them
+    samples_hash = hashlib.sha256(np.ascontiguousarray(X).tobytes()).hexdigest()
+    digest = study.digest("\n".join([case_to_toml(case), str(model.meta["c_sha256"]), samples_hash, code_digest()]))
     out = Path(out)
     final = out / f"{study.name}.parquet"
     parts = out / f"{study.name}.parts"
-    if final.exists() and (m := _meta_of(final)) is not None and m.get("digest") == digest and not parts.exists():
-        log.info("study %s is complete in %s", study.name, final)
+    if final.exists() and (m := _meta_of(final)) is not None and m.get("digest") == digest:
+        shutil.rmtree(parts, ignore_errors=True)  # left by a clean-up that was interrupted
         res = read_results(final)
-        res.info.update(chunks_run=0, seconds=time.perf_counter() - t_start)
+        res.info.update(chunks_run=0, workers=0, seconds=time.perf_counter() - t_start, already_complete=True)
         if report:
             _report(res, out)
         return res
     n_chunks = math.ceil(n / study.chunk)
-    parts.mkdir(parents=True, exist_ok=True)
     manifest = parts / "study.json"
     if manifest.exists():
         try:
@@ -225,12 +293,9 @@ def run_study(
             old = None
         if old != digest:
             raise CaseError(
-                f"{parts} holds the parts of another version of study {study.name!r} (its study, case or model "
-                "changed): remove that folder, or give another --out"
+                f"{parts} holds the parts of another version of study {study.name!r} (its study, case, model or "
+                "needlegen changed): remove that folder, or give another --out"
             )
-    else:
-        text = json.dumps({"digest": digest, "study": study.to_json()})
-        atomic_write(manifest, lambda tmp: _write_text(tmp, text))
     done = set()
     for k in range(n_chunks):
         m = _meta_of(parts / f"chunk-{k:06d}.parquet")
@@ -238,13 +303,17 @@ def run_study(
             done.add(k)
     todo = [k for k in range(n_chunks) if k not in done]
     if max_chunks is not None:
-        todo = todo[: max(0, int(max_chunks))]
+        todo = todo[:max_chunks]
     nworkers = 0
     worker_seconds = 0.0
     t_runs = time.perf_counter()
     if todo:
-        client, cluster = _client(workers, scheduler)
+        client, cluster = _client(workers, scheduler)  # before anything is written: a bad address writes nothing
         try:
+            if not manifest.exists():
+                parts.mkdir(parents=True, exist_ok=True)
+                text = json.dumps({"digest": digest, "study": study.to_json()})
+                atomic_write(manifest, lambda tmp: _write_text(tmp, text))
             nworkers = len(client.scheduler_info()["workers"])
             from distributed import as_completed
 
@@ -280,6 +349,7 @@ def run_study(
                     t_out = part.get("t", [])
                     meta = {"digest": digest, "chunk": k, "t": t_out}
                     _write_parquet(parts / f"chunk-{k:06d}.parquet", _table(study, part, X), meta)
+                    done.add(k)
                     if bar is not None:
                         bar.update(len(part["sample"]))
             finally:
@@ -298,7 +368,7 @@ def run_study(
             client.close()
             if cluster is not None:
                 cluster.close()
-    missing = [k for k in range(n_chunks) if not (parts / f"chunk-{k:06d}.parquet").exists()]
+    missing = [k for k in range(n_chunks) if k not in done]  # the parts checked or written here
     info = {
         "runs": n,
         "chunks": n_chunks,
@@ -310,10 +380,7 @@ def run_study(
     }
     if missing:
         info["chunks_missing"] = len(missing)
-        log.info(
-            "study %s: %d of %d chunks done; run it again to resume", study.name, n_chunks - len(missing), n_chunks
-        )
-        return StudyResult(study, parts, {}, np.zeros(0), info)
+        return StudyResult(study, parts, {}, np.zeros(0), info, complete=False)
     res = _join(study, parts, final, digest, n_chunks, info)
     shutil.rmtree(parts, ignore_errors=True)
     res.info["seconds"] = time.perf_counter() - t_start
@@ -326,6 +393,10 @@ def _join(study: Study, parts: Path, final: Path, digest: str, n_chunks: int, in
     import pyarrow as pa
     import pyarrow.parquet as pq
 
+    for k in range(n_chunks):
+        m = _meta_of(parts / f"chunk-{k:06d}.parquet")
+        if m is None or m.get("digest") != digest or m.get("chunk") != k:
+            raise CaseError(f"{parts}: chunk {k} is not this study's; remove that folder and run the study again")
     tables = [pq.read_table(parts / f"chunk-{k:06d}.parquet") for k in range(n_chunks)]
     t: list[float] = []
     for k in range(n_chunks):

@@ -24,6 +24,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -114,6 +115,17 @@ class Study:
         return hashlib.sha256(text.encode()).hexdigest()
 
 
+_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
+
+
+def _keys(d: Any, allowed: set[str], where: str) -> None:
+    if not isinstance(d, dict):
+        raise CaseError(f"{where} must be a table ({', '.join(sorted(allowed))})")
+    extra = sorted(set(d) - allowed)
+    if extra:
+        raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(allowed))}")
+
+
 def _number(v: Any, where: str) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
         raise CaseError(f"{where} must be a finite number, got {v!r}")
@@ -172,8 +184,11 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
     if unknown:
         raise CaseError(f"{source}: unknown key(s) {', '.join(unknown)}; allowed: {', '.join(sorted(_TOP))}")
     name = data.get("name")
-    if not isinstance(name, str) or not name or any(c in name for c in "/\\\0") or name.startswith("."):
-        raise CaseError(f"{source}: name must be a plain file name (it names the output files), got {name!r}")
+    if not isinstance(name, str) or not _NAME.fullmatch(name) or ".." in name:
+        raise CaseError(
+            f"{source}: name must be a plain file name (letters, digits, '-', '_', '.'; it names the output files), "
+            f"got {name!r}"
+        )
     case = data.get("case")
     if not isinstance(case, str) or not case:
         raise CaseError(f"{source}: case must name a built-in case or a case file")
@@ -185,23 +200,27 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
             raise CaseError(f"{source}: case {case!r} is neither a built-in case ({', '.join(BUILTIN)}) nor a file")
         case = str(path.resolve())
     model = data.get("model", {"basis": "ritz", "modes": 4})
-    if not isinstance(model, dict) or set(model) - {"basis", "modes", "elements"}:
-        raise CaseError(f"{source}: [model] takes basis and modes or elements")
+    if not isinstance(model, dict):
+        raise CaseError(f"{source}: [model] must be a table (basis, and the shaft's options: modes or elements, ...)")
     samp = data.get("sampling", {})
-    if not isinstance(samp, dict) or set(samp) - {"method", "samples", "seed"}:
-        raise CaseError(f"{source}: [sampling] takes method, samples and seed")
+    _keys(samp, {"method", "samples", "seed"}, f"{source}: [sampling]")
     method = samp.get("method", "lhs")
     if method not in METHODS:
         raise CaseError(f"{source}: [sampling] method must be one of {', '.join(METHODS)}, got {method!r}")
+    if method == "grid" and set(samp) & {"samples", "seed"}:
+        raise CaseError(f"{source}: [sampling] a grid's runs are its axes' product: samples and seed do not apply")
     samples = _whole(samp.get("samples", 64), f"{source}: [sampling] samples", 1, MAX_RUNS)
     seed = _whole(samp.get("seed", 0), f"{source}: [sampling] seed", 0, 2**63 - 1)
+    if method == "sobol" and samples & (samples - 1):
+        raise CaseError(
+            f"{source}: [sampling] samples = {samples}: Saltelli's design needs a power of 2 (SALib's Sobol sequence)"
+        )
     params = data.get("parameters")
     if not isinstance(params, dict) or not params:
         raise CaseError(f"{source}: [parameters.NAME] tables are needed: at least one parameter to vary")
     varied = tuple(_varied(str(k), v, method, source) for k, v in params.items())
     outs = data.get("outputs", {})
-    if not isinstance(outs, dict) or set(outs) - {"summaries", "histories"}:
-        raise CaseError(f"{source}: [outputs] takes summaries and histories")
+    _keys(outs, {"summaries", "histories"}, f"{source}: [outputs]")
     summaries = outs.get("summaries", ["peak_force", "final_deflection"])
     histories = outs.get("histories", [])
     if not isinstance(summaries, list) or not all(isinstance(s, str) for s in summaries) or not summaries:
@@ -210,9 +229,12 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
         raise CaseError(f"{source}: [outputs] histories must be a list of output columns")
     for s in summaries:
         check_summary(s, f"{source}: [outputs] summaries")
+    for what, names in (("summaries", summaries), ("histories", histories)):
+        twice = sorted({x for x in names if names.count(x) > 1})
+        if twice:
+            raise CaseError(f"{source}: [outputs] {what} names {', '.join(twice)} more than once")
     run = data.get("run", {})
-    if not isinstance(run, dict) or set(run) - {"chunk"}:
-        raise CaseError(f"{source}: [run] takes chunk")
+    _keys(run, {"chunk"}, f"{source}: [run]")
     chunk = _whole(run.get("chunk", 32), f"{source}: [run] chunk", 1, 100_000)
     study = Study(
         name=name,

@@ -64,6 +64,14 @@ def _holds(folder: Path, sha: str) -> bool:
         return False
 
 
+def _same_files(folder: Path, files: dict[str, bytes]) -> bool:
+    """Whether the folder holds exactly the shipped files (a copy damaged since is rewritten)."""
+    try:
+        return all((folder / name).read_bytes() == data for name, data in files.items())
+    except OSError:
+        return False
+
+
 def model_of(shipped: ShippedModel) -> Model:
     """The shipped model in this process: the client's folder where it is the same, else the
     worker's own copy (written once, compiled on first use)."""
@@ -81,7 +89,7 @@ def model_of(shipped: ShippedModel) -> Model:
         root.mkdir(parents=True, exist_ok=True)
         folder = root / shipped.model_id
         with model_lock(root, shipped.model_id):
-            if not _holds(folder, shipped.c_sha256):
+            if not _same_files(folder, shipped.files):
                 tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{shipped.model_id}-", dir=root))
                 for name, data in shipped.files.items():
                     (tmp / name).write_bytes(data)
@@ -145,6 +153,7 @@ def run_chunk(
             out[s][i] = v
         for c in histories:
             out[f"history_{c}"][i] = res.column(c).tolist()
-        out.setdefault("t", res.t.tolist())
+        if "t" not in out:
+            out["t"] = res.t.tolist()
     out["seconds"] = time.perf_counter() - t0  # the chunk's time in the worker
     return out
