@@ -35,6 +35,19 @@ def _modal_step_response(model, p, f, tau):
     return eta @ V.T
 
 
+def _convergence(model, case, ref, col: str, dts=(2e-3, 1e-3, 5e-4)):
+    """The exponential step's errors in ``col`` against ``ref`` (max over t / peak) at ``dts``, and
+    the orders observed between them."""
+    peak = np.max(np.abs(ref.column(col)))
+    errs = np.array(
+        [
+            np.max(np.abs(model.simulate(case, dt=dt, integrator="exponential").column(col) - ref.column(col))) / peak
+            for dt in dts
+        ]
+    )
+    return errs, np.log2(errs[:-1] / errs[1:])
+
+
 def _force(model, p, t, b=None, u=(0.0, 0.0, 0.0)):
     z = np.zeros(model.nf)
     return -model.residual(t, z, z, z, b, p, u)
@@ -89,12 +102,7 @@ def test_the_answer_does_not_depend_on_the_step(spec):
 def test_a_moving_base_converges_at_second_order_and_is_right_at_one_millisecond(model4):
     case = ng.cases.paper_moving(F_B=0.05).with_time(t_end=1.5, output_dt=1e-2)
     ref = model4.simulate_reference(case, output_dt=1e-2, t_end=1.5)
-    peak = np.max(np.abs(ref.column("Fz")))
-    errs = []
-    for dt in (2e-3, 1e-3, 5e-4):
-        r = model4.simulate(case, dt=dt, integrator="exponential")
-        errs.append(np.max(np.abs(r.column("Fz") - ref.column("Fz"))) / peak)
-    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    errs, orders = _convergence(model4, case, ref, "Fz")
     assert np.all(orders > 1.8), (errs, orders)
     assert errs[1] < 1e-3  # within 0.1 % at dt = 1 ms
 
@@ -192,12 +200,7 @@ def test_a_load_that_depends_on_time_is_integrated_as_the_remainder(tmp_path):
     model = ng.load_for_case(case, modes=2, root=tmp_path)
     assert model.layout["exp_remainder_every_step"] and not ng.load(modes=2).layout["exp_remainder_every_step"]
     ref = model.simulate_reference(case)
-    peak = np.max(np.abs(ref.column("Fy")))
-    errs = []
-    for dt in (2e-3, 1e-3, 5e-4):
-        r = model.simulate(case, dt=dt, integrator="exponential")
-        errs.append(np.max(np.abs(r.column("Fy") - ref.column("Fy"))) / peak)
-    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    errs, orders = _convergence(model, case, ref, "Fy")
     assert np.all(orders > 1.8), (errs, orders)
     assert errs[1] < 1e-3
 
