@@ -251,7 +251,8 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
     with np.errstate(all="ignore"):
         before = model.evaluate("exp_forcing", t=np.nextafter(t_B, -np.inf), b=bs, p=p, u=zero3)
         after = model.evaluate("exp_forcing", t=np.nextafter(t_B, np.inf), b=bs, p=p, u=zero3)
-        start = model.evaluate("exp_forcing", t=t0, b=bs, p=p, u=zero3)
+        # (before t_B, the forcing of a model without forcing in time is the same at t0: reused)
+        start = before if rem < 2 and t0 < t_B else model.evaluate("exp_forcing", t=t0, b=bs, p=p, u=zero3)
         fB = after["f"].ravel() - before["f"].ravel()
         if rem == 2 and not np.all(np.isfinite(fB)):
             fB = np.zeros(nf)  # a load that overflows at t_B: the remainder carries all of it
@@ -357,8 +358,9 @@ class ExponentialStep:
         self._n, self._m = n, m
         out = model.new_cfunction("exp_out")
         out.set("p", p)
-        force = model.new_cfunction("exp_force")
-        force.set("p", p)
+        force = model.new_cfunction("exp_force") if rem else None  # the remainder's (never called without)
+        if force is not None:
+            force.set("p", p)
         self._out, self._force = out, force  # own the buffers the loop's struct points into
         self._fn = model.driver("needlegen_exp_steps")
         self._b, self._u = b0.copy(), u0.copy()  # the next tick's end inputs (the loop holds their addresses)
@@ -380,11 +382,11 @@ class ExponentialStep:
             res=ctypes.cast(out.res, vp),
             iw=out.iw.ctypes.data,
             w=out.w.ctypes.data,
-            force=ctypes.cast(force.fn, vp),
-            farg=ctypes.cast(force.arg, vp),
-            fres=ctypes.cast(force.res, vp),
-            fiw=force.iw.ctypes.data,
-            fw=force.w.ctypes.data,
+            force=None if force is None else ctypes.cast(force.fn, vp),
+            farg=None if force is None else ctypes.cast(force.arg, vp),
+            fres=None if force is None else ctypes.cast(force.res, vp),
+            fiw=None if force is None else force.iw.ctypes.data,
+            fw=None if force is None else force.w.ctypes.data,
         )
         self._ptr = ctypes.byref(self._x)
         self._tick_key = (1, 1)
