@@ -204,7 +204,7 @@ class ExpSetup:
     t_B: float
     live: tuple[int, ...]  #: the entries of [b (24), u (3)] that make the inputs w
     remainder: int  #: 0: none (a rotating base is refused), 1: where the base rotates, 2: every step
-    bs: np.ndarray  #: the base kinematics of the tabulation (b0, omega = alpha = 0)
+    bs: np.ndarray  #: the base kinematics of the tabulation and the linear part (b0: its orientation and rates)
     A: np.ndarray  #: (n, n) the first-order system's matrix at bs
     F: np.ndarray  #: (n, m + 2) B [Gw, gk, gB]
     Mff: np.ndarray  #: (nf, nf) the elastic mass matrix
@@ -227,9 +227,9 @@ class ExpSetup:
 
 
 def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.ndarray, rotation: bool) -> ExpSetup:
-    """The step's matrices (module docstring): the forcing tabulated at b0's orientation, not rotating;
-    with a remainder where the base rotates (``rotation``) or at every step (the model's
-    ``exp_remainder_every_step``)."""
+    """The step's matrices (module docstring): the linear part and the forcing at b0's orientation and
+    angular rates; with a remainder where the base is not as at b0 (``rotation``) or at every step
+    (the model's ``exp_remainder_every_step``)."""
     nf, n = model.nf, 2 * model.nf
     every = bool(model.layout.get("exp_remainder_every_step", False))
     rem = 2 if every else (1 if rotation else 0)
@@ -247,6 +247,8 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
     # before and just after t_B (one ulp either side: what else depends on time has not moved), the
     # rest at t0 (exact there; what else depends on time is the remainder's)
     t_B = float(p[model.params.index["t_B"]])
+    if math.isnan(t_B):
+        raise ParameterError("t_B (the time of the tip step) is not a number; give a time in s")
     zero3 = np.zeros(3)
     with np.errstate(all="ignore"):
         before = model.evaluate("exp_forcing", t=np.nextafter(t_B, -np.inf), b=bs, p=p, u=zero3)
@@ -285,8 +287,6 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
         Phi, G0F, G1F = van_loan(A, F, h)
     # the step (t_{k-1}, t_k] that holds t_B: kj = the first k with t_k > t_B (kj <= 0: the jump
     # came before the run, every step takes all of it); the loops mend the floor's rounding
-    if math.isnan(t_B):
-        raise ParameterError("t_B (the time of the tip step) is not a number; give a time in s")
     steps = (t_B - t0) / h
     if steps >= 2.0**52:  # t_B beyond any run (inf included): the jump never comes
         kj, tau = 1 << 62, h
@@ -334,13 +334,10 @@ class ExponentialStep:
         self.h, self.t0 = float(h), float(t0)
         su = self.setup = exponential_setup(model, p, self.h, self.t0, b0, rotation)
         m, live, rem, kj = su.m, list(su.live), su.remainder, su.k_jump
-        self.live, self.remainder, self.k_jump = su.live, rem, kj
-        self.Phi, self.A2 = su.Phi, su.A2
-        self.Gw, self.gk, self.gB = su.F[nf:, :m], su.F[nf:, m], su.F[nf:, m + 1]
-        G0F, G1F = su.G0F, su.G1F
+        G0F, G1F, g = su.G0F, su.G1F, su.F[nf:]  # g = [Gw, gk, gB]
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step
         blocks = [np.hstack([su.Phi, G0F[:, :m] - G1F[:, :m], G1F[:, :m]]), c, c + G0F[:, m + 1], c + su.within]
-        blocks += [su.A2, self.Gw, self.gk, self.gB, su.bs[3:12], su.bs[15:18], su.bs[21:24]]
+        blocks += [su.A2, g[:, :m], g[:, m], g[:, m + 1], su.bs[3:12], su.bs[15:18], su.bs[21:24]]
         runaway = RUNAWAY_LENGTHS * float(p[model.params.index["L"]])  # the divergence test's tip distance [m]
         tail = [np.array([su.t0, su.h, su.t_B, runaway])]
         if su.G0B is not None and su.G1B is not None:  # with a remainder
@@ -390,6 +387,16 @@ class ExponentialStep:
         )
         self._ptr = ctypes.byref(self._x)
         self._tick_key = (1, 1)
+
+    @property
+    def live(self) -> tuple[int, ...]:
+        """The entries of [b (24), u (3)] that make the inputs w."""
+        return self.setup.live
+
+    @property
+    def remainder(self) -> int:
+        """0: no remainder (a base not as at the setup is refused), 1: where it is not, 2: every step."""
+        return self.setup.remainder
 
     @property
     def z(self) -> np.ndarray:
