@@ -5616,7 +5616,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_real* J;
   ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j, rot_l, rot_j;
+  int j, rot_l, rot_j, have_r0 = 0; /* have_r0: r0 already holds r(t_{k-1}, z_{k-1}) (this call's) */
   if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
   rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
   memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
@@ -5645,7 +5645,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     for (i = 0; i < n; ++i) z1[i] += J[i];
     if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
       if (rot_l) {
-        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+        if (!have_r0 && ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
       } else {
         memset(r0, 0, nf * sizeof(casadi_real));
       }
@@ -5658,6 +5658,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       for (i = 0; i < nf; ++i) r1[i] -= r0[i];
       ng_mv(n, nf, G1, r1, z1, 1);
     }
+    have_r0 = 0;
     sum = 0.0;
     for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
@@ -5667,9 +5668,10 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       t[0] = tk;
       H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
-      if (rot_j) { /* the remainder at the step's end */
-        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
-        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      if (rot_j) { /* the remainder at the step's end: also the next step's start, within this call */
+        if (ng_remainder(x, &rc, tk, z1, bj, r0)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r0[i];
+        have_r0 = 1;
       }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
@@ -5697,4 +5699,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dda545af412f4f0af7d7bf9674b1df0e7b90d722ff22daab441be1d1be12beaa\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"25307e97b622c579b1de6dccf041f07e82d1c24b1a23f51ccdf7080f05f303a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"da6684a36a07483ed130fe1341bdaa293a011ec9e06a1c72d87604be6b557e8f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"0a93e01e576f050f6ade659330829f9b8b1b377ed9e6f01cd30a7deb76eeb65b\"}"; }

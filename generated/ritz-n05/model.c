@@ -6361,7 +6361,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_real* J;
   ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j, rot_l, rot_j;
+  int j, rot_l, rot_j, have_r0 = 0; /* have_r0: r0 already holds r(t_{k-1}, z_{k-1}) (this call's) */
   if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
   rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
   memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
@@ -6390,7 +6390,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     for (i = 0; i < n; ++i) z1[i] += J[i];
     if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
       if (rot_l) {
-        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+        if (!have_r0 && ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
       } else {
         memset(r0, 0, nf * sizeof(casadi_real));
       }
@@ -6403,6 +6403,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       for (i = 0; i < nf; ++i) r1[i] -= r0[i];
       ng_mv(n, nf, G1, r1, z1, 1);
     }
+    have_r0 = 0;
     sum = 0.0;
     for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
@@ -6412,9 +6413,10 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       t[0] = tk;
       H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
-      if (rot_j) { /* the remainder at the step's end */
-        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
-        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      if (rot_j) { /* the remainder at the step's end: also the next step's start, within this call */
+        if (ng_remainder(x, &rc, tk, z1, bj, r0)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r0[i];
+        have_r0 = 1;
       }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
@@ -6442,4 +6444,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"915685c534f5c9a66886b73763eb77b7c4a8764710e7350b147f167c83dae776\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"76c3bf512160059b09cbe85872095e8acaed64c170163e14d18c9603621e5f19\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2756b7c6623c8bbba826b76254f5d083ee58b99a4a1c4f5f5081111b3cf2a14c\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"b857565ffe72df9bfb409de8ae9107dc55cbbd8ae54fbb7b49a295fd87a4fb43\"}"; }

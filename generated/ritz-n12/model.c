@@ -11601,7 +11601,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_real* J;
   ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j, rot_l, rot_j;
+  int j, rot_l, rot_j, have_r0 = 0; /* have_r0: r0 already holds r(t_{k-1}, z_{k-1}) (this call's) */
   if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
   rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
   memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
@@ -11630,7 +11630,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     for (i = 0; i < n; ++i) z1[i] += J[i];
     if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
       if (rot_l) {
-        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+        if (!have_r0 && ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
       } else {
         memset(r0, 0, nf * sizeof(casadi_real));
       }
@@ -11643,6 +11643,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       for (i = 0; i < nf; ++i) r1[i] -= r0[i];
       ng_mv(n, nf, G1, r1, z1, 1);
     }
+    have_r0 = 0;
     sum = 0.0;
     for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
@@ -11652,9 +11653,10 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       t[0] = tk;
       H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
-      if (rot_j) { /* the remainder at the step's end */
-        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
-        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      if (rot_j) { /* the remainder at the step's end: also the next step's start, within this call */
+        if (ng_remainder(x, &rc, tk, z1, bj, r0)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r0[i];
+        have_r0 = 1;
       }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
@@ -11682,4 +11684,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ea4eb0f8b0cc17df6d1b221dfdd770983ce371f032d484c292a63508d7f20716\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"85a2dec79a5755bdceca6ffb132b08aceaa02beaeae0fc94638bbd0c1bf22bb0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e1c1e6b7ace90543ee444dc0383f5808c805c1a8192f0bcc1ce6ff49296832ba\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"688e191ba54989a47d397d91dc861cc6793814c04b5c595d09c54495be4b4168\"}"; }

@@ -150,7 +150,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
   const casadi_real* J;
   ng_rem_t rc;
   casadi_int i, k, r = 0;
-  int j, rot_l, rot_j;
+  int j, rot_l, rot_j, have_r0 = 0; /* have_r0: r0 already holds r(t_{k-1}, z_{k-1}) (this call's) */
   if (m > NG_B + 3 || N < 1 || N > (1 << 30) || every < 1 || rem < 0 || rem > 2) return NG_BAD_ARGUMENTS;
   rc.nf = nf, rc.m = m, rc.idx = idx, rc.A2 = A2, rc.Gw = Gw, rc.gk = gk, rc.gB = gB, rc.Mi = Mi, rc.tB = tB;
   memcpy(bs, bl, (NG_B + 3) * sizeof(casadi_real)); /* the tick's start */
@@ -179,7 +179,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
     for (i = 0; i < n; ++i) z1[i] += J[i];
     if (rot_l || rot_j) { /* the remainder, by the exponential Runge-Kutta step */
       if (rot_l) {
-        if (ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
+        if (!have_r0 && ng_remainder(x, &rc, tk - h, z, bl, r0)) return j;
       } else {
         memset(r0, 0, nf * sizeof(casadi_real));
       }
@@ -192,6 +192,7 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       for (i = 0; i < nf; ++i) r1[i] -= r0[i];
       ng_mv(n, nf, G1, r1, z1, 1);
     }
+    have_r0 = 0;
     sum = 0.0;
     for (i = 0; i < n; ++i) sum += z1[i];
     if (!isfinite(sum)) return j; /* a NaN or inf anywhere (or values near overflow) */
@@ -201,9 +202,10 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
       t[0] = tk;
       H = tk > tB ? 1.0 : (tk < tB ? 0.0 : 0.5);
       for (i = 0; i < nf; ++i) a[i] += gk[i] + H * gB[i];
-      if (rot_j) { /* the remainder at the step's end */
-        if (ng_remainder(x, &rc, tk, z1, bj, r1)) return j;
-        for (i = 0; i < nf; ++i) a[i] += r1[i];
+      if (rot_j) { /* the remainder at the step's end: also the next step's start, within this call */
+        if (ng_remainder(x, &rc, tk, z1, bj, r0)) return j;
+        for (i = 0; i < nf; ++i) a[i] += r0[i];
+        have_r0 = 1;
       }
       memcpy(q, z1, nf * sizeof(casadi_real));
       memcpy(qd, z1 + nf, nf * sizeof(casadi_real));
