@@ -357,7 +357,7 @@ def cmd_study(args) -> int:
         )
         _emit(args, data, text)
         return 0
-    report = {} if args.no_report else summary(res)
+    report = {} if args.no_report else (res.summary or summary(res))
     data = {
         **info,
         "parquet": str(res.path),

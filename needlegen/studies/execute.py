@@ -55,6 +55,7 @@ class StudyResult:
     t: np.ndarray  #: the output times of the histories [s]
     info: dict[str, Any] = field(default_factory=dict)
     complete: bool = True  #: False: stopped (max_chunks) with chunks missing; no columns yet
+    summary: dict[str, Any] = field(default_factory=dict)  #: the report's statistics and indices, once written
 
     def _check(self) -> None:
         if not self.complete:
@@ -131,26 +132,8 @@ def read_results(path: str | Path) -> StudyResult:
     for name in table.column_names:
         col = table.column(name)
         cols[name] = np.array(col.to_pylist(), dtype=object) if name.startswith("history_") else col.to_numpy()
-    study = _study_from_json(meta["study"])
+    study = Study.from_json(meta["study"])
     return StudyResult(study, path, cols, np.array(meta.get("t") or []), dict(meta.get("info", {})))
-
-
-def _study_from_json(d: dict[str, Any]) -> Study:
-    from .spec import Varied
-
-    params = tuple(Varied(p["name"], p["distribution"], tuple(p["args"]), tuple(p["values"])) for p in d["parameters"])
-    return Study(
-        name=d["name"],
-        case=d["case"],
-        parameters=params,
-        model=dict(d["model"]),
-        method=d["method"],
-        samples=int(d["samples"]),
-        seed=int(d["seed"]),
-        summaries=tuple(d["summaries"]),
-        histories=tuple(d["histories"]),
-        chunk=int(d["chunk"]),
-    )
 
 
 @contextlib.contextmanager
@@ -393,17 +376,13 @@ def _join(study: Study, parts: Path, final: Path, digest: str, n_chunks: int, in
     import pyarrow as pa
     import pyarrow.parquet as pq
 
+    t: list[float] = []  # the output times, from the first part that has any (a part of failed runs has none)
     for k in range(n_chunks):
         m = _meta_of(parts / f"chunk-{k:06d}.parquet")
         if m is None or m.get("digest") != digest or m.get("chunk") != k:
             raise CaseError(f"{parts}: chunk {k} is not this study's; remove that folder and run the study again")
+        t = t or list(m.get("t") or [])
     tables = [pq.read_table(parts / f"chunk-{k:06d}.parquet") for k in range(n_chunks)]
-    t: list[float] = []
-    for k in range(n_chunks):
-        m = _meta_of(parts / f"chunk-{k:06d}.parquet") or {}
-        if m.get("t"):
-            t = list(m["t"])
-            break
     table = pa.concat_tables(tables).sort_by("sample")
     failed = int(pa.compute.sum(pa.compute.equal(table.column("status"), "failed")).as_py() or 0)
     info = {**info, "failed": failed}
@@ -422,7 +401,7 @@ def _bar(on: bool, total: int, name: str):
 def _report(res: StudyResult, out: Path) -> None:
     from .report import write_report
 
-    write_report(res, out)
+    res.summary = write_report(res, out)
 
 
 def _write_text(path: str, text: str) -> None:

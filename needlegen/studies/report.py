@@ -37,7 +37,8 @@ def summary(res: StudyResult) -> dict:
     }
 
 
-def write_report(res: StudyResult, out: Path) -> tuple[Path, Path]:
+def write_report(res: StudyResult, out: Path) -> dict:
+    """Write ``OUT/<name>.png`` and ``OUT/<name>-summary.json``; the summary (:func:`summary`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -100,7 +101,7 @@ def write_report(res: StudyResult, out: Path) -> tuple[Path, Path]:
         text = json.dumps(data, indent=1, sort_keys=True) + "\n"
         atomic_write(js, lambda tmp: _write_text(tmp, text))
     plt.close(fig)
-    return png, js
+    return data
 
 
 def _write_text(path: str, text: str) -> None:

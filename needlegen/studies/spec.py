@@ -108,6 +108,25 @@ class Study:
             "chunk": self.chunk,
         }
 
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Study:
+        """The study of :meth:`to_json` (as a results file stores it)."""
+        params = tuple(
+            Varied(v["name"], v["distribution"], tuple(v["args"]), tuple(v["values"])) for v in d["parameters"]
+        )
+        return cls(
+            name=d["name"],
+            case=d["case"],
+            parameters=params,
+            model=dict(d["model"]),
+            method=d["method"],
+            samples=int(d["samples"]),
+            seed=int(d["seed"]),
+            summaries=tuple(d["summaries"]),
+            histories=tuple(d["histories"]),
+            chunk=int(d["chunk"]),
+        )
+
     def digest(self, extra: str = "") -> str:
         """A hash of everything that decides the results (with ``extra``: the case's text and the
         model's sources' hash, which the runner adds)."""
