@@ -23,13 +23,14 @@ def _spec_of(spec: ModelSpec | Shaft | str | None, options: dict[str, Any], case
     if isinstance(spec, ModelSpec):
         if options:
             spec = spec.replace(**options)
-        if case is not None:  # the case's loads on this spec's shaft, with its solver options
+        if case is not None:  # the case's loads on this spec's shaft, with its solver options and stiffening
             solver = (
                 "batch_steps",
                 "newton_iterations",
                 "quadrature_points",
                 "linear_solver",
                 "sensitivity_directions",
+                "stiffening",
             )
             return case.model_spec(spec.shaft).replace(**{k: getattr(spec, k) for k in solver})
         return spec

@@ -42,7 +42,7 @@ def cmd_generate(args) -> int:
     from .spec.model import ModelSpec
 
     root = Path(args.out) if args.out else None
-    specs = [ModelSpec(shaft=sh) for sh in _shafts(args)]
+    specs = [ModelSpec(shaft=sh, stiffening=bool(args.stiffening)) for sh in _shafts(args)]
     reports = []
     bar = tqdm(specs, desc="generate", unit="model", disable=args.json or not sys.stderr.isatty())
     for spec in bar:
@@ -58,12 +58,12 @@ def cmd_generate(args) -> int:
         rep = generate(spec, root=root, force=args.force, compile=not args.no_compile, progress=note)
         reports.append(rep)
     rows = [r.to_json() for r in reports]
-    lines = [f"{'model':<12} {'derive s':>9} {'casadi s':>9} {'C s':>6} {'compile s':>10} {'C size kB':>10}  path"]
+    lines = [f"{'model':<18} {'derive s':>9} {'casadi s':>9} {'C s':>6} {'compile s':>10} {'C size kB':>10}  path"]
     nan = float("nan")
     for r in reports:
         t = r.timings
         lines.append(
-            f"{r.model_id:<12} {t.get('derivation', nan):9.2f} {t.get('casadi', nan):9.2f} "
+            f"{r.model_id:<18} {t.get('derivation', nan):9.2f} {t.get('casadi', nan):9.2f} "
             f"{t.get('c_generation', nan):6.2f} {t.get('compile', nan):10.2f} {r.c_bytes / 1024:10.1f}  {r.path}"
             + ("  (up to date: reused; --force regenerates)" if r.reused else "")
         )
@@ -101,7 +101,9 @@ def cmd_modes(args) -> int:
     from .api import load
     from .runtime.modal import closed_form_hz
 
-    model = load(_shaft(args), root=Path(args.root) if args.root else None)
+    if args.case is not None:
+        return _loaded_modes(args)
+    model = load(_shaft(args), stiffening=bool(args.stiffening), root=Path(args.root) if args.root else None)
     p = model.parameters(_sets(args.set))
     pd = model.params.as_dict(p)
     uniform = "Do" in pd
@@ -127,6 +129,69 @@ def cmd_modes(args) -> int:
     if not uniform:
         lines.append("(segmented needle: no closed form)")
     _emit(args, rows, "\n".join(lines))
+    return 0
+
+
+def _loaded_modes(args) -> int:
+    """``needlegen modes --case CASE``: the tangent modes about the case's equilibrium at --time."""
+    from .simulation.equilibrium import equilibrium, tangent_modes
+
+    case, model, kw = _case_model(args)
+    eq = equilibrium(model, case, args.time, kw["params"])
+    free = {(m.family, m.index): m.f_hz for m in model.natural_modes(eq.p)}
+    rows, lines = (
+        [],
+        [
+            f"frequencies of {model.model_id} about the equilibrium of {case.name} at t = {eq.t:g} s, Hz",
+            f"{'family':>10} {'k':>3} {'loaded':>14} {'unloaded':>14} {'ratio':>9}",
+        ],
+    )
+    for mode in tangent_modes(model, eq):
+        f0 = free.get((mode.family, mode.index), float("nan"))
+        rows.append(
+            {"family": mode.family, "k": mode.index, "f_hz": mode.f_hz, "f_unloaded_hz": f0, "purity": mode.purity}
+        )
+        lines.append(f"{mode.family:>10} {mode.index:>3} {mode.f_hz:14.6f} {f0:14.6f} {mode.f_hz / f0:9.5f}")
+    _emit(args, {"equilibrium": eq.to_json(), "modes": rows}, "\n".join(lines))
+    return 0
+
+
+def cmd_static(args) -> int:
+    import numpy as np
+
+    from .simulation.equilibrium import equilibrium
+
+    case, model, kw = _case_model(args)
+    eq = equilibrium(model, case, args.time, kw["params"])
+    fmt = lambda v: np.array2string(v, precision=6)  # noqa: E731
+    text = (
+        f"static equilibrium of {case.name} with {model.model_id} at t = {eq.t:g} s "
+        f"({eq.iterations} Newton iterations)\n"
+        f"  tip displacement = {fmt(eq.tip)} m (in F)\n"
+        f"  base reaction F = {fmt(eq.F)} N, M = {fmt(eq.M)} N m (on the shaft, in F)"
+    )
+    _emit(args, eq.to_json(), text)
+    return 0
+
+
+def cmd_buckling(args) -> int:
+    from .simulation.equilibrium import buckling
+
+    case, model, kw = _case_model(args)
+    res = buckling(model, case, args.time, kw["params"])
+    if res.load_factor is None:
+        why = "" if model.spec.stiffening else " (this model has no geometric stiffening: add --stiffening)"
+        text = (
+            f"{case.name} with {model.model_id} at t = {res.equilibrium.t:g} s: the loads do not buckle the shaft{why}"
+        )
+    else:
+        text = (
+            f"{case.name} with {model.model_id} at t = {res.equilibrium.t:g} s: critical load factor "
+            f"{res.load_factor:.6g} (mode: {res.mode_family})"
+        )
+    if res.reverse_factor is not None:
+        text += f"; reversed loads buckle at a factor {-res.reverse_factor:.6g}"
+    _emit(args, res.to_json(), text)
     return 0
 
 
@@ -167,7 +232,14 @@ def _case_model(args):
     from .simulation.cases import load_case
 
     case = load_case(args.case)
-    model = load_for_case(case, _shaft(args), root=Path(args.root) if args.root else None)
+    stiff = case.stiffening if args.stiffening is None else args.stiffening
+    if case.stiffening is not None and stiff != case.stiffening:
+        flag = "--stiffening" if case.stiffening else "--no-stiffening"
+        raise ParameterError(
+            f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file): "
+            f"use {flag} or drop the flag"
+        )
+    model = load_for_case(case, _shaft(args), stiffening=stiff, root=Path(args.root) if args.root else None)
     kw = {"params": _sets(args.set)}
     for k in ("dt", "output_dt", "t_end"):
         if getattr(args, k) is not None:
@@ -415,6 +487,18 @@ def build_parser() -> argparse.ArgumentParser:
                 nargs = "+" if ((many and o.size) or o.kind is tuple) else None
                 p.add_argument(o.flag, dest=name, type=int, nargs=nargs, default=None, help=helps)
 
+    def stiffening(p):
+        p.add_argument(
+            "--stiffening",
+            action=argparse.BooleanOptionalAction,
+            default=None,
+            help="geometric stiffening: the foreshortening of the bent shaft (axial loads, spin); default off, "
+            "the seed paper's linear model (for a case: its [model] stiffening, else off)",
+        )
+
+    def at_time(p):
+        p.add_argument("--time", type=float, help="time of the case's base and loads [s] (default: its t_end)")
+
     def common(p, json_flag=True, root=True):
         if json_flag:
             p.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -426,6 +510,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--out", help="models folder (default: $NEEDLEGEN_MODELS or generated/)")
     g.add_argument("--force", action="store_true", help="replace existing model folders")
     g.add_argument("--no-compile", action="store_true", help="write C and metadata only")
+    stiffening(g)
     common(g, root=False)
     g.set_defaults(func=cmd_generate)
 
@@ -438,8 +523,15 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--latex", action="store_true")
     e.set_defaults(func=cmd_equations)
 
-    m = sub.add_parser("modes", help="natural frequencies of the clamped needle vs Euler-Bernoulli")
+    m = sub.add_parser(
+        "modes",
+        help="natural frequencies of the clamped needle vs Euler-Bernoulli, or (--case) about a loaded equilibrium",
+    )
     shaft(m)
+    stiffening(m)
+    m.add_argument("--case", help="a built-in case or a .toml file: the tangent modes about its equilibrium")
+    at_time(m)
+    m.set_defaults(dt=None, output_dt=None, t_end=None)
     m.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     common(m)
     m.set_defaults(func=cmd_modes)
@@ -447,6 +539,7 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("simulate", help="simulate a built-in case or a TOML case file; write CSV and plot")
     s.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
     shaft(s)
+    stiffening(s)
     s.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     s.add_argument("--dt", type=float, help="internal time step [s] (default: the case's, 1e-4)")
     s.add_argument("--output-dt", type=float, help="output interval [s] (default 1e-3)")
@@ -468,6 +561,7 @@ def build_parser() -> argparse.ArgumentParser:
     se = sub.add_parser("sensitivity", help="exact sensitivities of a simulation's outputs; write CSV and plot")
     se.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
     shaft(se)
+    stiffening(se)
     se.add_argument("--wrt", nargs="+", required=True, help="parameter names (or q0[i], qd0[i] initial values)")
     se.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
     se.add_argument("--dt", type=float, help="internal time step [s]")
@@ -482,6 +576,23 @@ def build_parser() -> argparse.ArgumentParser:
     se.add_argument("--no-plot", action="store_true")
     common(se)
     se.set_defaults(func=cmd_sensitivity)
+
+    for name, func, what in (
+        ("static", cmd_static, "static equilibrium under a case's loads at a time: tip displacement, base reaction"),
+        (
+            "buckling",
+            cmd_buckling,
+            "critical load factor of a case's loads (linearised buckling about its equilibrium)",
+        ),
+    ):
+        a = sub.add_parser(name, help=what)
+        a.add_argument("case", help="paper-fixed, paper-moving, or a .toml file")
+        shaft(a)
+        stiffening(a)
+        at_time(a)
+        a.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+        common(a)
+        a.set_defaults(func=func, dt=None, output_dt=None, t_end=None)
 
     c = sub.add_parser("case", help="built-in cases")
     csub = c.add_subparsers(dest="case_command", required=True)

@@ -53,3 +53,7 @@ class ConcurrentUseError(NeedlegenError, RuntimeError):
 
 class StoreError(NeedlegenError, OSError):
     """The models root (or a model folder in it) cannot be created or written."""
+
+
+class EquilibriumError(NeedlegenError, ArithmeticError):
+    """Newton's method found no static equilibrium (beyond the buckling load, a singular tangent)."""

@@ -66,10 +66,26 @@ def _close(a, b, rtol=1e-10):
 
 
 def _model(models, fem_models, basis, n):
+    if basis.endswith("-stiff"):  # geometric stiffening (the committed ritz-n04-stiff, fem-e04-stiff)
+        import needlegen as ng
+
+        return ng.load(basis=basis.split("-")[0], stiffening=True, **{_SIZE[basis.split("-")[0]]: n})
     return models(n) if basis == "ritz" else fem_models(n)
 
 
-@pytest.mark.parametrize("basis, n", [("ritz", 1), ("ritz", 4), pytest.param("fem", 4, marks=pytest.mark.slow)])
+_SIZE = {"ritz": "modes", "fem": "elements"}
+
+
+@pytest.mark.parametrize(
+    "basis, n",
+    [
+        ("ritz", 1),
+        ("ritz", 4),
+        ("ritz-stiff", 4),
+        pytest.param("fem", 4, marks=pytest.mark.slow),
+        pytest.param("fem-stiff", 4, marks=pytest.mark.slow),
+    ],
+)
 def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
     m = _model(models, fem_models, basis, n)
     d = derive(m.spec)
@@ -87,7 +103,7 @@ def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
         Fr, Mr = d.reaction_from_rows()  # the invariant form of the wrench equals the rows of M zdd + h - Q
         _close(F, _ev(Fr, sub))
         _close(M, _ev(Mr, sub))
-        _close(m.tip(x["q"], b), _ev(d.tip_F(), sub))
+        _close(m.tip(x["q"], b, x["p"]), _ev(d.tip_F(), sub))
         T, V = m.energy(x["q"], x["qd"], b, x["p"])
         _close([T], _ev(d.T, sub))
         _close([V], _ev(d.V, sub))
@@ -108,14 +124,27 @@ def test_compiled_equals_sympy_at_random_states(models, fem_models, basis, n):
 
 
 @pytest.mark.parametrize(
-    "basis, n", [("ritz", 1), ("ritz", 4), ("ritz", 12), ("fem", 4), pytest.param("fem", 16, marks=pytest.mark.slow)]
+    "basis, n",
+    [
+        ("ritz", 1),
+        ("ritz", 4),
+        ("ritz", 12),
+        ("fem", 4),
+        ("ritz-stiff", 4),
+        ("fem-stiff", 4),
+        pytest.param("fem", 16, marks=pytest.mark.slow),
+    ],
 )
 def test_mass_matrix_is_symmetric_positive_definite(models, fem_models, basis, n):
     m = _model(models, fem_models, basis, n)
     rng = np.random.default_rng(0)
+    # the stiffened mass matrix holds the foreshortening to second order (M[R, q] = -e1 (m_0 q)^T
+    # without its fourth-order partner), positive definite for the small slopes the theory is for:
+    # the random states are scaled to slopes of a few per cent there
+    small = 0.1 if basis.endswith("-stiff") else 1.0
     for _ in range(5):
         x = _random_point(m, rng)
-        M = m.mass_matrix(np.concatenate([x["R"], x["e"], x["q"]]), x["p"])
+        M = m.mass_matrix(np.concatenate([x["R"], x["e"], small * x["q"]]), x["p"])
         assert np.max(np.abs(M - M.T)) <= 1e-14 * np.max(np.abs(M))
         assert np.linalg.eigvalsh(M).min() > 0
 
@@ -151,7 +180,7 @@ def _check_jac(J, Jfd, rtol=1e-6):
     assert np.max(err) < rtol, np.max(err)
 
 
-@pytest.mark.parametrize("basis, n", [("ritz", 2), ("ritz", 4), ("fem", 4)])
+@pytest.mark.parametrize("basis, n", [("ritz", 2), ("ritz", 4), ("fem", 4), ("ritz-stiff", 4), ("fem-stiff", 4)])
 def test_generated_jacobians_equal_central_finite_differences(models, fem_models, basis, n):
     m = _model(models, fem_models, basis, n)
     rng = np.random.default_rng(10 + n)

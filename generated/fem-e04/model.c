@@ -93,9 +93,9 @@ CASADI_SYMBOL_EXPORT int model_casadi_int_size(void) { return (int) sizeof(casad
 CASADI_SYMBOL_EXPORT int model_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
 static const casadi_int casadi_s0[3] = {24, 1, 1};
-static const casadi_int casadi_s1[3] = {3, 1, 1};
-static const casadi_int casadi_s2[3] = {1, 1, 1};
-static const casadi_int casadi_s3[3] = {16, 1, 1};
+static const casadi_int casadi_s1[3] = {16, 1, 1};
+static const casadi_int casadi_s2[3] = {3, 1, 1};
+static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {96, 1, 1};
 static const casadi_int casadi_s5[3] = {2, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
@@ -109,7 +109,7 @@ static const casadi_int casadi_s12[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[24],b[24])->(tip[3]) */
+/* tip:(q[24],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4;
   a0=arg[1]? arg[1][3] : 0;
@@ -162,7 +162,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -176,6 +176,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -191,19 +192,20 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
+    case 2: return casadi_s1;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s1;
+    case 0: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -211,7 +213,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -2767,12 +2769,12 @@ CASADI_SYMBOL_EXPORT const char* ode_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -11242,11 +11244,11 @@ CASADI_SYMBOL_EXPORT const char* step_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
-    case 1: return casadi_s2;
+    case 1: return casadi_s3;
     case 2: return casadi_s5;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -14283,13 +14285,13 @@ CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
     case 4: return casadi_s0;
-    case 5: return casadi_s3;
-    case 6: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
     default: return 0;
   }
 }
@@ -16585,12 +16587,12 @@ CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -16691,12 +16693,12 @@ CASADI_SYMBOL_EXPORT const char* init_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* init_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -17333,7 +17335,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
     case 1: return casadi_s8;
     case 2: return casadi_s5;
     case 3: return casadi_s9;
-    case 4: return casadi_s3;
+    case 4: return casadi_s1;
     case 5: return casadi_s10;
     default: return 0;
   }
@@ -17735,4 +17737,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b111898003a515b6ef01a6a990df341a3554c2d76ca4cfe74d505617ade77e93\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"6a6aa3f2bd22bbf8f2c25dcca41561a9c5e670022968fe353bb6b17fb68f9865\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d25d1bf12cdc9c88862119cf0c7c36b20e922ab9b97e2e8535437f4c19c79ee0\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"00ddb4a836b3be4b370c3c198f6c2f8be6f477f268a2dc34b7ca67e1a5e5de17\"}"; }

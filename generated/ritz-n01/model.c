@@ -94,9 +94,9 @@ CASADI_SYMBOL_EXPORT int model_casadi_real_size(void) { return (int) sizeof(casa
 
 static const casadi_int casadi_s0[3] = {2, 1, 1};
 static const casadi_int casadi_s1[3] = {24, 1, 1};
-static const casadi_int casadi_s2[3] = {3, 1, 1};
-static const casadi_int casadi_s3[3] = {1, 1, 1};
-static const casadi_int casadi_s4[3] = {16, 1, 1};
+static const casadi_int casadi_s2[3] = {16, 1, 1};
+static const casadi_int casadi_s3[3] = {3, 1, 1};
+static const casadi_int casadi_s4[3] = {1, 1, 1};
 static const casadi_int casadi_s5[3] = {8, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
 static const casadi_int casadi_s7[3] = {9, 1, 1};
@@ -109,7 +109,7 @@ static const casadi_int casadi_s12[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[2],b[24])->(tip[3]) */
+/* tip:(q[2],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3;
   a0=arg[1]? arg[1][4] : 0;
@@ -158,7 +158,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -172,6 +172,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -187,19 +188,20 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
+    case 2: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -207,7 +209,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -473,12 +475,12 @@ CASADI_SYMBOL_EXPORT const char* ode_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -1436,11 +1438,11 @@ CASADI_SYMBOL_EXPORT const char* step_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s3;
+    case 1: return casadi_s4;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -2119,13 +2121,13 @@ CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
     case 4: return casadi_s1;
-    case 5: return casadi_s4;
-    case 6: return casadi_s2;
+    case 5: return casadi_s2;
+    case 6: return casadi_s3;
     default: return 0;
   }
 }
@@ -2409,12 +2411,12 @@ CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -2515,12 +2517,12 @@ CASADI_SYMBOL_EXPORT const char* init_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* init_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -3157,7 +3159,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
     case 1: return casadi_s8;
     case 2: return casadi_s0;
     case 3: return casadi_s9;
-    case 4: return casadi_s4;
+    case 4: return casadi_s2;
     case 5: return casadi_s10;
     default: return 0;
   }
@@ -3559,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"94527ea08da48d038179d6dfc4257f5df7ec38d1c5cab367b9b74b97e4883ab7\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"1abe3426ed8c6d602de46b736f65129f03c3cd185def15d32d28c11ac44e500f\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b1d3a869ba93b6f238b300249b4acf607b4b7836299d7ffbcd715ed17ba9a106\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }

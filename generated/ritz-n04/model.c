@@ -95,9 +95,9 @@ CASADI_SYMBOL_EXPORT int model_casadi_real_size(void) { return (int) sizeof(casa
 
 static const casadi_int casadi_s0[3] = {8, 1, 1};
 static const casadi_int casadi_s1[3] = {24, 1, 1};
-static const casadi_int casadi_s2[3] = {3, 1, 1};
-static const casadi_int casadi_s3[3] = {1, 1, 1};
-static const casadi_int casadi_s4[3] = {16, 1, 1};
+static const casadi_int casadi_s2[3] = {16, 1, 1};
+static const casadi_int casadi_s3[3] = {3, 1, 1};
+static const casadi_int casadi_s4[3] = {1, 1, 1};
 static const casadi_int casadi_s5[3] = {32, 1, 1};
 static const casadi_int casadi_s6[3] = {2, 1, 1};
 static const casadi_int casadi_s7[3] = {10, 1, 1};
@@ -111,7 +111,7 @@ static const casadi_int casadi_s13[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[8],b[24])->(tip[3]) */
+/* tip:(q[8],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6;
   a0=arg[1]? arg[1][4] : 0;
@@ -176,7 +176,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -190,6 +190,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -205,19 +206,20 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
+    case 2: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -225,7 +227,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -849,12 +851,12 @@ CASADI_SYMBOL_EXPORT const char* ode_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -2869,11 +2871,11 @@ CASADI_SYMBOL_EXPORT const char* step_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s3;
+    case 1: return casadi_s4;
     case 2: return casadi_s6;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -3909,13 +3911,13 @@ CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
     case 4: return casadi_s1;
-    case 5: return casadi_s4;
-    case 6: return casadi_s2;
+    case 5: return casadi_s2;
+    case 6: return casadi_s3;
     default: return 0;
   }
 }
@@ -4549,12 +4551,12 @@ CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -4655,12 +4657,12 @@ CASADI_SYMBOL_EXPORT const char* init_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* init_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -5297,7 +5299,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
     case 1: return casadi_s9;
     case 2: return casadi_s6;
     case 3: return casadi_s10;
-    case 4: return casadi_s4;
+    case 4: return casadi_s2;
     case 5: return casadi_s11;
     default: return 0;
   }
@@ -5699,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"da6684a36a07483ed130fe1341bdaa293a011ec9e06a1c72d87604be6b557e8f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"0a93e01e576f050f6ade659330829f9b8b1b377ed9e6f01cd30a7deb76eeb65b\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a792ad5222aa58176ce1755a8b2aa7976cefb8745ded0e3430e6fedf787c1c31\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }

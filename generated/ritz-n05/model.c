@@ -94,9 +94,9 @@ CASADI_SYMBOL_EXPORT int model_casadi_real_size(void) { return (int) sizeof(casa
 
 static const casadi_int casadi_s0[3] = {10, 1, 1};
 static const casadi_int casadi_s1[3] = {24, 1, 1};
-static const casadi_int casadi_s2[3] = {3, 1, 1};
-static const casadi_int casadi_s3[3] = {1, 1, 1};
-static const casadi_int casadi_s4[3] = {16, 1, 1};
+static const casadi_int casadi_s2[3] = {16, 1, 1};
+static const casadi_int casadi_s3[3] = {3, 1, 1};
+static const casadi_int casadi_s4[3] = {1, 1, 1};
 static const casadi_int casadi_s5[3] = {40, 1, 1};
 static const casadi_int casadi_s6[3] = {2, 1, 1};
 static const casadi_int casadi_s7[3] = {9, 1, 1};
@@ -109,7 +109,7 @@ static const casadi_int casadi_s12[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[10],b[24])->(tip[3]) */
+/* tip:(q[10],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=arg[1]? arg[1][4] : 0;
@@ -181,7 +181,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -195,6 +195,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -210,19 +211,20 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
+    case 2: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -230,7 +232,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -974,12 +976,12 @@ CASADI_SYMBOL_EXPORT const char* ode_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -3354,11 +3356,11 @@ CASADI_SYMBOL_EXPORT const char* step_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s5;
-    case 1: return casadi_s3;
+    case 1: return casadi_s4;
     case 2: return casadi_s6;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -4537,13 +4539,13 @@ CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
     case 4: return casadi_s1;
-    case 5: return casadi_s4;
-    case 6: return casadi_s2;
+    case 5: return casadi_s2;
+    case 6: return casadi_s3;
     default: return 0;
   }
 }
@@ -5294,12 +5296,12 @@ CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -5400,12 +5402,12 @@ CASADI_SYMBOL_EXPORT const char* init_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* init_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s3;
+    case 0: return casadi_s4;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s1;
-    case 4: return casadi_s4;
-    case 5: return casadi_s2;
+    case 4: return casadi_s2;
+    case 5: return casadi_s3;
     default: return 0;
   }
 }
@@ -6042,7 +6044,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
     case 1: return casadi_s8;
     case 2: return casadi_s6;
     case 3: return casadi_s9;
-    case 4: return casadi_s4;
+    case 4: return casadi_s2;
     case 5: return casadi_s10;
     default: return 0;
   }
@@ -6444,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2756b7c6623c8bbba826b76254f5d083ee58b99a4a1c4f5f5081111b3cf2a14c\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"b857565ffe72df9bfb409de8ae9107dc55cbbd8ae54fbb7b49a295fd87a4fb43\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"33839f78228a64e7b46ee0aaebb993d340600458cf81fdc10acb39384dbf62c1\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }

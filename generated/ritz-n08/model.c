@@ -109,7 +109,7 @@ static const casadi_int casadi_s12[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[16],b[24])->(tip[3]) */
+/* tip:(q[16],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7, a8, a9;
   a0=arg[1]? arg[1][4] : 0;
@@ -201,7 +201,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -215,6 +215,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -230,6 +231,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s1;
+    case 2: return casadi_s0;
     default: return 0;
   }
 }
@@ -242,7 +244,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -250,7 +252,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -8688,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9774cb38d22b086426f2da797a0a3b89f24b67f178744d95e7bc5163fe26e710\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"aa9be04c20f08c105e1271644076bd691bd0f7e76c438032b076f57a20826200\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"396836203913bb43b21cd752e490e33fe3e169e8e1ebfb1ff26c4df06136397c\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"5c71d92e9d3075af81c047a61ba46cd187689b58340a6340781b9cfd892b2c60\"}"; }

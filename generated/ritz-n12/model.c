@@ -93,9 +93,9 @@ CASADI_SYMBOL_EXPORT int model_casadi_int_size(void) { return (int) sizeof(casad
 CASADI_SYMBOL_EXPORT int model_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
 static const casadi_int casadi_s0[3] = {24, 1, 1};
-static const casadi_int casadi_s1[3] = {3, 1, 1};
-static const casadi_int casadi_s2[3] = {1, 1, 1};
-static const casadi_int casadi_s3[3] = {16, 1, 1};
+static const casadi_int casadi_s1[3] = {16, 1, 1};
+static const casadi_int casadi_s2[3] = {3, 1, 1};
+static const casadi_int casadi_s3[3] = {1, 1, 1};
 static const casadi_int casadi_s4[3] = {96, 1, 1};
 static const casadi_int casadi_s5[3] = {2, 1, 1};
 static const casadi_int casadi_s6[3] = {10, 1, 1};
@@ -109,7 +109,7 @@ static const casadi_int casadi_s12[3] = {10, 1000, 1};
 static const casadi_real casadi_zeros[24000] = 
   {0.};
 
-/* tip:(q[24],b[24])->(tip[3]) */
+/* tip:(q[24],b[24],p[16])->(tip[3]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12;
@@ -229,7 +229,7 @@ CASADI_SYMBOL_EXPORT void tip_incref(void) {
 CASADI_SYMBOL_EXPORT void tip_decref(void) {
 }
 
-CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 2;}
+CASADI_SYMBOL_EXPORT casadi_int tip_n_in(void) { return 3;}
 
 CASADI_SYMBOL_EXPORT casadi_int tip_n_out(void) { return 1;}
 
@@ -243,6 +243,7 @@ CASADI_SYMBOL_EXPORT const char* tip_name_in(casadi_int i) {
   switch (i) {
     case 0: return "q";
     case 1: return "b";
+    case 2: return "p";
     default: return 0;
   }
 }
@@ -258,19 +259,20 @@ CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
     case 1: return casadi_s0;
+    case 2: return casadi_s1;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT const casadi_int* tip_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s1;
+    case 0: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2;
+  if (sz_arg) *sz_arg = 3;
   if (sz_res) *sz_res = 1;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
@@ -278,7 +280,7 @@ CASADI_SYMBOL_EXPORT int tip_work(casadi_int *sz_arg, casadi_int* sz_res, casadi
 }
 
 CASADI_SYMBOL_EXPORT int tip_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
-  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_arg) *sz_arg = 3*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 1*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
@@ -1838,12 +1840,12 @@ CASADI_SYMBOL_EXPORT const char* ode_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -6772,11 +6774,11 @@ CASADI_SYMBOL_EXPORT const char* step_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* step_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s4;
-    case 1: return casadi_s2;
+    case 1: return casadi_s3;
     case 2: return casadi_s5;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -8976,13 +8978,13 @@ CASADI_SYMBOL_EXPORT const char* exp_out_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
     case 4: return casadi_s0;
-    case 5: return casadi_s3;
-    case 6: return casadi_s1;
+    case 5: return casadi_s1;
+    case 6: return casadi_s2;
     default: return 0;
   }
 }
@@ -10534,12 +10536,12 @@ CASADI_SYMBOL_EXPORT const char* exp_force_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_force_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -10640,12 +10642,12 @@ CASADI_SYMBOL_EXPORT const char* init_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* init_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s2;
+    case 0: return casadi_s3;
     case 1: return casadi_s0;
     case 2: return casadi_s0;
     case 3: return casadi_s0;
-    case 4: return casadi_s3;
-    case 5: return casadi_s1;
+    case 4: return casadi_s1;
+    case 5: return casadi_s2;
     default: return 0;
   }
 }
@@ -11282,7 +11284,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* batch_sparsity_in(casadi_int i) {
     case 1: return casadi_s8;
     case 2: return casadi_s5;
     case 3: return casadi_s9;
-    case 4: return casadi_s3;
+    case 4: return casadi_s1;
     case 5: return casadi_s10;
     default: return 0;
   }
@@ -11684,4 +11686,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e1c1e6b7ace90543ee444dc0383f5808c805c1a8192f0bcc1ce6ff49296832ba\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"688e191ba54989a47d397d91dc861cc6793814c04b5c595d09c54495be4b4168\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"6a76e378f6ce4a95db6bacdb923192a914ec051a038041249a5295cd50632685\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }

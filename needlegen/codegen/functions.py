@@ -139,7 +139,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     fns.append(ca.Function("residual_jac_qdd", elastic_in, [ca.jacobian(r, qdd)], elastic_names, ["dr_dqdd"]))
     fns.append(ca.Function("residual_jac_p", elastic_in, [ca.jacobian(r, p)], elastic_names, ["dr_dp"]))
     fns.append(ca.Function("reaction", elastic_in, [F, M], elastic_names, ["F", "M"]))
-    fns.append(ca.Function("tip", [q, b], [tip], ["q", "b"], ["tip"]))
+    fns.append(ca.Function("tip", [q, b, p], [tip], ["q", "b", "p"], ["tip"]))
     fns.append(ca.Function("energy", [q, qd, b, p], [out["T"], out["V"]], ["q", "qd", "b", "p"], ["T", "V"]))
     fns.append(ca.Function("elastic_matrices", [q, p], [Mf[6:, 6:], Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))
     fns.append(ca.Function("mass_f", [q, p], [Mf], ["q", "p"], ["M"]))

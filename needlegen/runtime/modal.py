@@ -22,7 +22,7 @@ from ..shafts.base import FAMILIES
 from ..shafts.cantilever import cantilever_roots
 from ..spec.needles import section
 
-__all__ = ["Mode", "FAMILIES", "classify_modes", "closed_form_hz"]
+__all__ = ["Mode", "FAMILIES", "classify_modes", "closed_form_hz", "family_of_coordinates"]
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,7 @@ class Mode:
     purity: float  #: share of the mode's kinetic energy in its family's coordinates (0..1]
 
 
-def _family_of_coordinates(layout: dict) -> np.ndarray:
+def family_of_coordinates(layout: dict) -> np.ndarray:
     """Family index (into FAMILIES) of every elastic coordinate, from the layout the shaft wrote."""
     return np.array([FAMILIES.index(f) for f in layout["families"]])
 
@@ -47,7 +47,7 @@ def classify_modes(M: np.ndarray, K: np.ndarray, layout: dict) -> list[Mode]:
     """
     from scipy.linalg import eigh
 
-    fam = _family_of_coordinates(layout)
+    fam = family_of_coordinates(layout)
     present = [i for i in range(4) if np.any(fam == i)]
     cross = fam[:, None] != fam[None, :]
     if all(np.max(np.abs(A[cross]), initial=0.0) <= 1e-12 * np.max(np.abs(A)) for A in (M, K)):

@@ -404,10 +404,11 @@ class Model:
         T, V = self._call("energy", q, qd, b, self._p(p))
         return float(T.ravel()[0]), float(V.ravel()[0])
 
-    def tip(self, q, b=None) -> np.ndarray:
-        """Elastic tip displacement in F [m] (3,)."""
+    def tip(self, q, b=None, p=None) -> np.ndarray:
+        """Elastic tip displacement in F [m] (3,) (with stiffening, its axial foreshortening too,
+        which depends on the length in ``p``)."""
         b = _base(b)
-        return self._call("tip", q, b)[0].ravel()
+        return self._call("tip", q, b, self._p(p))[0].ravel()
 
     def static_deflection(
         self, t=0.0, b=None, p=None, u=(0.0, 0.0, 0.0), iterations: int = 20, z=None, m=None

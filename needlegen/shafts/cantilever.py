@@ -27,6 +27,7 @@ conditions phi(0) = phi'(0) = 0, phi''(1) = phi'''(1) = 0):
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from functools import cache
 
 import numpy as np
@@ -153,6 +154,32 @@ class CantileverModes:
             )[deriv]
             out.append(val * b**deriv)
         return out
+
+    def slope_integrals(self, points: Sequence[float] = ()) -> dict[str, np.ndarray]:
+        """Integrals of products of the mode slopes phi_k' (d/dxi) on [0, 1], for the foreshortening.
+
+        ``gam`` int_0^1 phi_k' phi_l', ``gam0`` int_0^1 (1 - xi) phi_k' phi_l' and ``gam1``
+        int_0^1 (1 - xi^2) / 2 phi_k' phi_l' (the mass-weighted forms, by parts:
+        int_0^1 int_0^xi f ds dxi = int_0^1 (1 - s) f ds), each (n, n); ``at`` (len(points), n, n)
+        the partial integrals int_0^xi_p phi_k' phi_l' up to each point. Composite Gauss-Legendre
+        and ``math.fsum``, as :meth:`invariants` (reproducible bit for bit).
+        """
+        n = self.n
+        fs = math.fsum
+
+        def table(a: float, b: float, weight) -> list[list[float]]:
+            xi, w = self.quadrature()
+            xs = [a + (b - a) * x for x in xi.tolist()]
+            ws = [(b - a) * wj * weight(x) for x, wj in zip(xs, w.tolist())]
+            d1 = [self.eval_exact(x, 1) for x in xs]
+            return [[fs(wj * d1[j][k] * d1[j][m] for j, wj in enumerate(ws)) for m in range(n)] for k in range(n)]
+
+        return {
+            "gam": np.array(table(0.0, 1.0, lambda x: 1.0)),
+            "gam0": np.array(table(0.0, 1.0, lambda x: 1.0 - x)),
+            "gam1": np.array(table(0.0, 1.0, lambda x: 0.5 * (1.0 - x * x))),
+            "at": np.array([table(0.0, float(xp), lambda x: 1.0) for xp in points]).reshape(len(points), n, n),
+        }
 
     def invariants(self) -> dict[str, np.ndarray]:
         """Nondimensional shape integrals on [0, 1], by composite Gauss-Legendre quadrature.

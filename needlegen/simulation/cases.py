@@ -10,6 +10,7 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
     description = "..."
     [time]      t_end, dt, output_dt, rho_inf, breakpoints (times of discontinuities),
                 integrator ("auto", the default; "generalised-alpha", "exponential")
+    [model]     stiffening = true | false (geometric stiffening; absent: the model's choice)
     [params]    values of model parameters (names of needlegen.spec.parameters, and loads.params)
     [base]      position = [3 formulas of t] (m, in F); euler_zyx = [3 formulas of t] (rad)
     [[loads.tip]]           frame = "f" | "F"; force = [3 formulas] (N)
@@ -73,6 +74,8 @@ class Case:
     breakpoints: tuple[float, ...] | None = None  #: None: the standard step time t_B
     loads: tuple[Load, ...] = ()  #: load plugins other than the formula loads
     integrator: str = "auto"  #: "auto" (exponential where the model has it), "generalised-alpha" or "exponential"
+    #: geometric stiffening the case needs (True, False) or None: runs on either model
+    stiffening: bool | None = None
 
     def __post_init__(self) -> None:
         # the name becomes the output file name (<out>/<name>.csv): a plain file name only
@@ -112,6 +115,8 @@ class Case:
         if isinstance(shaft, str) and "basis" in options:  # pragma: no cover - defensive
             raise CaseError("give the basis once")
         basis = options.pop("basis", None)
+        if "stiffening" not in options or options["stiffening"] is None:
+            options["stiffening"] = bool(self.stiffening)
         return ModelSpec(
             shaft=shaft if shaft is not None else (basis or "ritz"),
             **options,
@@ -167,7 +172,7 @@ def builtin(name: str) -> Case:
     return BUILTIN[name]()
 
 
-_TOP = {"name", "description", "time", "params", "base", "loads"}
+_TOP = {"name", "description", "time", "model", "params", "base", "loads"}
 _TIME = {"t_end", "dt", "output_dt", "rho_inf", "breakpoints", "integrator"}
 _BASE = {"position", "euler_zyx"}
 _LPARAM = {"value", "unit", "doc"}
@@ -225,6 +230,14 @@ def parse_case(d: dict, source: str = "case") -> Case:
         if not isinstance(time["breakpoints"], list):
             raise CaseError(f"{source} [time] breakpoints must be a list of times")
         kw["breakpoints"] = tuple(_num(v, f"{source} [time] breakpoints") for v in time["breakpoints"])
+    model = d.get("model", {})
+    if not isinstance(model, dict):
+        raise CaseError(f"{source}: [model] must be a table")
+    _unknown(model, {"stiffening"}, f"{source} [model]")
+    if "stiffening" in model:
+        if not isinstance(model["stiffening"], bool):
+            raise CaseError(f"{source} [model] stiffening must be true or false")
+        kw["stiffening"] = model["stiffening"]
     loads = d.get("loads", {})
     if not isinstance(loads, dict):
         raise CaseError(f"{source}: [loads] must be a table")
@@ -351,6 +364,8 @@ def case_to_toml(case: Case) -> str:
     if case.integrator != "auto":
         time["integrator"] = case.integrator
     d["time"] = time
+    if case.stiffening is not None:
+        d["model"] = {"stiffening": case.stiffening}
     d["params"] = dict(case.params)
     d["base"] = {"position": list(case.position), "euler_zyx": list(case.euler_zyx)}
     loads: dict = {}

@@ -143,7 +143,7 @@ def _outputs_at(model: Model, t, q, qd, qdd, b, p, u, z=None, m=None) -> tuple[n
         y = model.evaluate("outputs", t=t, q=q, qd=qd, qdd=qdd, b=b, p=p, u=u, z=z, m=m)["y"].ravel()
         return y[:9], y[9:]
     F, M = model.reaction(t, q, qd, qdd, b, p, u)
-    return np.concatenate([F, M, model.tip(q, b)]), np.zeros(0)
+    return np.concatenate([F, M, model.tip(q, b, p)]), np.zeros(0)
 
 
 def simulate_reference(

@@ -68,6 +68,10 @@ class ModelSpec:
     automatic); ``linear_solver`` of the Newton update ("auto": the shaft's choice, "symbolic",
     "lu", "qr"); ``sensitivity_directions`` K > 0 adds the forward-sensitivity and adjoint
     functions for K directions.
+
+    ``stiffening`` (default False, the seed paper's linear model): geometric stiffening, the
+    foreshortening of the bent shaft kept to consistent order (axial loads, base acceleration
+    along the shaft and spin change the bending stiffness; README, "Geometric stiffening").
     """
 
     __slots__ = (
@@ -79,6 +83,7 @@ class ModelSpec:
         "quadrature_points",
         "linear_solver",
         "sensitivity_directions",
+        "stiffening",
     )
     shaft: Shaft
     loads: tuple[Load, ...]
@@ -88,6 +93,7 @@ class ModelSpec:
     quadrature_points: int
     linear_solver: str
     sensitivity_directions: int
+    stiffening: bool
 
     def __init__(
         self,
@@ -103,6 +109,7 @@ class ModelSpec:
         quadrature_points: int = 0,
         linear_solver: str = "auto",
         sensitivity_directions: int = 0,
+        stiffening: bool = False,
         **shaft_options: Any,
     ) -> None:
         if basis is not None and shaft is not None:
@@ -124,6 +131,7 @@ class ModelSpec:
         set_(self, "quadrature_points", quadrature_points)
         set_(self, "linear_solver", linear_solver)
         set_(self, "sensitivity_directions", sensitivity_directions)
+        set_(self, "stiffening", stiffening)
         self.validate()
 
     def __setattr__(self, name: str, value: Any) -> None:
@@ -173,6 +181,8 @@ class ModelSpec:
         whole("newton_iterations", 0, 20)
         whole("sensitivity_directions", 0, 64)
         whole("quadrature_points", 0, 400)
+        if not isinstance(self.stiffening, bool):
+            raise SpecError(f"stiffening must be True or False, got {self.stiffening!r}")
         if self.linear_solver not in _SOLVERS:
             raise SpecError(f"linear_solver must be 'auto', 'symbolic', 'lu' or 'qr', got {self.linear_solver!r}")
         for p in self.extra_params:
@@ -245,7 +255,7 @@ class ModelSpec:
     @property
     def cli_args(self) -> str:
         """The ``needlegen generate`` options of this structure (for messages)."""
-        return self.shaft.cli_args
+        return self.shaft.cli_args + (" --stiffening" if self.stiffening else "")
 
     @property
     def custom_loads(self) -> bool:
@@ -288,6 +298,7 @@ class ModelSpec:
             "quadrature_points": self.quadrature_points,
             "linear_solver": self.linear_solver,
             **({"sensitivity_directions": self.sensitivity_directions} if self.sensitivity_directions else {}),
+            **({"stiffening": True} if self.stiffening else {}),
         }
 
     @classmethod
@@ -305,6 +316,7 @@ class ModelSpec:
                 quadrature_points=int(d.get("quadrature_points", 0)),
                 linear_solver=str(d.get("linear_solver", "auto")),
                 sensitivity_directions=int(d.get("sensitivity_directions", 0)),
+                stiffening=d.get("stiffening", False),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise SpecError(f"malformed model spec: {exc}") from None
@@ -336,10 +348,10 @@ class ModelSpec:
 
     @property
     def model_id(self) -> str:
-        """Folder name of the model: the shaft's stem (``ritz-n04``, ``fem-e16``), with a hash suffix
-        when the spec differs from the shaft's count option alone."""
-        base = self.shaft.id_stem
-        if self.canonical() != ModelSpec(shaft=self.shaft.minimal()).canonical():
+        """Folder name of the model: the shaft's stem (``ritz-n04``, ``fem-e16``), ``-stiff`` with
+        geometric stiffening, and a hash suffix when the spec differs from that alone."""
+        base = self.shaft.id_stem + ("-stiff" if self.stiffening else "")
+        if self.canonical() != ModelSpec(shaft=self.shaft.minimal(), stiffening=self.stiffening).canonical():
             base += "-" + self.spec_hash()[:10]
         return base
 

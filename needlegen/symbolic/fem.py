@@ -81,6 +81,13 @@ def _moment(k: int, fa: str | None, fb: str | None) -> sp.Rational:
     return sp.integrate(sp.expand(e), (_xi, 0, 1))
 
 
+@cache
+def _partial(fa: str, fb: str, xg: float) -> sp.Float:
+    """int_0^xg f_a f_b dxi (a point inside the element), in rational arithmetic, then rounded."""
+    poly = sp.Poly(sp.expand(LOCAL[fa][0] * LOCAL[fb][0]), _xi).integrate()
+    return sp.Float(poly.eval(sp.Rational(xg)), 17)
+
+
 class FemBasis:
     """Global shape symbols, Phi and Theta, exact element integrals and the assembled stiffness."""
 
@@ -358,6 +365,87 @@ class FemBasis:
                         pw = LOCAL[fa][1] + LOCAL[fb][1] + 1
                         Mat[ia, ib] += sec[weight] * le**pw * _moment(0, fa, fb)
         return Mat
+
+    # ------------------------------------------------------------------ foreshortening
+    def _slope_functions(self, e: int) -> list[tuple[int, str]]:
+        """(index in q, local derivative function) of the slopes v' and w' on element e, plane by plane."""
+        out = []
+        for plane in (("v", "dv"), ("w", "dw")):
+            for j, side in ((e, 1), (e + 1, 0)):  # left node: its right-side functions
+                if j == 0:
+                    continue
+                out += [
+                    (self.idx(j, plane[0]), "d" + KINDS["Hv"][side]),
+                    (self.idx(j, plane[1]), "d" + KINDS["Hs"][side]),
+                ]
+        return out
+
+    def _slope_gram(self, weights) -> sp.Matrix:
+        """sum_e int_0^1 c_e(xi) Phi'^T Phi' l dxi over the y and z slopes, with c_e = sum_k c_ek xi^k
+        (``weights(e)`` gives the c_ek); exact, from the local polynomials."""
+        G = sp.zeros(self.nf, self.nf)
+        for e, (le, _x0, _sec) in enumerate(self.elem):
+            coeffs = weights(e)
+            fn = self._slope_functions(e)
+            half = len(fn) // 2
+            for plane in (fn[:half], fn[half:]):
+                for ia, fa in plane:
+                    for ib, fb in plane:
+                        pw = LOCAL[fa][1] + LOCAL[fb][1] + 1
+                        val = sp.Add(*[c * _moment(k, fa, fb) for k, c in enumerate(coeffs)])
+                        G[ia, ib] += le**pw * val
+        return G
+
+    def slope_gram_tip(self) -> sp.Matrix:
+        """G(L) = int_0^L (v'-slopes^T v'-slopes + w'-slopes^T w'-slopes) dx [1/m]: the element geometric
+        stiffness matrices per unit axial force (Przemieniecki 1968, sec. 15.2), assembled."""
+        return self._slope_gram(lambda e: [sp.S.One])
+
+    def slope_gram_mass(self) -> tuple[sp.Matrix, sp.Matrix]:
+        """(int rho A G dx [kg/m], int rho A x G dx [kg]), by parts: int_0^L W_i(s) Phi'^T Phi' ds with
+        W_i(s) = int_s^L rho A x^i dx (the mass, and its first moment, outboard of s)."""
+        outboard0, outboard1 = [], []
+        m0 = m1 = sp.S.Zero
+        for le, x0, sec in reversed(self.elem):
+            outboard0.append(m0)
+            outboard1.append(m1)
+            m0 = m0 + sec["rhoA"] * le
+            m1 = m1 + sec["rhoA"] * ((x0 + le) ** 2 - x0**2) / 2
+        outboard0.reverse()
+        outboard1.reverse()
+
+        def w0(e):
+            le, _x0, sec = self.elem[e]
+            return [sec["rhoA"] * le + outboard0[e], -sec["rhoA"] * le]
+
+        def w1(e):
+            le, x0, sec = self.elem[e]
+            ra = sec["rhoA"]
+            return [ra * ((x0 + le) ** 2 - x0**2) / 2 + outboard1[e], -ra * x0 * le, -ra * le**2 / 2]
+
+        return self._slope_gram(w0), self._slope_gram(w1)
+
+    def slope_gram_points(self, npts: int = 0) -> list[sp.Matrix]:
+        """G(x) at the points of :meth:`load_points` (same order) [1/m]: the whole elements inboard of
+        the point and the part of its own element up to it."""
+        from ..shafts.cantilever import gauss_legendre
+
+        xi, _ = gauss_legendre(npts or 4, 1)
+        out = []
+        inboard = sp.zeros(self.nf, self.nf)
+        for e, (le, _x0, _sec) in enumerate(self.elem):
+            fn = self._slope_functions(e)
+            half = len(fn) // 2
+            for xg in xi.tolist():
+                G = inboard.copy()
+                for plane in (fn[:half], fn[half:]):
+                    for ia, fa in plane:
+                        for ib, fb in plane:
+                            pw = LOCAL[fa][1] + LOCAL[fb][1] + 1
+                            G[ia, ib] += le**pw * _partial(fa, fb, xg)
+                out.append(G)
+            inboard += self._slope_gram(lambda k, e=e: [sp.S.One] if k == e else [])
+        return out
 
     def node_positions(self) -> list[sp.Expr]:
         """x of nodes 0..N [m] (symbolic in the segment lengths)."""

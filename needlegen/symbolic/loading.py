@@ -13,6 +13,18 @@ generalised force is Q = L^T F_f (:meth:`LoadContext.force`; Shabana, *Dynamics 
 Systems*, 3rd ed., sec. 5.6). At the tip the context also gives the tangent du/dx = [1, 0, 0] +
 Phi'(L) q_f (unnormalised, in f) and the curvature vector d^2u/dx^2 = Phi''(L) q_f, where the
 shaft's basis provides Phi' and Phi'' (a follower or bevel-tip force needs the tangent).
+
+With geometric stiffening (``ModelSpec(stiffening=True)``, README "Geometric stiffening") the
+axial position of a point carries the foreshortening of the bent shaft,
+
+    u_x = x + Phi_x q_f - 1/2 q_f^T G(x) q_f,   G(x) = int_0^x (Phi_y'^T Phi_y' + Phi_z'^T Phi_z') ds,
+
+so L gains the row -(G(x) q_f)^T in its x component and a force with an axial component F_x
+does the work -F_x G(x) q_f . delta q_f: compression softens, tension stiffens (Kane, Ryan and
+Banerjee, J. Guidance 10(2), 1987; Padilla and von Flotow, 1992). The tip and the quadrature
+points carry it; the fields :attr:`LoadContext.u` and :attr:`LoadContext.Lx` carry it through
+symbols G.a.b that :meth:`LoadContext.integrate` maps to int rho A G dx and int rho A x G dx.
+A point made by :meth:`LoadContext.point` without ``G`` has no foreshortening.
 """
 
 from __future__ import annotations
@@ -21,6 +33,8 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import sympy as sp
+
+from ..errors import SpecError
 
 if TYPE_CHECKING:
     from .basis import ShaftBasis
@@ -63,6 +77,8 @@ class LoadContext:
     memory: dict[str, sp.Symbol] = field(default_factory=dict)  #: this load's memory m (value before the step)
     #: tip and quadrature points, shared by the contexts of all loads of a derivation
     cache: dict[str, Any] = field(default_factory=dict)
+    #: whether points carry the foreshortening of the bent shaft (geometric stiffening)
+    foreshortening: bool = False
 
     @property
     def nf(self) -> int:
@@ -82,29 +98,100 @@ class LoadContext:
         return self.basis.Phi()
 
     @property
+    def _G_field(self) -> sp.Matrix:
+        """Symbols G.a.b for the entries of G(x) (symmetric) that :meth:`integrate` can map: those
+        where int rho A G dx or int rho A x G dx is not zero."""
+        if "G_field" not in self.cache:
+            G0, G1 = self._G_mass
+            n = self.nf
+            G = sp.zeros(n, n)
+            for a in range(n):
+                for b in range(a, n):
+                    if G0[a, b] != 0 or G1[a, b] != 0:
+                        G[a, b] = G[b, a] = sp.Symbol(f"G.{a}.{b}", real=True)
+            self.cache["G_field"] = G
+        return self.cache["G_field"]
+
+    @property
     def u(self) -> sp.Matrix:
-        """The position field u(x) = [x, 0, 0] + Phi(x) q_f in shape symbols (for :meth:`integrate`)."""
-        return sp.Matrix([self.basis.x, 0, 0]) + self.Phi * self.s.q
+        """The position field u(x) = [x, 0, 0] + Phi(x) q_f (- 1/2 q_f^T G(x) q_f along x with
+        stiffening) in shape symbols (for :meth:`integrate`)."""
+        u = sp.Matrix([self.basis.x, 0, 0]) + self.Phi * self.s.q
+        if self.foreshortening:
+            u[0] -= sp.Rational(1, 2) * (self.s.q.T * self._G_field * self.s.q)[0, 0]
+        return u
 
     @property
     def Lx(self) -> sp.Matrix:
-        """The virtual-displacement field [I, -u~, Phi](x) in shape symbols (for :meth:`integrate`)."""
-        return sp.Matrix.hstack(sp.eye(3), -skew(self.u), self.Phi)
+        """The virtual-displacement field [I, -u~, du/dq_f](x) in shape symbols (for :meth:`integrate`)."""
+        dq = self.Phi.copy()
+        if self.foreshortening:
+            dq[0, :] = dq[0, :] - (self._G_field * self.s.q).T
+        return sp.Matrix.hstack(sp.eye(3), -skew(self.u), dq)
 
     def integrate(self, expr, density: str = "rhoA"):
-        """int_0^L w expr dx (w = rho A, rho I, rho J) of a polynomial in x and the shape symbols, exactly."""
-        return self.basis.integrate(expr, density)
+        """int_0^L w expr dx (w = rho A, rho I, rho J) of a polynomial in x and the shape symbols, exactly.
+
+        With stiffening, terms c_0 G.a.b and c_1 x G.a.b (the foreshortening field) become
+        c_0 (int rho A G dx)_ab + c_1 (int rho A x G dx)_ab."""
+        if not self.foreshortening:
+            return self.basis.integrate(expr, density)
+        G = self._G_field
+        syms = sorted({e for e in G if e != 0}, key=lambda e: e.name)
+        expr = sp.expand(expr)
+        rest, out = expr, []
+        present = expr.free_symbols
+        G0 = G1 = None
+        for g in syms:
+            if g not in present:
+                continue
+            if G0 is None:
+                if density != "rhoA":
+                    raise SpecError("the foreshortening field can only be integrated with the density rho A")
+                G0, G1 = self._G_mass
+            c = expr.coeff(g)
+            rest = rest - c * g
+            c0, c1 = c.coeff(self.basis.x, 0), c.coeff(self.basis.x, 1)
+            if sp.expand(c - c0 - c1 * self.basis.x) != 0 or (c0.free_symbols | c1.free_symbols) & set(syms):
+                raise SpecError("the foreshortening field G(x) can only be integrated times 1 or x")
+            a, b = (int(v) for v in g.name.split(".")[1:])
+            out.append(c0 * G0[a, b] + c1 * G1[a, b])
+        return self.basis.integrate(sp.expand(rest), density) + sp.Add(*out)
+
+    @property
+    def _G_mass(self) -> tuple[sp.Matrix, sp.Matrix]:
+        if "G_mass" not in self.cache:
+            self.cache["G_mass"] = self.basis.slope_gram_mass()
+        return self.cache["G_mass"]
 
     def point(
-        self, x, Phi: sp.Matrix, weight: Any = 1, dPhi: sp.Matrix | None = None, ddPhi: sp.Matrix | None = None
+        self,
+        x,
+        Phi: sp.Matrix,
+        weight: Any = 1,
+        dPhi: sp.Matrix | None = None,
+        ddPhi: sp.Matrix | None = None,
+        G: sp.Matrix | None = None,
     ) -> Point:
+        """The kinematics of the material point at x with shape matrix Phi(x) (and, with stiffening,
+        its foreshortening matrix G(x); see the module docstring)."""
         s = self.s
         u = sp.Matrix([x, 0, 0]) + Phi * s.q
         du = Phi * s.qd
+        dq = Phi
+        if G is not None and self.foreshortening:
+            Gq = G * s.q
+            u[0] -= sp.Rational(1, 2) * (s.q.T * Gq)[0, 0]
+            du[0] -= (Gq.T * s.qd)[0, 0]
+            dq = Phi.copy()
+            dq[0, :] = dq[0, :] - Gq.T
         r = s.R + s.A * u
         v = s.Rd + s.A * (skew(s.w) * u + du)
-        L = sp.Matrix.hstack(sp.eye(3), -skew(u), Phi)
+        L = sp.Matrix.hstack(sp.eye(3), -skew(u), dq)
         tangent = None if dPhi is None else sp.Matrix([1, 0, 0]) + dPhi * s.q
+        if tangent is not None and G is not None and self.foreshortening:
+            slope = dPhi[1:, :] * s.q  # d/dx of -1/2 q^T G(x) q = -1/2 |(v', w')|^2
+            tangent[0] -= sp.Rational(1, 2) * (slope.T * slope)[0, 0]
         curvature = None if ddPhi is None else ddPhi * s.q
         return Point(x, Phi, u, du, r, v, L, weight, tangent, curvature)
 
@@ -115,7 +202,11 @@ class LoadContext:
             slope = getattr(self.basis, "Phi_tip_slope", None)
             curv = getattr(self.basis, "Phi_tip_curvature", None)
             self.cache["tip"] = self.point(
-                self.length, self.basis.Phi_tip(), dPhi=slope() if slope else None, ddPhi=curv() if curv else None
+                self.length,
+                self.basis.Phi_tip(),
+                dPhi=slope() if slope else None,
+                ddPhi=curv() if curv else None,
+                G=self.basis.slope_gram_tip() if self.foreshortening else None,
             )
         return self.cache["tip"]
 
@@ -123,7 +214,8 @@ class LoadContext:
         """Gauss-Legendre points of the basis for distributed loads, with their weights [m]."""
         if "points" not in self.cache:
             pts = self.basis.load_points(self.quadrature_points)
-            self.cache["points"] = [self.point(x, P, w) for x, w, P in pts]
+            Gs = self.basis.slope_gram_points(self.quadrature_points) if self.foreshortening else [None] * len(pts)
+            self.cache["points"] = [self.point(x, P, w, G=G) for (x, w, P), G in zip(pts, Gs)]
         return self.cache["points"]
 
     def force(self, point: Point, F_f: sp.Matrix) -> sp.Matrix:

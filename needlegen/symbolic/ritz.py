@@ -156,6 +156,32 @@ class RitzBasis:
         Kb = (self.section["EI"] / self._L**3) * self.inv["k"]
         return sp.diag(Kb, Kb)
 
+    # ------------------------------------------------------------------ foreshortening
+    def _planes(self, g: np.ndarray, scale) -> sp.Matrix:
+        """blockdiag(g, g) * scale (nf x nf): the same slope integrals in both bending planes."""
+        n = self.n
+        G = sp.zeros(self.nf, self.nf)
+        for k in range(n):
+            for m in range(n):
+                G[k, m] = G[n + k, n + m] = sp.Float(float(g[k, m])) * scale
+        return G
+
+    def slope_gram_tip(self) -> sp.Matrix:
+        """G(L) = int_0^L Phi'^T Phi' dx [1/m] (the y and z slopes): gam / L per plane."""
+        return self._planes(self.modes.slope_integrals()["gam"], 1 / self._L)
+
+    def slope_gram_mass(self) -> tuple[sp.Matrix, sp.Matrix]:
+        """(int rho A G dx [kg/m], int rho A x G dx [kg]) = (rho A gam0, rho A L gam1) per plane."""
+        si = self.modes.slope_integrals()
+        rhoA = self.section["rhoA"]
+        return self._planes(si["gam0"], rhoA), self._planes(si["gam1"], rhoA * self._L)
+
+    def slope_gram_points(self, npts: int = 0) -> list[sp.Matrix]:
+        """G(x) = int_0^x Phi'^T Phi' ds at the points of :meth:`load_points` (same order) [1/m]."""
+        xi, _ = self.load_quadrature(npts)
+        at = self.modes.slope_integrals(xi.tolist())["at"]
+        return [self._planes(g, 1 / self._L) for g in at]
+
     def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]:
         """Quadrature points for distributed loads: (x, weight, Phi(x)), x = xi L."""
         xi, wq = self.load_quadrature(npts)

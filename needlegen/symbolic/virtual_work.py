@@ -276,13 +276,26 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     for i in range(3):
         h[3 + i] += gyro[i]
 
+    # ---- geometric stiffening: the foreshortening of the bent shaft, to consistent order
+    fs = _foreshortening(spec, basis, s) if spec.stiffening else None
+    if fs is not None:
+        for (i, j), val in fs.mass.items():
+            M[i, j] += val
+        h += fs.h
+
     # ---- stiffness and Rayleigh damping on the elastic coordinates
     K = basis.stiffness()
     Mff = M[6:, 6:]
     C = p["mu"] * Mff + p["kappa"] * K
 
     # ---- external loads: the virtual work of every load plugin
-    ctx0 = LoadContext(s=s, basis=basis, allowed=spec.load_symbols(), quadrature_points=spec.quadrature_points)
+    ctx0 = LoadContext(
+        s=s,
+        basis=basis,
+        allowed=spec.load_symbols(),
+        quadrature_points=spec.quadrature_points,
+        foreshortening=spec.stiffening,
+    )
     Q = sp.zeros(nz, 1)
     V_loads = []
     count: dict[str, int] = {}
@@ -324,6 +337,8 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     T += sp.Rational(1, 2) * (w.T * Jrot * w)[0, 0] + sp.Rational(1, 2) * p["m_h"] * (s.Rd.T * s.Rd)[0, 0]
     if Theta is not None:
         T += (w.T * JTh * s.qd)[0, 0] + sp.Rational(1, 2) * (s.qd.T * Mth * s.qd)[0, 0]
+    if fs is not None:
+        T += fs.T
     V = sp.Rational(1, 2) * (s.q.T * K * s.q)[0, 0]
     for v_load in V_loads:
         V += v_load
@@ -339,8 +354,8 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         C=C,
         T=T,
         V=V,
-        tip_f=Phi_B * s.q,
-        wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"]),
+        tip_f=Phi_B * s.q + (fs.tip if fs is not None else sp.zeros(3, 1)),
+        wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"], fs),
         section=dict(basis.section),
         z_rate=extra["zr"],
         z_init=extra["z0"],
@@ -353,7 +368,104 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
     )
 
 
-def _wrench(s: Symbols, basis, integ, u, Phi, Jrot, JTh, Q, m_h) -> sp.Matrix:
+@dataclass
+class _Foreshortening:
+    """The second-order terms of the foreshortened axial position u_x -= g(x), g = 1/2 q^T G(x) q."""
+
+    mass: dict[tuple[int, int], sp.Expr]  #: additions to M (symmetric)
+    h: sp.Matrix  #: additions to h (nz,)
+    T: sp.Expr  #: addition to the kinetic energy [J]
+    tip: sp.Matrix  #: the tip's axial foreshortening (3,) [m]
+    dS: sp.Matrix  #: int rho A u_2 dx = -S_g e1 [kg m]
+    dSv: sp.Matrix  #: its rate [kg m/s]
+    dSa: sp.Matrix  #: its second rate [kg m/s^2]
+    dI: sp.Matrix  #: int rho A (u u^T)_2 dx = -2 S_xg e1 e1^T [kg m^2]
+    dP: sp.Matrix  #: int rho A (u du^T)_2 dx = -dS_xg/dt e1 e1^T [kg m^2/s]
+
+
+def _foreshortening(spec: ModelSpec, basis: ShaftBasis, s: Symbols) -> _Foreshortening:
+    r"""The consistent second-order terms of geometric stiffening (README, "Geometric stiffening").
+
+    The axial position of a shaft point carries the foreshortening of the bent shaft,
+    u = [x, 0, 0] + Phi q_f - g(x) e1 with g = 1/2 q_f^T G(x) q_f and
+    G(x) = int_0^x (Phi_y'^T Phi_y' + Phi_z'^T Phi_z') ds (the axial coordinate of the element shaft
+    is the stretch, so the strain energy keeps its linear form; Kane, Ryan and Banerjee,
+    J. Guidance 10(2), 1987; Padilla and von Flotow, 1992, on why the inconsistent linearisation
+    fails). The equations are kept to the consistent order, that of the Lagrangian truncated after
+    the terms quadratic in (q_f, qd_f): first order in the elastic rows, second in the rigid rows
+    (the reaction). With m_k = int rho A x^k G dx (k = 0, 1; ``slope_gram_mass``),
+    S_g = 1/2 q^T m_0 q = int rho A g dx and S_xg = 1/2 q^T m_1 q = int rho A x g dx:
+
+    - elastic rows: int rho A delta(-g) rdd0_x dx with the rigid acceleration
+      rdd0_x = a_fx - (omega_y^2 + omega_z^2) x of the undeformed point give
+      M[q, R] -= (m_0 q) e1^T (an axial base acceleration compresses: softening) and
+      h[q] += (omega_y^2 + omega_z^2) m_1 q (centrifugal stiffening);
+    - rigid rows: the invariants of :func:`_wrench` gain dS = -S_g e1, dS_v, dS_a (its rates),
+      dI = -2 S_xg e1 e1^T and dP = -dS_xg/dt e1 e1^T, so that
+      M[R, pi] -= dS~, M[R, q] -= e1 (m_0 q)^T, M[pi, pi] += tr(dI) I - dI,
+      h[R] += omega x (omega x dS) + 2 omega x dS_v - e1 qd^T m_0 qd,
+      h[pi] += -omega x (dI omega) + 2 (tr(dP) omega - dP^T omega);
+    - kinetic energy: T += int rho A V0 . (omega x u_2 + du_2) dx with V0 = v_R + omega x x e1,
+      = -S_g v_R . (omega x e1) - S_xg (omega_y^2 + omega_z^2) - dS_g/dt v_Rx;
+    - the tip: -1/2 q^T G(L) q e1; loads see the foreshortened points (:mod:`.loading`).
+
+    The mass matrix stays symmetric and the equations linear in (q_f, qd_f, qdd_f), so the
+    power balance dT/dt = P holds exactly for the truncated system (a test checks it).
+    """
+    need = ("slope_gram_tip", "slope_gram_mass", "slope_gram_points")
+    if not all(hasattr(basis, m) for m in need):
+        raise SpecError(
+            f"the {spec.basis!r} shaft gives no foreshortening (slope_gram_*): "
+            "generate it without geometric stiffening (--no-stiffening)"
+        )
+    nf = spec.n_elastic
+    q, qd, w = s.q, s.qd, s.w
+    G0, G1 = basis.slope_gram_mass()
+    G0q, G1q = G0 * q, G1 * q
+    half = sp.Rational(1, 2)
+    Sg = half * (q.T * G0q)[0, 0]
+    dSg = (G0q.T * qd)[0, 0]
+    Sxg = half * (q.T * G1q)[0, 0]
+    dSxg = (G1q.T * qd)[0, 0]
+    vv = (qd.T * G0 * qd)[0, 0]
+    e1 = sp.Matrix([1, 0, 0])
+    E11 = e1 * e1.T
+    dS, dSv = -Sg * e1, -dSg * e1
+    dI, dP = -2 * Sxg * E11, -dSxg * E11
+    mass: dict[tuple[int, int], sp.Expr] = {}
+
+    def add(i: int, j: int, val) -> None:
+        if val != 0:
+            mass[(i, j)] = mass.get((i, j), sp.S.Zero) + val
+
+    St = skew(dS)
+    for i in range(3):
+        for j in range(3):
+            add(i, 3 + j, -St[i, j])
+            add(3 + i, j, St[i, j])
+    for j in range(nf):
+        add(0, 6 + j, -G0q[j])
+        add(6 + j, 0, -G0q[j])
+    for i in (1, 2):
+        add(3 + i, 3 + i, -2 * Sxg)
+    h = sp.zeros(6 + nf, 1)
+    hR = w.cross(w.cross(dS)) + 2 * w.cross(dSv) - vv * e1
+    hpi = -w.cross(dI * w) + 2 * (dP.trace() * w - dP.T * w)
+    Om2 = w[1] ** 2 + w[2] ** 2
+    for i in range(3):
+        h[i] = hR[i]
+        h[3 + i] = hpi[i]
+    for j in range(nf):
+        h[6 + j] = Om2 * G1q[j]
+    vR = s.A.T * s.Rd
+    T = -Sg * (vR.T * w.cross(e1))[0, 0] - Sxg * Om2 - dSg * vR[0]
+    GB = basis.slope_gram_tip()
+    tip = -half * (q.T * GB * q)[0, 0] * e1
+    dSa = -(vv + (G0q.T * s.qdd)[0, 0]) * e1
+    return _Foreshortening(mass, h, T, tip, dS, dSv, dSa, dI, dP)
+
+
+def _wrench(s: Symbols, basis, integ, u, Phi, Jrot, JTh, Q, m_h, fs: _Foreshortening | None = None) -> sp.Matrix:
     r"""lambda = (M zdd + h - Q)[0:6] in f from the inertia invariants of the shaft.
 
     With rdd_f = a_f + alpha x u + omega x (omega x u) + 2 omega x v + a, v = Phi qd_f,
@@ -381,6 +493,8 @@ def _wrench(s: Symbols, basis, integ, u, Phi, Jrot, JTh, Q, m_h) -> sp.Matrix:
         for j in range(i, 3):
             I[i, j] = I[j, i] = integ(u[i] * u[j])
     P = sp.Matrix(3, 3, lambda i, j: integ(u[i] * v[j]))
+    if fs is not None:  # the second-order invariants of the foreshortening
+        S, Sv, Sa, I, P = S + fs.dS, Sv + fs.dSv, Sa + fs.dSa, I + fs.dI, P + fs.dP
     ua = u.cross(acc)
     W = sp.Matrix([integ(ua[i]) for i in range(3)])
     F = (m + m_h) * a_f + al.cross(S) + w.cross(w.cross(S)) + 2 * w.cross(Sv) + Sa - Q[:3, 0]
