@@ -405,3 +405,39 @@ def test_static_buckling_and_loaded_modes_commands(tmp_path):
     assert r.returncode == 2 and "asks for stiffening = true" in r.stderr and "Traceback" not in r.stderr
     lin = _cli("buckling", "paper-fixed")
     assert "no geometric stiffening" in lin.stdout
+
+
+# ---------------------------------------------------------------------------- sensitivities
+def _loaded_case() -> ng.Case:
+    """The paper's step (off the step grid) on a rocking base, with a compressive tip load at
+    half the buckling load: stiffening in the equations, the foreshortening in the outputs."""
+    case = ng.cases.paper_fixed(F_B=0.05, t_B=0.0504).with_time(name="loaded", t_end=0.12, dt=1e-3, output_dt=1e-3)
+    return case.with_time(euler_zyx=("0", "0.3*sin(2*pi*t)", "0"), tip_loads=_euler_case(0.5).tip_loads)
+
+
+@pytest.mark.parametrize("integrator", ["exponential", pytest.param("generalised-alpha", marks=pytest.mark.slow)])
+def test_sensitivities_of_a_stiffened_model_equal_central_differences(integrator):
+    case = _loaded_case()
+    m = ng.load_for_case(case, modes=4, stiffening=True)
+    wrt = ["E", "L", "F_B", "t_B", "q0[0]"] if integrator == "exponential" else ["E", "L", "F_B", "q0[0]"]
+    res = m.simulate(case, sensitivities=wrt, integrator=integrator)
+    for name in wrt:
+        if "[" in name:
+            h = 1e-6
+            x = np.zeros(m.nf)
+            x[0] = h
+            up = m.simulate(case, integrator=integrator, q0=x)
+            down = m.simulate(case, integrator=integrator, q0=-x)
+        else:
+            v = float(m.parameters(case.params)[m.params.index[name]])
+            h = 1e-6 * abs(v)
+            up = m.simulate(case, params={name: v + h}, integrator=integrator)
+            down = m.simulate(case, params={name: v - h}, integrator=integrator)
+        for c in ("Fz", "My", "Fx", "tip_x"):
+            fd = (up.column(c) - down.column(c)) / (2 * h)
+            scale = np.max(np.abs(fd))
+            if scale < 1e-9 * np.max(np.abs(up.column(c))):  # no first-order effect (a y mode on Fz)
+                assert np.max(np.abs(res.sens[c][name])) <= 1e-6 * np.max(np.abs(up.column(c))), (name, c)
+                continue
+            err = np.max(np.abs(res.sens[c][name] - fd)) / scale
+            assert err < 1e-5, (name, c, err)
