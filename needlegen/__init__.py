@@ -22,6 +22,7 @@ from .errors import (
     ConcurrentUseError,
     CorruptModelError,
     DivergenceError,
+    EquilibriumError,
     ExpressionError,
     ModelExistsError,
     ModelNotFoundError,
@@ -41,6 +42,7 @@ if TYPE_CHECKING:
     from .shafts import BeamElements, Ritz, Shaft, register_shaft
     from .simulation import cases
     from .simulation.cases import Case, case_to_toml, load_case
+    from .simulation.equilibrium import Buckling, Equilibrium, buckling, equilibrium, tangent_modes
     from .simulation.sensitivity import MisfitResult, misfit_gradient, simulate_sensitivities
     from .simulation.trajectory import Trajectory
     from .spec.model import BASE_PARAMETERS, ModelSpec
@@ -64,6 +66,7 @@ _LAZY: dict[str, str] = {
     **dict.fromkeys(("BeamElements", "Ritz", "Shaft", "register_shaft"), ".shafts"),
     "cases": ".simulation.cases",  # the module itself
     **dict.fromkeys(("Case", "case_to_toml", "load_case"), ".simulation.cases"),
+    **dict.fromkeys(("Buckling", "Equilibrium", "buckling", "equilibrium", "tangent_modes"), ".simulation.equilibrium"),
     **dict.fromkeys(("MisfitResult", "misfit_gradient", "simulate_sensitivities"), ".simulation.sensitivity"),
     "Trajectory": ".simulation.trajectory",
     **dict.fromkeys(("BASE_PARAMETERS", "ModelSpec"), ".spec.model"),
@@ -92,6 +95,7 @@ def __dir__() -> list[str]:
 __all__ = [
     "BASE_PARAMETERS",
     "BeamElements",
+    "Buckling",
     "Case",
     "CaseError",
     "CompilerError",
@@ -99,6 +103,8 @@ __all__ = [
     "CorruptModelError",
     "DistributedLoad",
     "DivergenceError",
+    "Equilibrium",
+    "EquilibriumError",
     "ExpressionError",
     "Load",
     "MisfitResult",
@@ -120,8 +126,10 @@ __all__ = [
     "Study",
     "StudyResult",
     "Trajectory",
+    "buckling",
     "case_to_toml",
     "cases",
+    "equilibrium",
     "generate",
     "identity_base",
     "list_models",
@@ -138,6 +146,7 @@ __all__ = [
     "register_shaft",
     "section",
     "simulate_sensitivities",
+    "tangent_modes",
     "study",
 ]
 

@@ -93,7 +93,8 @@ def cmd_equations(args) -> int:
     from .spec.model import ModelSpec
     from .symbolic.equations import equations_text
 
-    print(equations_text(ModelSpec(shaft=_shaft(args)), latex=args.latex), end="")
+    spec = ModelSpec(shaft=_shaft(args), stiffening=bool(args.stiffening))
+    print(equations_text(spec, latex=args.latex), end="")
     return 0
 
 
@@ -521,6 +522,7 @@ def build_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("equations", help="print the derived equations of motion (SymPy)")
     shaft(e)
     e.add_argument("--latex", action="store_true")
+    stiffening(e)
     e.set_defaults(func=cmd_equations)
 
     m = sub.add_parser(

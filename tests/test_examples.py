@@ -44,3 +44,27 @@ def test_tissue_example_is_springs_in_series(tmp_path):
     amp = np.abs(expected).max()
     assert np.max(np.abs(res.F[late, 1] - expected)) < 0.01 * amp
     assert np.max(np.abs(res.F[:, 2])) < 1e-15
+
+
+def test_axial_load_example_is_the_beam_column_deflection(tmp_path):
+    """A cantilever under a compressive tip load P and a transverse tip load Q deflects by
+    delta = Q (tan(kL) - kL) / (P k), k = sqrt(P / EI) (Timoshenko and Gere, *Theory of Elastic
+    Stability*, 2nd ed., sec. 1.11): the stiffened example's static solution and its damped run
+    at t_end; about five times the linear deflection Q L^3 / 3 EI at P = 0.81 P_cr."""
+    from needlegen.simulation.equilibrium import buckling, equilibrium
+
+    case = ng.load_case(EXAMPLES / "axial_load.toml")
+    assert case.stiffening is True
+    model = ng.load_for_case(case, modes=4, root=tmp_path)
+    pd = model.params.as_dict(model.parameters(case.params))
+    _, EI = section_props(pd)
+    L, P, Q = pd["L"], pd["P"], 0.02
+    k = np.sqrt(P / EI)
+    delta = Q * (np.tan(k * L) - k * L) / (P * k)
+    eq = equilibrium(model, case)
+    # near buckling the 4-mode basis's 0.09 % too high P_cr is amplified by P / (P_cr - P) = 4.4
+    assert abs(eq.tip[2] / delta - 1) < 6e-3, (eq.tip[2], delta)
+    assert eq.tip[2] > 4.5 * Q * L**3 / (3 * EI)
+    res = model.simulate(case)
+    assert abs(res.tip[-1, 2] / delta - 1) < 6e-3
+    assert abs(buckling(model, case).load_factor * P / (np.pi**2 * EI / (4 * L**2)) - 1) < 2e-3

@@ -291,8 +291,8 @@ def test_kane_spin_up_converges_with_modes_and_agrees_with_elements():
     _, ye = _kane(stiff("fem", 8))
     peak = np.max(np.abs(y6[:, 1]))
     e2, e4 = np.max(np.abs(y2[:, 1] - y6[:, 1])) / peak, np.max(np.abs(y4[:, 1] - y6[:, 1])) / peak
-    assert e4 < e2 and e4 < 1e-2, (e2, e4)
-    assert np.max(np.abs(ye[:, 1] - y6[:, 1])) / peak < 2e-2
+    assert e4 < e2 and e4 < 2e-3, (e2, e4)  # measured 5.3e-3 and 2.5e-4
+    assert np.max(np.abs(ye[:, 1] - y6[:, 1])) / peak < 2e-3  # measured 1.4e-4
 
 
 # ----------------------------------------------------------------------- energy and power

@@ -4,9 +4,10 @@ A basis describes the elastic displacement field u_e(x) = Phi(x) q_f of the shaf
 frame and, where it has them, the elastic section rotations theta_e(x) = Theta(x) q_f: its shape
 symbols, Phi and Theta in those symbols, Phi at the tip and at load quadrature points, the
 integrals of rho A (rho I, rho J) times monomials in x and the shape symbols (the inertia shape
-invariants), and the stiffness matrix; ``bind`` attaches the runtime parameters (length,
-sections, materials). :func:`needlegen.symbolic.virtual_work.derive` uses nothing else. A shaft
-plugin (:class:`needlegen.shafts.base.Shaft`) makes its basis with ``shaft.basis()``.
+invariants), the stiffness matrix and, for geometric stiffening, the slope integrals G;
+``bind`` attaches the runtime parameters (length, sections, materials).
+:func:`needlegen.symbolic.virtual_work.derive` uses nothing else. A shaft plugin
+(:class:`needlegen.shafts.base.Shaft`) makes its basis with ``shaft.basis()``.
 """
 
 from __future__ import annotations
@@ -34,3 +35,9 @@ class ShaftBasis(Protocol):
     def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]: ...  # (x, weight, Phi)
     def integrate(self, expr: sp.Expr, density: str = "rhoA") -> sp.Expr: ...
     def stiffness(self) -> sp.Matrix: ...
+
+    # optional, for geometric stiffening (ModelSpec(stiffening=True)); a basis without them refuses it:
+    # G(x) = int_0^x (Phi_y'^T Phi_y' + Phi_z'^T Phi_z') ds (nf, nf) [1/m]
+    def slope_gram_tip(self) -> sp.Matrix: ...  # G(L)
+    def slope_gram_mass(self) -> tuple[sp.Matrix, sp.Matrix]: ...  # int rho A G dx, int rho A x G dx
+    def slope_gram_points(self, npts: int = 0) -> list[sp.Matrix]: ...  # G at the load_points(npts)

@@ -140,15 +140,11 @@ class LoadContext:
         syms = sorted({e for e in G if e != 0}, key=lambda e: e.name)
         expr = sp.expand(expr)
         rest, out = expr, []
-        present = expr.free_symbols
-        G0 = G1 = None
-        for g in syms:
-            if g not in present:
-                continue
-            if G0 is None:
-                if density != "rhoA":
-                    raise SpecError("the foreshortening field can only be integrated with the density rho A")
-                G0, G1 = self._G_mass
+        present = [g for g in syms if g in expr.free_symbols]
+        if present and density != "rhoA":
+            raise SpecError("the foreshortening field can only be integrated with the density rho A")
+        G0, G1 = self._G_mass if present else (sp.zeros(0, 0), sp.zeros(0, 0))
+        for g in present:
             c = expr.coeff(g)
             rest = rest - c * g
             c0, c1 = c.coeff(self.basis.x, 0), c.coeff(self.basis.x, 1)
@@ -189,7 +185,7 @@ class LoadContext:
         v = s.Rd + s.A * (skew(s.w) * u + du)
         L = sp.Matrix.hstack(sp.eye(3), -skew(u), dq)
         tangent = None if dPhi is None else sp.Matrix([1, 0, 0]) + dPhi * s.q
-        if tangent is not None and G is not None and self.foreshortening:
+        if tangent is not None and dPhi is not None and G is not None and self.foreshortening:
             slope = dPhi[1:, :] * s.q  # d/dx of -1/2 q^T G(x) q = -1/2 |(v', w')|^2
             tangent[0] -= sp.Rational(1, 2) * (slope.T * slope)[0, 0]
         curvature = None if ddPhi is None else ddPhi * s.q

@@ -46,6 +46,11 @@ Q = Lx(x)^T F_f = [F_f; u(x) x F_f; Phi(x)^T F_f]. Each load plugin (:mod:`needl
 gives its Q from the kinematics in :class:`needlegen.symbolic.loading.LoadContext`; the standard
 loads first, then the spec's own, summed in that order.
 
+With geometric stiffening (``ModelSpec(stiffening=True)``) the axial position of a point carries
+the foreshortening of the bent shaft and the equations are kept to consistent order: the terms
+are derived in :func:`_foreshortening`, the loads see foreshortened points
+(:mod:`needlegen.symbolic.loading`).
+
 With the base motion prescribed, the last nf rows are the elastic equations and the first six
 rows give the constraint wrench lambda = (M zdd + h - Q_ext)[0:6]: the force and the moment about
 A that the base applies to the shaft (plus hub), in f; the reaction outputs are A lambda (in F).
