@@ -93,7 +93,14 @@ def test_numerical_dissipation_vanishes_at_the_scheme_order(basis_model):
 
 def test_power_balance_with_a_moving_rotating_base(basis_model):
     """Undamped, unloaded: the work done by the base reaction equals the change of T + V."""
-    m = basis_model
+    mismatch = power_mismatch(basis_model)
+    assert mismatch[-1] < 1e-3
+    assert mismatch[0] / mismatch[1] > 3.0  # second order in the step
+
+
+def power_mismatch(m) -> list[float]:
+    """max |work of the reaction - change of T + V| / max |change of T + V| at dt = 1e-4 and 5e-5 s:
+    undamped, unloaded, a hub with mass, a base moving and turning about all three axes."""
     params = {"mu": 0.0, "kappa": 0.0, "F_B": 0.0, "m_h": 0.001, "Jh_x": 1e-7, "Jh_t": 2e-7}
     p = m.parameters(params)
     mismatch = []
@@ -115,5 +122,4 @@ def test_power_balance_with_a_moving_rotating_base(basis_model):
         power = np.sum(res.F * B[:, 12:15], axis=1) + np.sum(res.M * omega_F, axis=1)
         work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.t))])
         mismatch.append(np.max(np.abs(work - (E - E[0]))) / np.max(np.abs(E - E[0])))
-    assert mismatch[-1] < 1e-3
-    assert mismatch[0] / mismatch[1] > 3.0  # second order in the step
+    return mismatch

@@ -22,7 +22,7 @@ from needlegen.simulation.cases import parse_case_text
 from needlegen.simulation.equilibrium import buckling, equilibrium, tangent_modes
 
 from .conftest import base_vector, section_props
-from .test_base_motion import _energy
+from .test_base_motion import _energy, power_mismatch
 
 SIZE = {"ritz": "modes", "fem": "elements"}
 _CACHE: dict = {}
@@ -317,28 +317,7 @@ def test_energy_is_conserved_under_a_compressive_weight(basis):
 def test_power_balance_with_a_moving_rotating_base_and_stiffening(basis):
     """Undamped, unloaded: the work of the base reaction equals the change of T + V, T with the
     foreshortening's kinetic energy; second order in the step."""
-    m = stiff(basis, 4)
-    params = {"mu": 0.0, "kappa": 0.0, "F_B": 0.0, "m_h": 0.001, "Jh_x": 1e-7, "Jh_t": 2e-7}
-    p = m.parameters(params)
-    mismatch = []
-    for dt in (1e-4, 5e-5):
-        case = ng.Case(
-            name="moving",
-            t_end=0.5,
-            dt=dt,
-            output_dt=dt,
-            rho_inf=1.0,
-            params=params,
-            position=("0.01*sin(3*t)", "0.02*(1 - cos(5*t))", "0.05*sin(2*pi*2*t)"),
-            euler_zyx=("0.3*sin(2*pi*t)", "0.2*sin(3*t)", "0.1*t"),
-        )
-        res = m.simulate(case, integrator="generalised-alpha")
-        E, B = _energy(m, res, case, p)
-        A = B[:, 3:12].reshape(-1, 3, 3)
-        omega_F = np.einsum("nij,nj->ni", A, B[:, 15:18])
-        power = np.sum(res.F * B[:, 12:15], axis=1) + np.sum(res.M * omega_F, axis=1)
-        work = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(res.t))])
-        mismatch.append(np.max(np.abs(work - (E - E[0]))) / np.max(np.abs(E - E[0])))
+    mismatch = power_mismatch(stiff(basis, 4))
     assert mismatch[-1] < 1e-3
     assert mismatch[0] / mismatch[1] > 3.0
 
