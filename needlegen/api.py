@@ -23,16 +23,18 @@ def _spec_of(spec: ModelSpec | Shaft | str | None, options: dict[str, Any], case
     if isinstance(spec, ModelSpec):
         if options:
             spec = spec.replace(**options)
-        if case is not None:  # the case's loads on this spec's shaft, with its solver options and stiffening
+        if case is not None:  # the case's loads on this spec's shaft, with its solver options
             solver = (
                 "batch_steps",
                 "newton_iterations",
                 "quadrature_points",
                 "linear_solver",
                 "sensitivity_directions",
-                "stiffening",
             )
-            return case.model_spec(spec.shaft).replace(**{k: getattr(spec, k) for k in solver})
+            # stiffening: the case's where its file says (a spec cannot tell its default from a choice),
+            # else the spec's
+            stiff = spec.stiffening if case.stiffening is None or options.get("stiffening") is not None else None
+            return case.model_spec(spec.shaft, stiffening=stiff).replace(**{k: getattr(spec, k) for k in solver})
         return spec
     basis = options.pop("basis", None)
     if spec is not None and basis is not None:

@@ -104,6 +104,8 @@ def cmd_modes(args) -> int:
 
     if args.case is not None:
         return _loaded_modes(args)
+    if args.time is not None:
+        raise ParameterError("--time is the time of a case's equilibrium: give it with --case CASE")
     model = load(_shaft(args), stiffening=bool(args.stiffening), root=Path(args.root) if args.root else None)
     p = model.parameters(_sets(args.set))
     pd = model.params.as_dict(p)
@@ -135,11 +137,16 @@ def cmd_modes(args) -> int:
 
 def _loaded_modes(args) -> int:
     """``needlegen modes --case CASE``: the tangent modes about the case's equilibrium at --time."""
-    from .simulation.equilibrium import equilibrium, tangent_modes
+    from .simulation.equilibrium import equilibrium, family_members, tangent_modes
 
     case, model, kw = _case_model(args)
-    eq = equilibrium(model, case, args.time, kw["params"])
-    free = {(m.family, m.index): m.f_hz for m in model.natural_modes(eq.p)}
+    eq = equilibrium(model, case, args.time, kw["params"], stable=False)
+    at_rest = model.natural_modes(eq.p)
+    modes = tangent_modes(model, eq)
+    free: dict[tuple[str, int], float] = {}
+    for label in {m.family for m in modes}:  # coupled families: their unloaded modes merged, ascending
+        fs = sorted(m.f_hz for m in at_rest if m.family in family_members(label))
+        free.update({(label, k + 1): f for k, f in enumerate(fs)})
     rows, lines = (
         [],
         [
@@ -147,7 +154,7 @@ def _loaded_modes(args) -> int:
             f"{'family':>10} {'k':>3} {'loaded':>14} {'unloaded':>14} {'ratio':>9}",
         ],
     )
-    for mode in tangent_modes(model, eq):
+    for mode in modes:
         f0 = free.get((mode.family, mode.index), float("nan"))
         rows.append(
             {"family": mode.family, "k": mode.index, "f_hz": mode.f_hz, "f_unloaded_hz": f0, "purity": mode.purity}

@@ -225,3 +225,12 @@ def test_load_output_names_must_be_free():
 
     with pytest.raises(ng.SpecError, match="two loads add the output column 'maxwell_force'"):
         ng.ModelSpec(loads=(MaxwellTipState(), Twin()))
+
+
+def test_static_analysis_refuses_loads_with_states(maxwell):
+    """The equilibrium of a dashpot's state is not the shaft's alone: refused with the reason."""
+    from needlegen.simulation.equilibrium import equilibrium
+
+    model, _ = maxwell
+    with pytest.raises(ng.CaseError, match="internal states or memory"):
+        equilibrium(model, CASE)

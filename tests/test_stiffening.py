@@ -272,11 +272,51 @@ def _kane(m, t_end=20.0):
     return res.t, np.einsum("nji,nj->ni", A, res.tip)  # the tip's elastic displacement in f
 
 
-def test_kane_spin_up_stays_bounded_and_the_linear_model_diverges():
+def _kane_reference(t_out: np.ndarray, n: int = 4) -> np.ndarray:
+    """Kane's spin-up by an independent Rayleigh-Ritz in the rotating frame: the chordwise deflection
+    v = sum c_k xi^(k+1) of the inextensible beam, rho A (v_tt - Omega^2 v) - (N v_x)_x + EI v_xxxx
+    = -rho A alpha x with the centrifugal tension N = rho A Omega^2 (L^2 - x^2) / 2 (the consistent
+    first-order equation; Kane, Ryan and Banerjee 1987), integrated by DOP853 at rtol 1e-9.
+    Returns the tip deflection v(L, t) [m]."""
+    from scipy.integrate import solve_ivp
+
+    rhoA, EI = section_props(KANE)
+    L, Ws, T = KANE["L"], 6.0, 15.0
+    xg, wg = np.polynomial.legendre.leggauss(40)
+    xi, w = 0.5 * (xg + 1), 0.5 * wg
+    k = np.arange(2, n + 2)
+    phi = xi[None, :] ** k[:, None]
+    d1 = k[:, None] * xi[None, :] ** (k[:, None] - 1)
+    d2 = k[:, None] * (k[:, None] - 1) * xi[None, :] ** (k[:, None] - 2)
+    M = rhoA * L * (phi * w) @ phi.T
+    K = EI / L**3 * (d2 * w) @ d2.T
+    Kg = rhoA * L / 2 * (d1 * w * (1 - xi**2)) @ d1.T  # per Omega^2
+    b = rhoA * L**2 * (phi * w) @ xi  # int rho A x psi_k dx
+    Minv = np.linalg.inv(M)
+
+    def rates(t):
+        if t >= T:
+            return Ws, 0.0
+        return Ws / T * (t - T / (2 * np.pi) * np.sin(2 * np.pi * t / T)), Ws / T * (1 - np.cos(2 * np.pi * t / T))
+
+    def rhs(t, y):
+        Om, al = rates(t)
+        c, cd = y[:n], y[n:]
+        return np.concatenate([cd, Minv @ (-(K + Om**2 * (Kg - M)) @ c - al * b)])
+
+    # four polynomials: the first modes converged to 1e-4 (five differ by 8.7e-5 of the peak)
+    sol = solve_ivp(rhs, (0.0, t_out[-1]), np.zeros(2 * n), method="DOP853", rtol=1e-9, atol=1e-12, t_eval=t_out)
+    return sol.y[:n].sum(axis=0)
+
+
+def test_kane_spin_up_matches_an_independent_reference_and_the_linear_model_diverges():
     s = section_props(KANE)
     assert abs(s[0] - 1.2) < 1e-9 and abs(s[1] - 1.4e4) < 1e-6  # rho A, EI of Kane's beam
     t, tip = _kane(stiff("ritz", 4))
-    assert np.all(np.isfinite(tip)) and np.max(np.abs(tip[:, 1])) < 1.0  # bounded: under 10 % of L
+    ref = _kane_reference(t)
+    peak = np.max(np.abs(ref))
+    assert 0.5 < peak < 0.65  # 0.574 m at 6.8 s
+    assert np.max(np.abs(tip[:, 1] - ref)) < 2e-3 * peak  # measured 2.9e-4
     late = t > 16.0  # after the spin-up, at 6 rad/s: a small steady deflection about the spin
     assert np.max(np.abs(tip[late, 1])) < 0.05
     with pytest.raises(ng.DivergenceError):
@@ -420,3 +460,100 @@ def test_sensitivities_of_a_stiffened_model_equal_central_differences(integrator
                 continue
             err = np.max(np.abs(res.sens[c][name] - fd)) / scale
             assert err < 1e-5, (name, c, err)
+
+
+# ------------------------------------------------- the exponential step with stiffening inputs
+def test_exponential_step_keeps_the_stiffening_of_a_tip_input():
+    """A held axial tip input u (0.5 P_cr) with a small lateral one: the exponential Stepper settles
+    at the stiffened static deflection (its linear part is taken at u0), as generalised-alpha does."""
+    m = stiff("ritz", 4)
+    _, _, EI, L = _props(m)
+    u = np.array([-0.5 * np.pi**2 * EI / (4 * L**2), 0.0, 0.01])
+    p = m.parameters(F_B=0.0)
+    q_static = m.static_deflection(0.0, base_vector(), p, u)
+    for integrator in ("exponential", "generalised-alpha"):
+        st = m.stepper(p=p, dt=1e-3, u0=u, integrator=integrator)
+        for _ in range(8000):  # 8 s: the transient decays as exp(-mu t / 2) = 2e-9
+            st.step(u1=u)
+        q = st.x[: m.nf]  # both schemes' states begin with q
+        assert np.max(np.abs(q - q_static)) < 1e-6 * np.max(np.abs(q_static)), integrator
+    assert np.max(np.abs(q_static)) > 1.9 * np.max(np.abs(m.static_deflection(0.0, base_vector(), p, [0, 0, 0.01])))
+
+
+def test_exponential_step_follows_a_changing_axial_base_acceleration():
+    """An axial base vibration at twice the first frequency (parametric excitation through -m_0 q
+    a_fx): the exponential step at 1 ms agrees with generalised-alpha at 0.1 ms (the remainder
+    carries the changing stiffness; before, it was skipped for a base that does not rotate)."""
+    m = stiff("ritz", 4)
+    f1 = m.natural_modes()[0].f_hz
+    case = ng.Case(
+        name="parametric",
+        t_end=1.0,
+        dt=1e-4,
+        output_dt=1e-3,
+        params={"F_B": 0.0, "mu": 0.0, "kappa": 0.0},
+        position=(f"0.002*sin(2*pi*{2 * f1}*t)", "0", "0"),
+    )
+    q0 = np.zeros(m.nf)
+    q0[m.nf // 2] = 1e-3  # the first z mode
+    ga = m.simulate(case, q0=q0, integrator="generalised-alpha")
+    ex = m.simulate(case.with_time(dt=1e-3), q0=q0, integrator="exponential")
+    peak = np.max(np.abs(ga.tip[:, 2]))
+    assert peak > 4 * np.max(np.abs(ga.tip[:3, 2]))  # the parametric resonance grows
+    assert np.max(np.abs(ex.tip[:, 2] - ga.tip[:, 2])) < 2e-2 * peak
+
+
+# ------------------------------------------------------------- static analysis: the edges
+def test_static_reaction_moment_has_the_foreshortened_arm():
+    """A transverse tip force F along z_f: M_y = F (L + tip_x) with tip_x = -1/2 q^T G(L) q the
+    foreshortening (the second-order reaction; the linear model's arm is L)."""
+    for basis in ("ritz", "fem"):
+        m = stiff(basis, 4)
+        eq = equilibrium(m, ng.load_case("paper-fixed"))
+        F, L = 0.5, 0.2
+        assert eq.tip[0] < -0.01  # 13 mm of foreshortening at 0.5 N
+        assert abs(eq.M[1] / (F * (L + eq.tip[0])) - 1) < 1e-9
+
+
+def test_static_beyond_buckling_is_refused_and_buckling_reports_it():
+    case = _euler_case(1.5)
+    m = ng.load_for_case(case, basis="fem", elements=4)
+    with pytest.raises(ng.EquilibriumError, match="unstable"):
+        equilibrium(m, case)
+    assert abs(buckling(m, case).load_factor * 1.5 - 1) < 1e-4
+    r = _cli("static", "paper-fixed", "--stiffening", "--time", "-1", check=False)
+    assert r.returncode == 2 and "span [0, 3] s" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_element_shaft_statics_converge_at_the_rounding_floor():
+    """The element tangent's condition number is 1e9 and more: Newton stops where its updates stop
+    shrinking, with the cantilever's F L^3 / 3 EI."""
+    m = stiff("fem", 8, False)
+    pd, _, EI, L = _props(m)
+    eq = equilibrium(m, ng.load_case("paper-fixed"))
+    assert eq.iterations <= 4
+    assert abs(eq.tip[2] / (0.5 * L**3 / (3 * EI)) - 1) < 1e-9
+
+
+def test_loaded_modes_of_a_rolling_base_are_whirl_pairs():
+    """A base rolling about x_f: the bending planes couple (gyroscopic); the tangent modes are
+    "bending" pairs at f0 -+ Omega / 2 pi (the whirl of a round shaft seen from the rolling frame)."""
+    m = stiff("ritz", 4)
+    Om = 50.0
+    case = ng.Case(name="roll", t_end=1.0, params={"F_B": 0.0}, euler_zyx=("0", "0", f"{Om}*t"))
+    modes = tangent_modes(m, equilibrium(m, case, t=0.5, stable=False))
+    assert {md.family for md in modes} == {"bending"} and len(modes) == m.nf
+    f0 = m.natural_modes()[0].f_hz
+    fs = sorted(md.f_hz for md in modes)[:2]
+    np.testing.assert_allclose(fs, [f0 - Om / (2 * np.pi), f0 + Om / (2 * np.pi)], rtol=1e-6)
+    out = json.loads(_cli("modes", "--case", _write_case(case), "--stiffening", "--json").stdout)
+    assert all(np.isfinite(r["f_unloaded_hz"]) for r in out["modes"])
+
+
+def _write_case(case) -> str:
+    import tempfile
+
+    f = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
+    f.write(ng.case_to_toml(case))
+    f.close()
+    return f.name

@@ -10556,4 +10556,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b6eabf2f1197a9df034cebf0c89caff537738a7486817079369ada3f06b39831\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"190421452397ddc1bc498f229a7e08ec68d9fe8c4f046312a3279bcea372f272\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }

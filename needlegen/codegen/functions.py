@@ -61,7 +61,8 @@ class ModelFunctions:
     output_names: tuple[str, ...] = ()  #: the loads' output columns (after Y_NAMES in y)
     #: whether the exponential step takes its remainder at every step, not only where the base
     #: rotates: the model has loads beyond the standard ones (their forcing need not be affine in
-    #: the base's translation), or its equations depend on time other than through the tip step
+    #: the base's translation), geometric stiffening (its stiffness follows a_f and u), or its
+    #: equations depend on time other than through the tip step
     exp_remainder_every_step: bool = False
 
     def by_name(self) -> dict[str, ca.Function]:
@@ -99,7 +100,9 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
 
     Fr, Mr = d.reaction()
     sym_r = list(d.elastic_residual())
-    every_step = bool(spec.loads) or _in_time_beyond_the_step(sym_r, s)
+    # with stiffening the equations' stiffness follows the axial base acceleration and the tip input
+    # (-m_0 q a_fx, -F_x G q): the exponential step takes them by its remainder wherever they change
+    every_step = bool(spec.loads) or spec.stiffening or _in_time_beyond_the_step(sym_r, s)
     sym_out = {
         "r": sym_r,
         "F": list(Fr),

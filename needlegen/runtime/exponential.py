@@ -205,6 +205,7 @@ class ExpSetup:
     live: tuple[int, ...]  #: the entries of [b (24), u (3)] that make the inputs w
     remainder: int  #: 0: none (a rotating base is refused), 1: where the base rotates, 2: every step
     bs: np.ndarray  #: the base kinematics of the tabulation and the linear part (b0: its orientation and rates)
+    us: np.ndarray  #: the tip input the linear part is taken at (u0; with stiffening an axial u stiffens)
     A: np.ndarray  #: (n, n) the first-order system's matrix at bs
     F: np.ndarray  #: (n, m + 2) B [Gw, gk, gB]
     Mff: np.ndarray  #: (nf, nf) the elastic mass matrix
@@ -226,10 +227,14 @@ class ExpSetup:
         return self.A[self.A.shape[0] // 2 :]
 
 
-def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.ndarray, rotation: bool) -> ExpSetup:
-    """The step's matrices (module docstring): the linear part and the forcing at b0's orientation and
-    angular rates; with a remainder where the base is not as at b0 (``rotation``) or at every step
-    (the model's ``exp_remainder_every_step``)."""
+def exponential_setup(
+    model: Model, p: np.ndarray, h: float, t0: float, b0: np.ndarray, rotation: bool, u0: np.ndarray | None = None
+) -> ExpSetup:
+    """The step's matrices (module docstring): the linear part at b0 (orientation, angular rates and
+    acceleration) and the tip input u0 (with geometric stiffening the equations' stiffness depends
+    on both), the forcing at b0's orientation and rates; with a remainder where the base is not as
+    at b0 (``rotation``) or at every step (the model's ``exp_remainder_every_step``: loads beyond
+    the standard ones, forcing in time, or stiffening, whose stiffness follows a_f and u)."""
     nf, n = model.nf, 2 * model.nf
     every = bool(model.layout.get("exp_remainder_every_step", False))
     rem = 2 if every else (1 if rotation else 0)
@@ -237,8 +242,9 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
     # Coriolis and centrifugal terms of a base spinning at a constant rate are in the exact step,
     # not in the remainder: the remainder is then the change of the rates, and the turning of f)
     bs = b0.copy()
+    us = np.zeros(3) if u0 is None else np.asarray(u0, float).ravel().copy()
     z = np.zeros(nf)
-    jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p)
+    jac = model.evaluate("ode_jac", t=t0, q=z, qd=z, b=bs, p=p, u=us)
     A = np.zeros((n, n))
     A[:nf, nf:] = np.eye(nf)
     A[nf:, :nf] = jac["dqdd_dq"]
@@ -301,7 +307,7 @@ def exponential_setup(model: Model, p: np.ndarray, h: float, t0: float, b0: np.n
         tau = t0 + kj * h - t_B
     jump = G0F[:, m + 1]  # G0 gB
     within = van_loan(A, F[:, m + 1 :], tau)[1][:, 0] if 0.0 < tau < h else (jump if tau >= h else 0 * jump)
-    return ExpSetup(h, t0, t_B, tuple(live), rem, bs, A, F, Mff, Phi, G0F, G1F, G0B, G1B, kj, tau, within)
+    return ExpSetup(h, t0, t_B, tuple(live), rem, bs, us, A, F, Mff, Phi, G0F, G1F, G0B, G1B, kj, tau, within)
 
 
 class ExponentialStep:
@@ -332,7 +338,7 @@ class ExponentialStep:
         if not rotation and not model.layout.get("exp_remainder_every_step", False) and _rotates(b0):
             raise rotation_refused(t0)
         self.h, self.t0 = float(h), float(t0)
-        su = self.setup = exponential_setup(model, p, self.h, self.t0, b0, rotation)
+        su = self.setup = exponential_setup(model, p, self.h, self.t0, b0, rotation, u0)
         m, live, rem, kj = su.m, list(su.live), su.remainder, su.k_jump
         G0F, G1F, g = su.G0F, su.G1F, su.F[nf:]  # g = [Gw, gk, gB]
         c = G0F[:, m]  # G0 gk: the constant forcing's share; with the tip step's after and within its step

@@ -38,7 +38,7 @@ if TYPE_CHECKING:
     from ..runtime.model import Model
     from .cases import Case
 
-__all__ = ["Equilibrium", "Buckling", "equilibrium", "tangent_modes", "buckling"]
+__all__ = ["Equilibrium", "Buckling", "equilibrium", "tangent_modes", "buckling", "family_label", "family_members"]
 
 
 @dataclass(frozen=True)
@@ -73,27 +73,55 @@ class Equilibrium:
 def _at(model: Model, case: Case, t: float | None, params: dict | None):
     from .run import check_case
 
+    if model.stateful:
+        raise CaseError(
+            f"model {model.model_id} has loads with internal states or memory, whose equilibrium is not the "
+            "shaft's alone: simulate the case to its steady state instead"
+        )
     case, p, *_ = check_case(model, case, params, None, None, None)
     t = case.t_end if t is None else float(t)
-    if not np.isfinite(t):
-        raise CaseError(f"the time of the equilibrium must be a finite number of seconds, got {t}")
+    if not (np.isfinite(t) and 0.0 <= t <= case.t_end):
+        raise CaseError(
+            f"the time of the equilibrium must lie in the case's span [0, {case.t_end:g}] s, got {t:g}: give --time T"
+        )
     b = case.trajectory().at(t)
     return case, p, t, b
 
 
 def equilibrium(
-    model: Model, case: Case, t: float | None = None, params: dict | None = None, iterations: int = 30
+    model: Model,
+    case: Case,
+    t: float | None = None,
+    params: dict | None = None,
+    iterations: int = 30,
+    stable: bool = True,
 ) -> Equilibrium:
-    """The static equilibrium under the case's loads at time ``t`` (default: the case's end)."""
+    """The static equilibrium under the case's loads at time ``t`` (default: the case's end).
+
+    ``stable``: refuse an equilibrium whose tangent stiffness is not positive definite (beyond the
+    buckling load the linear equations still have a solution, an unstable one; :func:`buckling`
+    and :func:`tangent_modes` accept it)."""
     case, p, t, b = _at(model, case, t, params)
-    return _solve(model, case.name, t, b, p, iterations)
+    eq = _solve(model, case.name, t, b, p, iterations)
+    if stable:
+        _, _, K = _tangent(model, eq)
+        if np.linalg.eigvalsh(0.5 * (K + K.T))[0] <= 0.0:
+            raise EquilibriumError(
+                f"case {case.name!r} at t = {t:g} s: the equilibrium is unstable (the tangent stiffness is not "
+                "positive definite: the loads exceed the buckling load, `needlegen buckling` gives the factor)"
+            )
+    return eq
 
 
 def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iterations: int) -> Equilibrium:
+    """Newton's method on r(q, 0, 0) = 0 from q = 0. Converged when the update is below 1e-10 of q,
+    or when it stops shrinking at the rounding floor (an element shaft's tangent has a condition
+    number of 1e9 and more: its updates stall near 1e-12 of q)."""
     nf = model.nf
     zero = np.zeros(nf)
     u = np.zeros(3)
     q = np.zeros(nf)
+    last = np.inf
     for k in range(1, iterations + 1):
         r = model.residual(t, q, zero, zero, b, p, u)
         J = model.evaluate("residual_jac_q", t=t, q=q, qd=zero, qdd=zero, b=b, p=p, u=u)["dr_dq"]
@@ -101,18 +129,20 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
             dq = np.linalg.solve(np.asarray(J), r)
         except np.linalg.LinAlgError:
             raise EquilibriumError(
-                f"case {name!r} at t = {t} s: the tangent stiffness is singular (the shaft is at its buckling "
+                f"case {name!r} at t = {t:g} s: the tangent stiffness is singular (the shaft is at its buckling "
                 "load): lower the loads"
             ) from None
         q = q - dq
         if not np.all(np.isfinite(q)):
             break
-        if np.max(np.abs(dq)) <= 1e-13 * max(1e-9, np.max(np.abs(q))):
+        size, scale = np.max(np.abs(dq)), np.max(np.abs(q))
+        if size <= 1e-10 * scale or size == 0.0 or (size >= 0.5 * last and size <= 1e-7 * scale):
             F, M = model.reaction(t, q, zero, zero, b, p, u)
             return Equilibrium(name, model.model_id, t, q, model.tip(q, b, p), F, M, b, p, model.spec.stiffening, k)
+        last = size
     raise EquilibriumError(
-        f"case {name!r} at t = {t} s: no static equilibrium found in {iterations} Newton iterations "
-        "(beyond the buckling load, or loads that do not settle): check `needlegen buckling`"
+        f"case {name!r} at t = {t:g} s: no static equilibrium found in {iterations} Newton iterations "
+        "(loads that do not settle, or a tangent near singular): check `needlegen buckling`"
     )
 
 
@@ -130,10 +160,14 @@ def tangent_modes(model: Model, eq: Equilibrium) -> list[Mode]:
     """The undamped modes of the tangent problem about ``eq``, by family, ascending.
 
     Without gyroscopic coupling and with a symmetric K_t, :func:`needlegen.runtime.modal.classify_modes`
-    (families solved apart); otherwise the quadratic eigenproblem in first-order form, each mode
-    assigned to the family that carries most of its kinetic energy. A mode beyond its stability
+    (families solved apart); otherwise the quadratic eigenproblem in first-order form. Families that
+    the tangent couples (M, G or K_t blocks between them) form a group; a mode is assigned to the
+    family that carries most of its kinetic energy, or, where another family of its group carries
+    more than a fifth, to the group, named by :func:`family_label` ("bending" for the two bending
+    planes of a rolling base: its whirl modes are half in each). A mode beyond its stability
     limit (K_t not positive along it) has frequency 0."""
     from ..runtime.modal import Mode, classify_modes, family_of_coordinates
+    from ..shafts.base import FAMILIES
 
     M, G, K = _tangent(model, eq)
     scale = max(np.max(np.abs(K)), 1e-300)
@@ -142,25 +176,54 @@ def tangent_modes(model: Model, eq: Equilibrium) -> list[Mode]:
     from scipy.linalg import eig
 
     nf = model.nf
+    fam = family_of_coordinates(model.layout)
+    present = [k for k in range(len(FAMILIES)) if np.any(fam == k)]
+    group = {k: {k} for k in present}  # families coupled by the tangent, joined
+    for a in present:
+        for c in present:
+            blocks = [X[np.ix_(fam == a, fam == c)] for X in (M, G, K)]
+            if a < c and any(
+                np.max(np.abs(B)) > 1e-9 * max(np.max(np.abs(X)), 1e-300) for B, X in zip(blocks, (M, G, K))
+            ):
+                joined = group[a] | group[c]
+                for k in joined:
+                    group[k] = joined
     Minv = np.linalg.inv(M)
     A = np.block([[np.zeros((nf, nf)), np.eye(nf)], [-Minv @ K, -Minv @ G]])
-    lam, X = eig(A)
-    fam = family_of_coordinates(model.layout)
-    from ..shafts.base import FAMILIES
-
+    lam, V = eig(A)
     out: list[Mode] = []
-    count = dict.fromkeys(FAMILIES, 0)
+    count: dict[str, int] = {}
     keep = [i for i in range(lam.size) if lam[i].imag > 0 or (lam[i].imag == 0 and lam[i].real >= 0)]
     keep.sort(key=lambda i: abs(lam[i].imag))
     for i in keep[:nf]:
-        x = X[nf:, i]
-        sel = [fam == k for k in range(4)]
-        share = np.array([np.real(np.conj(x[c]) @ (M[np.ix_(c, c)] @ x[c])) for c in sel])
-        share = np.abs(share) / max(np.abs(share).sum(), 1e-300)
-        k = int(np.argmax(share))
-        count[FAMILIES[k]] += 1
-        out.append(Mode(FAMILIES[k], count[FAMILIES[k]], float(abs(lam[i].imag)) / (2 * np.pi), float(share[k])))
+        x = V[nf:, i]
+        share = {k: abs(np.real(np.conj(x[fam == k]) @ (M[np.ix_(fam == k, fam == k)] @ x[fam == k]))) for k in present}
+        total = max(sum(share.values()), 1e-300)
+        best = max(present, key=lambda k: share[k])
+        rivals = sorted((share[j] for j in group[best] if j != best), reverse=True)
+        if rivals and rivals[0] > 0.2 * total:  # shared between coupled families: the group's name
+            label = family_label([FAMILIES[j] for j in sorted(group[best])])
+            purity = sum(share[j] for j in group[best]) / total
+        else:
+            label, purity = FAMILIES[best], share[best] / total
+        count[label] = count.get(label, 0) + 1
+        out.append(Mode(label, count[label], float(abs(lam[i].imag)) / (2 * np.pi), float(purity)))
     return out
+
+
+def family_label(families: list[str]) -> str:
+    """The name of coupled families: the family itself, "bending" for both bending planes, else
+    the names joined by "+"."""
+    if len(families) == 1:
+        return families[0]
+    if sorted(families) == ["bending-y", "bending-z"]:
+        return "bending"
+    return "+".join(families)
+
+
+def family_members(label: str) -> list[str]:
+    """The families a :func:`family_label` stands for."""
+    return ["bending-y", "bending-z"] if label == "bending" else label.split("+")
 
 
 @dataclass(frozen=True)
@@ -188,7 +251,7 @@ def buckling(model: Model, case: Case, t: float | None = None, params: dict | No
     from ..runtime.modal import family_of_coordinates
     from ..shafts.base import FAMILIES
 
-    eq = equilibrium(model, case, t, params)
+    eq = equilibrium(model, case, t, params, stable=False)
     rest = eq.b.copy()
     rest[12:] = 0.0  # the same pose, the base at rest
     _, _, Kt = _tangent(model, eq)

@@ -176,7 +176,7 @@ def exponential_sensitivities(
     K = dp.shape[1]
     Ball = run.traj.kinematics(times)
     U = run.U
-    su = exponential_setup(model, p, h, float(times[0]), Ball[0], run.traj.rotates)
+    su = exponential_setup(model, p, h, float(times[0]), Ball[0], run.traj.rotates, U[0])
     undefined = None  # the t_B direction where it has no derivative (t_B_strict=False): NaN
     if t_B_column is not None:
         why = t_B_differentiable(su, run.n)
@@ -192,12 +192,12 @@ def exponential_sensitivities(
     # ---- the setup's derivatives (K directions)
     t0, bs = float(times[0]), su.bs
     z0v, u0v = np.zeros(nf), np.zeros(3)
-    R00 = calls.r_p(t0, z0v, z0v, z0v, bs, u0v)
+    R00 = calls.r_p(t0, z0v, z0v, z0v, bs, su.us)  # the linear part's derivatives: at its own input
     dA2 = np.zeros((K, nf, n))
     for j in range(n):
         e = np.zeros(n)
         e[j] = 1.0
-        dA2[:, :, j] = (-Minv @ (calls.r_p(t0, e[:nf], e[nf:], A2 @ e, bs, u0v) - R00)).T
+        dA2[:, :, j] = (-Minv @ (calls.r_p(t0, e[:nf], e[nf:], A2 @ e, bs, su.us) - R00)).T
     bw = np.concatenate([bs, u0v])
     bw[live] = 0.0
     tm, tp = np.nextafter(su.t_B, -np.inf), np.nextafter(su.t_B, np.inf)

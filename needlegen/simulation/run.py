@@ -108,10 +108,9 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, st
     case = case or Case(name="custom")
     need = case.model_spec(model.spec.shaft, stiffening=model.spec.stiffening)
     if case.stiffening is not None and case.stiffening != model.spec.stiffening:
-        flag = "--stiffening" if case.stiffening else "--no-stiffening"
         raise CaseError(
-            f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()}; this model is "
-            f"{model.model_id}: use {flag}, or load it with needlegen.load_for_case(case)"
+            f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} (its [model] table); this "
+            f"model is {model.model_id}: load the case's model with needlegen.load_for_case(case)"
         )
     if need.structure_key() != model.spec.structure_key():
         raise CaseError(

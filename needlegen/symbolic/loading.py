@@ -148,11 +148,23 @@ class LoadContext:
             c = expr.coeff(g)
             rest = rest - c * g
             c0, c1 = c.coeff(self.basis.x, 0), c.coeff(self.basis.x, 1)
-            if sp.expand(c - c0 - c1 * self.basis.x) != 0 or (c0.free_symbols | c1.free_symbols) & set(syms):
-                raise SpecError("the foreshortening field G(x) can only be integrated times 1 or x")
+            if sp.expand(c - c0 - c1 * self.basis.x) != 0 or (c0.free_symbols | c1.free_symbols) & self._field_symbols:
+                raise SpecError(
+                    "the foreshortening field G(x) can only be integrated times 1 or x (not times a shape "
+                    "function: that product is of higher order than the model keeps)"
+                )
             a, b = (int(v) for v in g.name.split(".")[1:])
             out.append(c0 * G0[a, b] + c1 * G1[a, b])
         return self.basis.integrate(sp.expand(rest), density) + sp.Add(*out)
+
+    @property
+    def _field_symbols(self) -> set:
+        """The symbols of the fields: the shape functions of Phi and Theta and the G.a.b."""
+        if "field_symbols" not in self.cache:
+            Theta = self.basis.Theta()
+            syms = set(self.Phi.free_symbols) | (set(Theta.free_symbols) if Theta is not None else set())
+            self.cache["field_symbols"] = syms | {e for e in self._G_field if e != 0}
+        return self.cache["field_symbols"]
 
     @property
     def _G_mass(self) -> tuple[sp.Matrix, sp.Matrix]:
