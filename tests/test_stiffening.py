@@ -207,10 +207,10 @@ def test_linear_model_has_no_buckling():
 
 
 # ------------------------------------------------------------------------------ rotating clamp
-def _rr_rotating(rhoA, EI, L, Omega, n=8):
-    """Independent Rayleigh-Ritz: w = sum c_k xi^(k+1), the centrifugal tension
-    N(x) = rho A Omega^2 (L^2 - x^2) / 2 as geometric stiffness; flapwise K + K_g, chordwise
-    K + K_g - Omega^2 M (the in-plane centrifugal softening). First frequencies [rad/s]."""
+def _polynomial_ritz(rhoA, EI, L, n):
+    """An independent Rayleigh-Ritz basis w = sum c_k xi^(k+1) (k = 1..n, NumPy, Gauss-Legendre):
+    (M, K, K_g per Omega^2 from the centrifugal tension N = rho A Omega^2 (L^2 - x^2) / 2, and
+    b = int rho A x psi_k dx)."""
     xg, wg = np.polynomial.legendre.leggauss(40)
     xi, w = 0.5 * (xg + 1), 0.5 * wg
     k = np.arange(2, n + 2)
@@ -219,7 +219,15 @@ def _rr_rotating(rhoA, EI, L, Omega, n=8):
     d2 = k[:, None] * (k[:, None] - 1) * xi[None, :] ** (k[:, None] - 2)
     M = rhoA * L * (phi * w) @ phi.T
     K = EI / L**3 * (d2 * w) @ d2.T
-    Kg = rhoA * Omega**2 * L / 2 * (d1 * w * (1 - xi**2)) @ d1.T
+    Kg = rhoA * L / 2 * (d1 * w * (1 - xi**2)) @ d1.T
+    return M, K, Kg, rhoA * L**2 * (phi * w) @ xi
+
+
+def _rr_rotating(rhoA, EI, L, Omega, n=8):
+    """The polynomial Rayleigh-Ritz of a rotating clamp: flapwise K + K_g, chordwise
+    K + K_g - Omega^2 M (the in-plane centrifugal softening). First frequencies [rad/s]."""
+    M, K, Kg1, _ = _polynomial_ritz(rhoA, EI, L, n)
+    Kg = Omega**2 * Kg1
     flap = np.sqrt(eigh(K + Kg, M, eigvals_only=True)[0])
     chord = np.sqrt(eigh(K + Kg - Omega**2 * M, M, eigvals_only=True)[0])
     return flap, chord
@@ -282,16 +290,7 @@ def _kane_reference(t_out: np.ndarray, n: int = 4) -> np.ndarray:
 
     rhoA, EI = section_props(KANE)
     L, Ws, T = KANE["L"], 6.0, 15.0
-    xg, wg = np.polynomial.legendre.leggauss(40)
-    xi, w = 0.5 * (xg + 1), 0.5 * wg
-    k = np.arange(2, n + 2)
-    phi = xi[None, :] ** k[:, None]
-    d1 = k[:, None] * xi[None, :] ** (k[:, None] - 1)
-    d2 = k[:, None] * (k[:, None] - 1) * xi[None, :] ** (k[:, None] - 2)
-    M = rhoA * L * (phi * w) @ phi.T
-    K = EI / L**3 * (d2 * w) @ d2.T
-    Kg = rhoA * L / 2 * (d1 * w * (1 - xi**2)) @ d1.T  # per Omega^2
-    b = rhoA * L**2 * (phi * w) @ xi  # int rho A x psi_k dx
+    M, K, Kg, b = _polynomial_ritz(rhoA, EI, L, n)  # Kg per Omega^2
     Minv = np.linalg.inv(M)
 
     def rates(t):
