@@ -78,9 +78,8 @@ def beam_column_hz(P: float, EI: float, rhoA: float, L: float, near: float) -> f
 def _axial_modes(m, P: float, b=None):
     """The z-bending frequencies [Hz] under a dead tip load -P along x_f (the runtime input u)."""
     b = base_vector() if b is None else b
-    case = ng.Case(name="axial", params={"F_B": 0.0})
-    p = m.parameters(case.params)
-    eq = _equilibrium_under(m, p, b, np.array([-P, 0.0, 0.0]))
+    p = m.parameters(F_B=0.0)
+    eq = m.static_deflection(0.0, b, p, np.array([-P, 0.0, 0.0]))
     nf = m.nf
     z = np.zeros(nf)
     K = np.asarray(m.evaluate("residual_jac_q", t=0.0, q=eq, qd=z, qdd=z, b=b, p=p, u=[-P, 0, 0])["dr_dq"])
@@ -88,10 +87,6 @@ def _axial_modes(m, P: float, b=None):
     sel = np.array(m.layout["families"]) == "bending-z"
     w2 = eigh(K[np.ix_(sel, sel)], M[np.ix_(sel, sel)], eigvals_only=True)
     return np.sqrt(np.maximum(w2, 0.0)) / (2 * np.pi)
-
-
-def _equilibrium_under(m, p, b, u):
-    return m.static_deflection(0.0, b, p, u)
 
 
 # ---------------------------------------------------------------------------------------- spec
