@@ -188,7 +188,7 @@ def cmd_buckling(args) -> int:
     case, model, kw = _case_model(args)
     res = buckling(model, case, args.time, kw["params"])
     if res.load_factor is None:
-        why = "" if model.spec.stiffening else " (this model has no geometric stiffening: add --stiffening)"
+        why = "" if model.spec.geometric_stiffness else " (this model has no geometric stiffening: add --stiffening)"
         text = (
             f"{case.name} with {model.model_id} at t = {res.equilibrium.t:g} s: the loads do not buckle the shaft{why}"
         )
@@ -241,7 +241,9 @@ def _case_model(args):
 
     case = load_case(args.case)
     stiff = case.stiffening if args.stiffening is None else args.stiffening
-    if case.stiffening is not None and stiff != case.stiffening:
+    if args.stiffening is None and _shaft(args).geometrically_exact:
+        stiff = None  # the shaft's own equations meet the case's need
+    elif case.stiffening is not None and stiff != case.stiffening:
         flag = "--stiffening" if case.stiffening else "--no-stiffening"
         raise ParameterError(
             f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file): "

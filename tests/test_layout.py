@@ -136,6 +136,7 @@ BACKWARD = {
     # a shaft plugin makes its SymPy basis on demand (the runtime never calls it)
     ("needlegen.shafts.ritz", "needlegen.symbolic.ritz"),
     ("needlegen.shafts.fem", "needlegen.symbolic.fem"),
+    ("needlegen.shafts.rfe", "needlegen.symbolic.chain"),
     # Model's convenience methods (model.simulate, ...) delegate to the simulation stage
     ("needlegen.runtime.model", "needlegen.simulation.simulate"),
     ("needlegen.runtime.model", "needlegen.simulation.sensitivity"),

@@ -165,10 +165,10 @@ def test_loads_see_the_tip_tangent_and_curvature():
     import sympy as sp
 
     from needlegen.symbolic.loading import LoadContext
-    from needlegen.symbolic.virtual_work import _symbols
+    from needlegen.symbolic.virtual_work import model_symbols
 
     spec = ng.ModelSpec(basis="fem", elements=3)
-    s = _symbols(spec)
+    s = model_symbols(spec)
     basis = spec.shaft.basis()
     basis.bind(s.p)
     tip = LoadContext(s=s, basis=basis, allowed=spec.load_symbols()).tip

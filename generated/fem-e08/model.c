@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"40d88315c24ccfd5ad4e6b2bffe3f47a9c38b2ce6b1816c4fa5be27b104335fd\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"87e51f558de8ecb827fda13bc6b431ad699f70033d9df1d13fdc0d0ab09a78e6\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }

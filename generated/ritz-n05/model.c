@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d0a9d5e657694a796014891cf209bf9f2337b8580875af4a8a5d532de3de3d5e\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e80abc27bc3a88b677d6aeeece3a5755397b3ffebff675df9b1da0799934384c\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }

@@ -98,34 +98,51 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     mapping.update({sym: zs[i] for i, sym in enumerate(s.z)})
     mapping.update({sym: ms[i] for i, sym in enumerate(s.m)})
 
-    Fr, Mr = d.reaction()
-    sym_r = list(d.elastic_residual())
+    chain = d.inertia is not None
+    if chain:  # a chain shaft: its recursion's rows M zdd + h; M, h and the damping are formed below
+        af = SX.sym("af", 3)
+        assert d.af is not None and d.Q_own is not None and d.inertia is not None
+        mapping.update({sym: af[i] for i, sym in enumerate(d.af)})
+        sym_r = list(d.Q)
+        assert d.elastic_mass is not None
+        sym_out = {
+            "lhs": list(d.inertia),
+            "Q": list(d.Q),
+            "Q_own": list(d.Q_own),
+            "K": list(d.K.reshape(nf * nf, 1)),
+            "Mcb": list(d.elastic_mass.reshape(nf * nf, 1)),
+            "Kdead": list((d.load_stiffness if d.load_stiffness is not None else sp_zeros(nf)).reshape(nf * nf, 1)),
+        }
+    else:
+        Fr, Mr = d.reaction()
+        sym_r = list(d.elastic_residual())
+        Md, hd, Cd = d._field("M"), d._field("h"), d._field("C")
+        sym_out = {
+            "r": sym_r,
+            "F": list(Fr),
+            "M": list(Mr),
+            "Mf": list(Md.reshape(Md.rows * Md.cols, 1)),
+            "h": list(hd),
+            "Q": list(d.Q),
+            "K": list(d.K.reshape(nf * nf, 1)),
+            "C": list(Cd.reshape(nf * nf, 1)),
+        }
+    sym_out.update({"tip": list(d.tip_F()), "T": [d.T], "V": [d.V]})
     # with stiffening the equations' stiffness follows the axial base acceleration and the tip input
     # (-m_0 q a_fx, -F_x G q): the exponential step takes them by its remainder wherever they change
     every_step = bool(spec.loads) or spec.stiffening or _in_time_beyond_the_step(sym_r, s)
-    sym_out = {
-        "r": sym_r,
-        "F": list(Fr),
-        "M": list(Mr),
-        "tip": list(d.tip_F()),
-        "T": [d.T],
-        "V": [d.V],
-        "Mf": list(d.M.reshape(d.M.rows * d.M.cols, 1)),
-        "h": list(d.h),
-        "Q": list(d.Q),
-        "K": list(d.K.reshape(nf * nf, 1)),
-        "C": list(d.C.reshape(nf * nf, 1)),
-    }
     if stateful:
         sym_out.update({"zr": d.z_rate, "z0": d.z_init, "mm": d.m_next, "m0": d.m_init, "yx": d.outputs})
     flat = [e for v in sym_out.values() for e in v]
-    conv = to_casadi(flat, mapping)
+    conv = to_casadi(flat, mapping, definitions=d.definitions)
     out: dict[str, ca.SX] = {}
     k = 0
     for key, v in sym_out.items():
         out[key] = ca.vertcat(*conv[k : k + len(v)])
         k += len(v)
     nz = 6 + nf
+    if chain:
+        out.update(_chain_rows(out, af, q, qd, qdd, b, p, s, nf))
     Mf = ca.reshape(out["Mf"], nz, nz)
     Kff = ca.reshape(out["K"], nf, nf)
     Cff = ca.reshape(out["C"], nf, nf)
@@ -137,24 +154,27 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
 
     # ---------------------------------------------------------------- elastic (prescribed base)
     fns.append(ca.Function("residual", elastic_in, [r], elastic_names, ["r"]))
-    fns.append(ca.Function("residual_jac_q", elastic_in, [ca.jacobian(r, q)], elastic_names, ["dr_dq"]))
-    fns.append(ca.Function("residual_jac_qd", elastic_in, [ca.jacobian(r, qd)], elastic_names, ["dr_dqd"]))
-    fns.append(ca.Function("residual_jac_qdd", elastic_in, [ca.jacobian(r, qdd)], elastic_names, ["dr_dqdd"]))
-    fns.append(ca.Function("residual_jac_p", elastic_in, [ca.jacobian(r, p)], elastic_names, ["dr_dp"]))
+    # a chain's Jacobians: columns of forward derivatives in a C loop (O(N) code; dense SX Jacobians of
+    # its recursion would be O(N^2) to O(N^3) instructions)
+    loop = chain
+    wrt = [("residual_jac_q", 1, "dr_dq"), ("residual_jac_qd", 2, "dr_dqd"), ("residual_jac_p", 5, "dr_dp")]
+    jq_f, jqd_f, jp_f = _jacobians(elastic_in, elastic_names, r, wrt, loop)
+    jqdd_f = ca.Function("residual_jac_qdd", elastic_in, [ca.jacobian(r, qdd)], elastic_names, ["dr_dqdd"])
+    fns += [jq_f, jqd_f, jqdd_f, jp_f]
     fns.append(ca.Function("reaction", elastic_in, [F, M], elastic_names, ["F", "M"]))
     fns.append(ca.Function("tip", [q, b, p], [tip], ["q", "b", "p"], ["tip"]))
     fns.append(ca.Function("energy", [q, qd, b, p], [out["T"], out["V"]], ["q", "qd", "b", "p"], ["T", "V"]))
-    fns.append(ca.Function("elastic_matrices", [q, p], [Mf[6:, 6:], Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))
+    Mee_qp = ca.reshape(out["Mcb"], nf, nf) if chain else Mf[6:, 6:]  # a chain's: by composite bodies
+    fns.append(ca.Function("elastic_matrices", [q, p], [Mee_qp, Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))
     fns.append(ca.Function("mass_f", [q, p], [Mf], ["q", "p"], ["M"]))
 
     # linearity: the elastic equations are linear in (q, qd, qdd) when their Jacobian is constant
     z = ca.vertcat(q, qd, qdd)
-    Jz = ca.jacobian(r, z)
-    linear = not any(ca.depends_on(Jz, zz) for zz in (q, qd, qdd))
+    linear = not chain and not any(ca.depends_on(ca.jacobian(r, z), zz) for zz in (q, qd, qdd))
     if stateful:  # with internal states: the elastic equations and the state rates, in (q, qd, qdd, z)
         eqs, unk = ca.vertcat(r, out["zr"]), ca.vertcat(q, qd, qdd, zs)
         linear = not ca.depends_on(ca.jacobian(eqs, unk), unk)
-    iters = spec.newton_iterations or (1 if linear else 4)
+    iters = spec.newton_iterations or (1 if linear else CHAIN_ITERATIONS if chain and not stateful else 4)
 
     # linear solver of the Newton update (and of the ODE's mass matrix): CasADi's sparse symbolic
     # QR ("symbolic") keeps block-structured matrices small (Rayleigh-Ritz with the built-in loads
@@ -162,7 +182,9 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     # O(n b^2)); a dense one (state-dependent custom loads) would expand into O(nf^3)
     # instructions, so it goes to CasADi's generated sparse QR routine ("qr") instead
     solver = spec.linear_solver
-    if solver == "auto":
+    if solver == "auto" and chain:
+        solver = spec.shaft.linear_solver(nf * nf)
+    elif solver == "auto":
         S_pattern = ca.jacobian(r, qdd) + ca.jacobian(r, q) + ca.jacobian(r, qd)
         solver = spec.shaft.linear_solver(int(S_pattern.nnz()))
 
@@ -176,9 +198,14 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         fns.append(ode_f)
         # d qdd / d(q, qd) = -Mff^-1 dr/d(q, qd): a dense result; one generated sparse QR with 2 nf
         # right-hand sides instead of differentiating the unrolled elimination
-        parts = ca.Function("ode_parts", ode_in, [Mee, ca.jacobian(r0, q), ca.jacobian(r0, qd)])
         mx_in = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
-        Mm, Jq, Jqd = parts(*mx_in)
+        if loop:
+            Mm = ca.Function("ode_mass", ode_in, [Mee])(*mx_in)
+            jo = _jacobians(ode_in, ode_names, r0, [("ode_jac_q", 1, "J"), ("ode_jac_qd", 2, "J")], True)
+            Jq, Jqd = (f(*mx_in) for f in jo)
+        else:
+            parts = ca.Function("ode_parts", ode_in, [Mee, ca.jacobian(r0, q), ca.jacobian(r0, qd)])
+            Mm, Jq, Jqd = parts(*mx_in)
         sol = -ca.solve(Mm, ca.horzcat(Jq, Jqd), "qr")
         fns.append(ca.Function("ode_jac", mx_in, [sol[:, :nf], sol[:, nf:]], ode_names, ["dqdd_dq", "dqdd_dqd"]))
     else:
@@ -219,12 +246,15 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     fin = [t, qfull, vfull, p, u, *zm_in]
     fnames = ["t", "q", "v", "p", "u", *zm_names]
     fns.append(ca.Function("mass", [qfull, p], [Mfull], ["q", "p"], ["M"]))
-    fns.append(ca.Function("mass_jac_q", [qfull, p], [ca.jacobian(Mfull, qfull)], ["q", "p"], ["dM_dq"]))
-    fns.append(ca.Function("mass_jac_p", [qfull, p], [ca.jacobian(Mfull, p)], ["q", "p"], ["dM_dp"]))
+    fns += _jacobians([qfull, p], ["q", "p"], Mfull, [("mass_jac_q", 0, "dM_dq"), ("mass_jac_p", 1, "dM_dp")], loop)
     fns.append(ca.Function("force", fin, [ffull], fnames, ["f"]))
-    fns.append(ca.Function("force_jac_q", fin, [ca.jacobian(ffull, qfull)], fnames, ["df_dq"]))
-    fns.append(ca.Function("force_jac_v", fin, [ca.jacobian(ffull, vfull)], fnames, ["df_dv"]))
-    fns.append(ca.Function("force_jac_p", fin, [ca.jacobian(ffull, p)], fnames, ["df_dp"]))
+    fns += _jacobians(
+        fin,
+        fnames,
+        ffull,
+        [("force_jac_q", 1, "df_dq"), ("force_jac_v", 2, "df_dv"), ("force_jac_p", 3, "df_dp")],
+        loop,
+    )
 
     # ---------------------------------------------------------------- integrator
     # x = [q, qd, qdd, a] (generalised-alpha) and, for loads with states and memory,
@@ -264,16 +294,29 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         qs = SX.sym("qdd1", nf)
         q1, v1, a1 = kin(qs)
         res1 = rfun(q1, v1, qs)
-        jq1, jv1, ja1 = Jfun(q1, v1, qs)
-        newton = ca.Function("newton", [x, t1, integ, b1, p, u1, qs], [ja1 + cq * jq1 + cv * jv1, res1])
-        # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
-        scale = (
-            ca.norm_1(jq1 @ q1)
-            + ca.norm_1(jv1 @ v1)
-            + ca.norm_1(ja1 @ qs)
-            + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
-            + 1e-300
-        )
+        newton_in = [x, t1, integ, b1, p, u1, qs]
+        if chain:  # the exact Newton matrix (sensitivities) and the step's iteration matrix
+            jq, jv, ja = Jfun(q1, v1, qs)
+            newton = ca.Function("newton", newton_in, [ja + cq * jq + cv * jv, res1])
+            parts = ca.Function("iteration_parts", elastic_in, _chain_iteration_parts(out, q, qd, qdd, p, s, nf))
+            jq1, jv1, ja1 = parts(t1, q1, v1, qs, b1, p, u1)
+            iteration = ca.Function("iteration", newton_in, [ja1 + cq * jq1 + cv * jv1, res1])
+            # relative residual: against the sizes of the inertia rows, the springs and the loads (the
+            # matrices of the iteration are not formed at the new state)
+            sizes = ca.Function("sizes", elastic_in, [ca.norm_1(out["r"] - out["Kq"]) + ca.norm_1(out["Kq"])])
+            Kd = ca.reshape(out["K"], nf, nf)
+            scale = sizes(t1, q1, v1, qs, b1, p, u1) + 1e-12 * ca.norm_inf(Kd) * p[s_index(s, "L")] + 1e-300
+        else:
+            jq1, jv1, ja1 = Jfun(q1, v1, qs)
+            newton = ca.Function("newton", newton_in, [ja1 + cq * jq1 + cv * jv1, res1])
+            # relative residual: |r|_1 against the sizes of its linear parts (floor: 1e-12 L of stiffness force)
+            scale = (
+                ca.norm_1(jq1 @ q1)
+                + ca.norm_1(jv1 @ v1)
+                + ca.norm_1(ja1 @ qs)
+                + 1e-12 * ca.norm_inf(jq1) * p[s_index(s, "L")]
+                + 1e-300
+            )
         # linear elastic equations: the single Newton update solves them exactly (to round-off), so the
         # residual check, which costs as much as the update, is skipped and res reports 0
         rel = 0 if linear else ca.norm_1(res1) / scale
@@ -287,7 +330,16 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         guess = qddn
 
     names_in = ["x", "t1", "integ", "b1", "p", "u1"]
-    if solver in ("symbolic", "lu"):
+    if chain and not stateful:
+        # simplified Newton: the iteration matrix at the predictor, factored once, and the exact residual
+        ins = [x, t1, integ, b1, p, u1]
+        qdd1 = guess
+        fac = lu_factor(iteration(*ins, qdd1)[0], symmetric=not spec.loads)
+        for _ in range(iters):
+            qdd1 = qdd1 - lu_back(fac, iteration(*ins, qdd1)[1])
+        x1, y1 = ca.cse(finish(*ins, qdd1))
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+    elif solver in ("symbolic", "lu"):
         ins = [x, t1, integ, b1, p, u1]
         qdd1 = guess
         for _ in range(iters):
@@ -431,6 +483,83 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         output_names=tuple(d.output_names),
         exp_remainder_every_step=every_step,
     )
+
+
+def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]], loop: bool) -> list[ca.Function]:
+    """Functions ``name`` -> the Jacobian ``out`` of ``expr`` (a vector, or a matrix by its column-major
+    vector) in ``ins[i]``, for each (name, i, out) of ``wrt``: symbolic (SX, sparse) or, with
+    ``loop``, one forward derivative per column in a serial map (code of the size of one
+    derivative, shared by all of them; the columns dense)."""
+    if not loop:
+        return [ca.Function(nm, ins, [ca.jacobian(expr, ins[i])], names, [o]) for nm, i, o in wrt]
+    f = ca.Function(f"{wrt[0][0]}_of", ins, [expr])
+    fwd = f.forward(1)
+    mx = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names, ins)]
+    nominal = f(*mx)
+    out = []
+    for nm, i, o in wrt:
+        n = ins[i].numel()
+        seeds = [ca.MX(ca.DM.eye(n)) if k == i else ca.MX.zeros(v.sparsity()) for k, v in enumerate(ins)]
+        cols = fwd.map(n, "serial")(*mx, nominal, *seeds)
+        out.append(ca.Function(nm, mx, [ca.reshape(cols, expr.numel(), n)], names, [o]))
+    return out
+
+
+#: simplified-Newton updates of a chain shaft's step (``newton_iterations`` = 0)
+CHAIN_ITERATIONS = 3
+
+
+def sp_zeros(n: int):
+    import sympy as sp
+
+    return sp.zeros(n, n)
+
+
+def _chain_iteration_parts(out: dict, q, qd, qdd, p, s, nf: int) -> list:
+    r"""The parts (dr/dq, dr/dqd, dr/dqdd) of a chain shaft's iteration matrix, without the
+    derivatives of the inertia rows in q and qd (symmetric, factored by the symmetric elimination,
+    when the spec has no loads of its own):
+
+        dr/dqdd = M_ff(q),   dr/dqd ~ mu M_ff + kappa K - dQ_own/dqd,   dr/dq ~ K - K_dead - dQ_own/dq,
+
+    M_ff by composite bodies, K_dead the stiffness of the standard dead loads in closed form
+    (:meth:`needlegen.symbolic.chain.ChainLoadContext.dead_load_stiffness`; a tip load's moment arm
+    is of the order of the springs at large deflection), Q_own the virtual work of the spec's own
+    loads (a tissue's springs, far stiffer than the shaft), differentiated. What is left out, the
+    rates of M_ff(q) and of the velocity terms, is of relative size h^2 |qdd| + h |qd| (per radian)
+    against M_ff at a step h: the simplified Newton iteration of the step converges at that rate,
+    its residual is exact, and it avoids the Jacobians of the recursion, O(N) times its cost."""
+    Mff = ca.reshape(out["Mcb"], nf, nf)  # composite bodies (the rows' derivative in qdd costs several times more)
+    Kff = ca.reshape(out["K"], nf, nf)
+    Q6 = out["Q_own"][6:]
+    mu, kappa = p[s_index(s, "mu")], p[s_index(s, "kappa")]
+    Kdead = ca.reshape(out["Kdead"], nf, nf)
+    return [Kff - Kdead - ca.jacobian(Q6, q), mu * Mff + kappa * Kff - ca.jacobian(Q6, qd), Mff]
+
+
+def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:
+    r"""M, h, the elastic residual, the reaction and the damping of a chain shaft from its rows
+    lhs = M zdd + h (:mod:`needlegen.symbolic.chain_dynamics`), zdd = (a_f, alpha, qdd):
+
+        M = d lhs / d zdd,   h = lhs(zdd = 0),   lambda = lhs[0:6] - Q[0:6],
+        r = lhs[6:] - Q[6:] + mu M_ff qd + K (q + kappa qd)   (C = mu M_ff + kappa K),
+
+    M_ff qd as the directional derivative of the rows in qdd along qd (one forward sweep of the
+    recursion); a_f = A^T Rdd is substituted last (M and h do not depend on it)."""
+    lhs, Q = out["lhs"], out["Q"]
+    Kff = ca.reshape(out["K"], nf, nf)
+    mu, kappa = p[s_index(s, "mu")], p[s_index(s, "kappa")]
+    A = ca.reshape(b[3:12], 3, 3).T  # b holds A row-major
+    acc = ca.vertcat(af, b[21:24], qdd)
+    Mf = ca.jacobian(lhs, acc)
+    h = ca.substitute(lhs, acc, ca.DM.zeros(acc.shape))
+    Kq = Kff @ (q + kappa * qd)
+    r = lhs[6:] - Q[6:] + mu * ca.jtimes(lhs[6:], qdd, qd) + Kq
+    lam = lhs[:6] - Q[:6]
+    F, M = A @ lam[:3], A @ lam[3:]
+    r, F, M = ca.substitute([r, F, M], [af], [A.T @ b[18:21]])
+    Cff = mu * ca.reshape(out["Mcb"], nf, nf) + kappa * Kff
+    return {"Mf": ca.reshape(Mf, -1, 1), "h": h, "r": r, "F": F, "M": M, "C": ca.reshape(Cff, -1, 1), "Kq": Kq}
 
 
 def _in_time_beyond_the_step(residual: list, s) -> bool:

@@ -50,8 +50,12 @@ class LUFactors:
         self.n, self.ops, self.rows, self.inv = n, ops, rows, inv
 
 
-def lu_factor(S: ca.SX) -> LUFactors:
-    """Symbolic LU of S without pivoting (see :func:`lu_solve`); reuse it for many right-hand sides."""
+def lu_factor(S: ca.SX, symmetric: bool = False) -> LUFactors:
+    """Symbolic LU of S without pivoting (see :func:`lu_solve`); reuse it for many right-hand sides.
+
+    ``symmetric``: S is symmetric (its upper triangle is used): the eliminated rows stay symmetric,
+    so only their upper parts are formed and the multipliers come from the pivot rows, U = D L^T
+    (Gaussian elimination in the form of LDL^T; half the operations)."""
     n = S.size1()
     if S.size2() != n:
         raise ValueError("lu_solve needs a square matrix")
@@ -59,8 +63,10 @@ def lu_factor(S: ca.SX) -> LUFactors:
     r_idx, c_idx = S.sparsity().get_triplet()
     nz = S.nonzeros()
     for k, (i, j) in enumerate(zip(r_idx, c_idx)):
-        if not ca.SX(nz[k]).is_zero():
+        if not ca.SX(nz[k]).is_zero() and not (symmetric and j < i):
             rows[i][j] = nz[k]
+    if symmetric:
+        return _ldl(n, rows)
     cols: list[set[int]] = [set() for _ in range(n)]  # rows below the diagonal holding column k
     for i in range(n):
         for j in rows[i]:
@@ -83,6 +89,26 @@ def lu_factor(S: ca.SX) -> LUFactors:
                     rows[i][j] = -f * v
                     if j < i:
                         cols[j].add(i)
+    return LUFactors(n, ops, rows, inv)
+
+
+def _ldl(n: int, rows: list[dict[int, ca.SX]]) -> LUFactors:
+    """The elimination of a symmetric matrix given by its upper rows: the multiplier of row i at
+    pivot k is its (k, i) entry over the pivot; only entries j >= i are updated."""
+    inv: list = [None] * n
+    ops: list[tuple[int, int, ca.SX]] = []
+    for k in range(n):
+        if k not in rows[k]:
+            raise ValueError(f"lu_solve: structural zero pivot at {k}; reorder the unknowns")
+        inv[k] = 1 / rows[k][k]
+        upper = sorted((j, v) for j, v in rows[k].items() if j > k)
+        for i, vik in upper:
+            f = vik * inv[k]
+            ops.append((i, k, f))
+            for j, v in upper:
+                if j < i:
+                    continue
+                rows[i][j] = rows[i][j] - f * v if j in rows[i] else -f * v
     return LUFactors(n, ops, rows, inv)
 
 

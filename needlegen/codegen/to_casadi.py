@@ -46,11 +46,22 @@ def check_free_symbols(exprs: Iterable[sp.Basic], inputs: Iterable[sp.Symbol], w
         raise SpecError(f"{what}: expressions use symbols that are not inputs of the generated functions: {names}")
 
 
-def to_casadi(exprs: Iterable[sp.Basic], mapping: Mapping[sp.Symbol, ca.SX]) -> list[ca.SX]:
-    """Convert SymPy expressions to SX; ``mapping`` gives the SX of every input symbol."""
+def to_casadi(
+    exprs: Iterable[sp.Basic],
+    mapping: Mapping[sp.Symbol, ca.SX],
+    definitions: Iterable[tuple[sp.Symbol, sp.Basic]] = (),
+) -> list[ca.SX]:
+    """Convert SymPy expressions to SX; ``mapping`` gives the SX of every input symbol and
+    ``definitions`` named intermediates (symbol, expression) in order, each in the inputs and the
+    intermediates before it (one SX node per intermediate: the recursion of a chain shaft)."""
     exprs = [sp.sympify(e) for e in exprs]
-    check_free_symbols(exprs, mapping.keys())
     memo: dict[sp.Basic, ca.SX] = dict(mapping)
+    known = set(mapping)
+    defs = list(definitions)
+    for sym, e in defs:
+        check_free_symbols([e], known, what=f"intermediate {sym}")
+        known.add(sym)
+    check_free_symbols(exprs, known)
 
     def rec(e: sp.Basic) -> ca.SX:
         hit = memo.get(e)
@@ -60,6 +71,8 @@ def to_casadi(exprs: Iterable[sp.Basic], mapping: Mapping[sp.Symbol, ca.SX]) -> 
         memo[e] = out
         return out
 
+    for sym, e in defs:
+        memo[sym] = rec(sp.sympify(e))
     return [rec(e) for e in exprs]
 
 

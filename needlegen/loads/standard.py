@@ -43,7 +43,8 @@ class TipInput(Load):
 class Gravity(Load):
     """Gravity g in F on the shaft (rho A g per length, integrated exactly with the shape invariants) and the hub.
 
-    Q = int rho A Lx^T (A^T g) dx + [m_h A^T g; 0; 0];  V = -(m + m_h) g . R - int rho A (A^T g) . u dx.
+    Q = int rho A Lx^T (A^T g) dx + [m_h A^T g; 0; 0];  V = -(m + m_h) g . R - int rho A (A^T g) . u dx
+    (:meth:`~needlegen.symbolic.loading.LoadContext.body_force`; on rigid bodies, at their centres of mass).
     """
 
     kind = "gravity"
@@ -62,22 +63,17 @@ class Gravity(Load):
         return sp.Matrix([p["g_x"], p["g_y"], p["g_z"]])
 
     def generalized_force(self, ctx):
-        import sympy as sp
-
         g_f = ctx.s.A.T * self._g(ctx)
-        Qg = ctx.Lx.T * g_f
-        Q = sp.Matrix([ctx.integrate(Qg[i]) for i in range(ctx.nz)])
+        Q = ctx.body_force(g_f)
         for i in range(3):
             Q[i] += ctx.s.p["m_h"] * g_f[i]
         return Q
 
     def potential(self, ctx):
-        import sympy as sp
-
         gF = self._g(ctx)
         g_f = ctx.s.A.T * gF
-        mass = ctx.integrate(sp.S.One) + ctx.s.p["m_h"]
-        return -(mass * (gF.T * ctx.s.R)[0, 0] + ctx.integrate((g_f.T * ctx.u)[0, 0]))
+        mass = ctx.shaft_mass + ctx.s.p["m_h"]
+        return -(mass * (gF.T * ctx.s.R)[0, 0]) + ctx.body_potential(g_f)
 
 
 #: The loads of every model, in the order their virtual work is summed.

@@ -12,6 +12,7 @@ from typing import Any
 from ..errors import SpecError
 from .base import FAMILIES, Option, Shaft
 from .fem import BeamElements
+from .rfe import RigidElements
 from .ritz import Ritz
 
 __all__ = [
@@ -21,6 +22,7 @@ __all__ = [
     "Shaft",
     "Ritz",
     "BeamElements",
+    "RigidElements",
     "register_shaft",
     "shaft_class",
     "make_shaft",
@@ -30,6 +32,7 @@ __all__ = [
 SHAFTS: dict[str, type[Shaft]] = {
     Ritz.name: Ritz,
     BeamElements.name: BeamElements,
+    RigidElements.name: RigidElements,
 }
 
 

@@ -105,6 +105,9 @@ class Shaft:
     sparse_matrices: ClassVar[bool] = False
     #: counts ``needlegen bench --basis NAME`` tabulates by default
     bench_sizes: ClassVar[tuple[int, ...]] = (2, 4, 8)
+    #: the shaft's equations are geometrically exact (large rotations): the stiffening of axial
+    #: loads and spin is in them, and ``ModelSpec(stiffening=True)`` is refused as redundant
+    geometrically_exact: ClassVar[bool] = False
 
     def __init__(self, **values: Any) -> None:
         known = {o.name: o for o in self.options}

@@ -29,6 +29,7 @@ from pathlib import Path
 
 from ..errors import CaseError, NeedlegenError
 from ..loads import LOADS, DistributedLoad, Load, PointLoad
+from ..shafts import make_shaft
 from ..shafts.base import Shaft
 from ..spec.expressions import three_formulas
 from ..spec.model import BASE_PARAMETERS, ModelSpec
@@ -116,7 +117,9 @@ class Case:
             raise CaseError("give the basis once")
         basis = options.pop("basis", None)
         if "stiffening" not in options or options["stiffening"] is None:
-            options["stiffening"] = bool(self.stiffening)
+            # a geometrically exact shaft meets the case's need with its own equations
+            exact = make_shaft(shaft if shaft is not None else (basis or "ritz")).geometrically_exact
+            options["stiffening"] = bool(self.stiffening) and not exact
         return ModelSpec(
             shaft=shaft if shaft is not None else (basis or "ritz"),
             **options,

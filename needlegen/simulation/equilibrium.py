@@ -138,7 +138,9 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
         size, scale = np.max(np.abs(dq)), np.max(np.abs(q))
         if size <= 1e-10 * scale or size == 0.0 or (size >= 0.5 * last and size <= 1e-7 * scale):
             F, M = model.reaction(t, q, zero, zero, b, p, u)
-            return Equilibrium(name, model.model_id, t, q, model.tip(q, b, p), F, M, b, p, model.spec.stiffening, k)
+            return Equilibrium(
+                name, model.model_id, t, q, model.tip(q, b, p), F, M, b, p, model.spec.geometric_stiffness, k
+            )
         last = size
     raise EquilibriumError(
         f"case {name!r} at t = {t:g} s: no static equilibrium found in {iterations} Newton iterations "

@@ -107,7 +107,8 @@ def check_case(model: Model, case: Case | None, params, dt, output_dt, t_end, st
 
     case = case or Case(name="custom")
     need = case.model_spec(model.spec.shaft, stiffening=model.spec.stiffening)
-    if case.stiffening is not None and case.stiffening != model.spec.stiffening:
+    exact = case.stiffening and model.spec.geometric_stiffness  # a geometrically exact shaft meets the need
+    if case.stiffening is not None and case.stiffening != model.spec.stiffening and not exact:
         raise CaseError(
             f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} (its [model] table); this "
             f"model is {model.model_id}: load the case's model with needlegen.load_for_case(case)"

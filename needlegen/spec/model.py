@@ -183,6 +183,11 @@ class ModelSpec:
         whole("quadrature_points", 0, 400)
         if not isinstance(self.stiffening, bool):
             raise SpecError(f"stiffening must be True or False, got {self.stiffening!r}")
+        if self.stiffening and self.shaft.geometrically_exact:
+            raise SpecError(
+                f"the {self.shaft.name!r} shaft is geometrically exact (its equations hold the stiffening of axial "
+                "loads and spin): generate it without --stiffening"
+            )
         if self.linear_solver not in _SOLVERS:
             raise SpecError(f"linear_solver must be 'auto', 'symbolic', 'lu' or 'qr', got {self.linear_solver!r}")
         for p in self.extra_params:
@@ -251,6 +256,11 @@ class ModelSpec:
     def all_loads(self) -> tuple[Load, ...]:
         """The standard loads, then the spec's own, in the order their virtual work is summed."""
         return (*STANDARD_LOADS, *self.loads)
+
+    @property
+    def geometric_stiffness(self) -> bool:
+        """Whether the equations carry geometric stiffness: stiffening on, or a geometrically exact shaft."""
+        return self.stiffening or self.shaft.geometrically_exact
 
     @property
     def cli_args(self) -> str:

@@ -29,6 +29,15 @@ def equations_text(spec: ModelSpec, latex: bool = False) -> str:
         "",
     ]
     nz = 6 + nf
+    if d.M is None or d.h is None or d.C is None:  # a chain shaft: its recursion, intermediate by intermediate
+        assert d.inertia is not None
+        lines.append("## The recursion: named intermediates in order (c.*), then the rows M zdd + h (a_f = c.af)")
+        lines += [f"{sym} = {fmt(e)}" for sym, e in d.definitions]
+        lines += [f"(M zdd + h)[{i}] = {fmt(d.inertia[i])}" for i in range(nz)]
+        lines += [f"Q[{i}] = {fmt(d.Q[i])}" for i in range(nz) if d.Q[i] != 0]
+        lines += [f"K[{i},{i}] = {fmt(d.K[i, i])}" for i in range(nf)]
+        lines += ["# C = mu M_ff(q) + kappa K", f"T = {fmt(d.T)}", f"V = {fmt(d.V)}"]
+        return "\n".join(lines) + "\n"
     lines.append("## Mass matrix M (symmetric; upper triangle, non-zero entries)")
     for i in range(nz):
         for j in range(i, nz):

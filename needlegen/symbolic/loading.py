@@ -53,7 +53,7 @@ class Point:
     """Kinematics of a loaded material point (SymPy; shapes (3, 1) unless noted)."""
 
     x: Any  #: arc coordinate along the undeformed shaft [m]
-    Phi: sp.Matrix  #: shape matrix (3, nf)
+    Phi: sp.Matrix | None  #: shape matrix (3, nf) (None on the rigid-finite-element shaft)
     u: sp.Matrix  #: position relative to A, in f [m]
     du: sp.Matrix  #: velocity relative to f, in f [m/s]
     r: sp.Matrix  #: absolute position in F [m]
@@ -62,6 +62,7 @@ class Point:
     weight: Any = 1  #: quadrature weight [m] (distributed loads)
     tangent: sp.Matrix | None = None  #: du/dx in f [-] (tip only, where the basis gives Phi')
     curvature: sp.Matrix | None = None  #: d^2u/dx^2 in f [1/m] (tip only, where the basis gives Phi'')
+    body: int | None = None  #: the rigid body the point is on (rigid-finite-element shaft)
 
 
 @dataclass
@@ -79,6 +80,8 @@ class LoadContext:
     cache: dict[str, Any] = field(default_factory=dict)
     #: whether points carry the foreshortening of the bent shaft (geometric stiffening)
     foreshortening: bool = False
+    #: whether the load is one of the standard loads (dead forces in f: the tip step, the tip input, gravity)
+    standard: bool = False
 
     @property
     def nf(self) -> int:
@@ -229,3 +232,17 @@ class LoadContext:
     def force(self, point: Point, F_f: sp.Matrix) -> sp.Matrix:
         """Generalised force (6 + nf, 1) of a force F_f (components in f) at ``point``: L^T F_f."""
         return point.L.T * F_f
+
+    @property
+    def shaft_mass(self):
+        """int rho A dx [kg]."""
+        return self.basis.integrate(sp.S.One)
+
+    def body_force(self, g_f: sp.Matrix) -> sp.Matrix:
+        """Q of a uniform acceleration field g_f (f components) on the shaft's mass: int rho A Lx^T g_f dx."""
+        Qg = self.Lx.T * g_f
+        return sp.Matrix([self.integrate(Qg[i]) for i in range(self.nz)])
+
+    def body_potential(self, g_f: sp.Matrix):
+        """-int rho A g_f . u dx: the potential of the field relative to A [J]."""
+        return -self.integrate((g_f.T * self.u)[0, 0])

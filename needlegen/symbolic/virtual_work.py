@@ -59,6 +59,7 @@ A that the base applies to the shaft (plus hub), in f; the reaction outputs are 
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import sympy as sp
 
@@ -67,7 +68,7 @@ from ..spec.model import ModelSpec
 from .basis import ShaftBasis
 from .loading import LoadContext, skew
 
-__all__ = ["Symbols", "DerivedModel", "derive", "skew", "BASE_LAYOUT"]
+__all__ = ["Symbols", "DerivedModel", "derive_field", "model_symbols", "apply_loads", "skew", "BASE_LAYOUT"]
 
 #: Layout of the base-kinematics input b (24,): name, size, unit, meaning.
 BASE_LAYOUT: tuple[tuple[str, int, str, str], ...] = (
@@ -108,7 +109,8 @@ class Symbols:
         return list(self.p.values())
 
 
-def _symbols(spec: ModelSpec) -> Symbols:
+def model_symbols(spec: ModelSpec) -> Symbols:
+    """The symbols of ``spec``'s model (inputs of its compiled functions)."""
     nf = spec.n_elastic
 
     def vec(name, n):
@@ -142,12 +144,12 @@ class DerivedModel:
 
     spec: ModelSpec
     s: Symbols
-    basis: ShaftBasis
-    M: sp.Matrix
-    h: sp.Matrix
+    basis: Any
+    M: sp.Matrix | None  #: None for a chain shaft (built by differentiating ``inertia``)
+    h: sp.Matrix | None
     Q: sp.Matrix
     K: sp.Matrix
-    C: sp.Matrix
+    C: sp.Matrix | None
     T: sp.Expr
     V: sp.Expr
     tip_f: sp.Matrix
@@ -164,6 +166,17 @@ class DerivedModel:
     #: the loads' output columns: values and names
     outputs: list = field(default_factory=list)
     output_names: list[str] = field(default_factory=list)
+    #: a chain shaft (:mod:`.chain_dynamics`): its named intermediates in order, the inertia rows
+    #: M zdd + h (6 + nf) in the symbols ``af`` of the base acceleration in f, a_f = A^T Rdd
+    definitions: list = field(default_factory=list)
+    inertia: sp.Matrix | None = None
+    af: sp.Matrix | None = None
+    #: the part of Q from the spec's own loads (beyond the standard ones)
+    Q_own: sp.Matrix | None = None
+    #: a chain shaft's M_ff(q) by composite bodies and the stiffness dQ/dq of its standard (dead)
+    #: loads (for the step's iteration matrix)
+    elastic_mass: sp.Matrix | None = None
+    load_stiffness: sp.Matrix | None = None
 
     @property
     def stateful(self) -> bool:
@@ -178,8 +191,17 @@ class DerivedModel:
         s = self.s
         return sp.Matrix([*(s.A.T * s.Rdd), *s.al, *s.qdd])
 
+    def _field(self, name: str) -> sp.Matrix:
+        """M, h or C of a field shaft (a chain shaft forms them in the code generation)."""
+        val = getattr(self, name)
+        if val is None:
+            raise SpecError(
+                f"the {self.spec.basis!r} shaft's {name} is formed from its recursion in CasADi, not in SymPy"
+            )
+        return val
+
     def _lhs(self) -> sp.Matrix:
-        return self.M * self.zdd() + self.h - self.Q
+        return self._field("M") * self.zdd() + self._field("h") - self.Q
 
     def elastic_residual(self) -> sp.Matrix:
         """r_e = (M zdd + h - Q)[6:] + C qd + K q  (nf,) [N]: zero on the motion.
@@ -190,9 +212,9 @@ class DerivedModel:
         s = self.s
         mu, kappa = s.p["mu"], s.p["kappa"]
         zdd = self.zdd()
-        M = self.M
+        M = self._field("M")
         r = M[6:, :6] * zdd[:6, 0] + M[6:, 6:] * (s.qdd + mu * s.qd) + self.K * (s.q + kappa * s.qd)
-        return r + self.h[6:, 0] - self.Q[6:, 0]
+        return r + self._field("h")[6:, 0] - self.Q[6:, 0]
 
     def reaction(self) -> tuple[sp.Matrix, sp.Matrix]:
         """(force, moment about A) that the base applies to the shaft and hub, in F [N, N m].
@@ -212,14 +234,15 @@ class DerivedModel:
         return self.s.A * self.tip_f
 
 
-def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
-    """Derive M, h, Q, K, C, the energies and the tip output for ``spec``.
+def derive_field(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
+    """Derive M, h, Q, K, C, the energies and the tip output for ``spec`` (a shaft with a shape field;
+    :func:`needlegen.symbolic.derivation.derive` dispatches to the chain shafts' own derivation).
 
     ``symbolic_invariants`` keeps the shape invariants as named symbols (a_k, b_k, beta_k) and the
     section as A_s = pi/4 (Do^2 - Di^2), I_s = pi/64 (Do^4 - Di^4), for display (``needlegen
     equations``); code generation uses numeric invariants and the section formulas.
     """
-    s = _symbols(spec)
+    s = model_symbols(spec)
     own = {str(v) for v in (s.t, *s.q, *s.qd, *s.qdd, *s.b, *s.u)}
     clash = own & set(s.p)
     if clash:  # pragma: no cover - ModelSpec validation refuses these names first
@@ -301,37 +324,7 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         quadrature_points=spec.quadrature_points,
         foreshortening=spec.stiffening,
     )
-    Q = sp.zeros(nz, 1)
-    V_loads = []
-    count: dict[str, int] = {}
-    extra: dict[str, list] = {k: [] for k in ("zr", "z0", "zn", "mn", "m0", "mm", "y", "yn")}
-    iz = im = 0
-    for load in spec.all_loads:
-        nzl, nml = len(load.state_names), len(load.memory_names)
-        ctx = replace(
-            ctx0,
-            index=count.get(load.kind, 0),
-            state=dict(zip(load.state_names, s.z[iz : iz + nzl])),
-            memory=dict(zip(load.memory_names, s.m[im : im + nml])),
-        )
-        iz, im = iz + nzl, im + nml
-        count[load.kind] = ctx.index + 1
-        Q += load.generalized_force(ctx)
-        V_loads.append(load.potential(ctx))
-        tag = f"{load.kind}[{ctx.index}]"
-        for key, vals, names, nm_key in (
-            ("zr", load.state_rates(ctx) if nzl else [], load.state_names, "zn"),
-            ("mm", load.memory_update(ctx) if nml else [], load.memory_names, "mn"),
-            ("y", load.outputs(ctx) if load.output_names else [], load.output_names, "yn"),
-        ):
-            if len(vals) != len(names):
-                raise SpecError(f"load {tag} gives {len(vals)} values for its {len(names)} {nm_key[0]} names")
-            extra[key] += list(vals)
-            extra[nm_key] += [n if key == "y" else f"{tag}.{n}" for n in names]
-        z0 = load.initial_state(ctx) if nzl else []
-        m0 = load.initial_memory(ctx) if nml else []
-        extra["z0"] += list(z0) or [sp.S.Zero] * nzl
-        extra["m0"] += list(m0) or [sp.S.Zero] * nml
+    Q, V_loads, extra = apply_loads(spec, s, ctx0)
     Phi_B = basis.Phi_tip()
 
     # ---- energies: kinetic (absolute velocity) and potential (strain + the loads' potentials)
@@ -371,6 +364,49 @@ def derive(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedModel:
         outputs=extra["y"],
         output_names=extra["yn"],
     )
+
+
+def apply_loads(spec: ModelSpec, s: Symbols, ctx0: LoadContext) -> tuple[sp.Matrix, list, dict[str, list]]:
+    """The virtual work of every load plugin of ``spec``: (Q, the loads' potentials, their states,
+    memory and outputs: rates "zr", initial values "z0", names "zn"; "mm", "m0", "mn"; "y", "yn";
+    and "Q_own", the part of Q from the spec's own loads)."""
+    Q = sp.zeros(6 + spec.n_elastic, 1)
+    n_standard = len(spec.all_loads) - len(spec.loads)
+    V_loads = []
+    count: dict[str, int] = {}
+    extra: dict[str, list] = {k: [] for k in ("zr", "z0", "zn", "mn", "m0", "mm", "y", "yn")}
+    iz = im = 0
+    for i_load, load in enumerate(spec.all_loads):
+        if i_load == n_standard:
+            Q_standard = Q.copy()
+        nzl, nml = len(load.state_names), len(load.memory_names)
+        ctx = replace(
+            ctx0,
+            standard=i_load < n_standard,
+            index=count.get(load.kind, 0),
+            state=dict(zip(load.state_names, s.z[iz : iz + nzl])),
+            memory=dict(zip(load.memory_names, s.m[im : im + nml])),
+        )
+        iz, im = iz + nzl, im + nml
+        count[load.kind] = ctx.index + 1
+        Q += load.generalized_force(ctx)
+        V_loads.append(load.potential(ctx))
+        tag = f"{load.kind}[{ctx.index}]"
+        for key, vals, names, nm_key in (
+            ("zr", load.state_rates(ctx) if nzl else [], load.state_names, "zn"),
+            ("mm", load.memory_update(ctx) if nml else [], load.memory_names, "mn"),
+            ("y", load.outputs(ctx) if load.output_names else [], load.output_names, "yn"),
+        ):
+            if len(vals) != len(names):
+                raise SpecError(f"load {tag} gives {len(vals)} values for its {len(names)} {nm_key[0]} names")
+            extra[key] += list(vals)
+            extra[nm_key] += [n if key == "y" else f"{tag}.{n}" for n in names]
+        z0 = load.initial_state(ctx) if nzl else []
+        m0 = load.initial_memory(ctx) if nml else []
+        extra["z0"] += list(z0) or [sp.S.Zero] * nzl
+        extra["m0"] += list(m0) or [sp.S.Zero] * nml
+    extra["Q_own"] = list(Q - Q_standard) if spec.loads else [sp.S.Zero] * Q.rows
+    return Q, V_loads, extra
 
 
 @dataclass
