@@ -137,6 +137,8 @@ def cmd_modes(args) -> int:
 
 def _loaded_modes(args) -> int:
     """``needlegen modes --case CASE``: the tangent modes about the case's equilibrium at --time."""
+    import numpy as np
+
     from .simulation.equilibrium import equilibrium, family_members, tangent_modes
 
     case, model, kw = _case_model(args)
@@ -156,6 +158,9 @@ def _loaded_modes(args) -> int:
     )
     for mode in modes:
         f0 = free.get((mode.family, mode.index), float("nan"))
+        if "+" in mode.family:  # families of different kinds coupled (a bent shaft): the nearest unloaded mode
+            near = [m.f_hz for m in at_rest if m.family in family_members(mode.family)]
+            f0 = min(near, key=lambda f: abs(np.log(f / mode.f_hz)) if f > 0 and mode.f_hz > 0 else np.inf)
         rows.append(
             {"family": mode.family, "k": mode.index, "f_hz": mode.f_hz, "f_unloaded_hz": f0, "purity": mode.purity}
         )
@@ -245,6 +250,11 @@ def _case_model(args):
         stiff = None  # the shaft's own equations meet the case's need
     elif case.stiffening is not None and stiff != case.stiffening:
         flag = "--stiffening" if case.stiffening else "--no-stiffening"
+        if _shaft(args).geometrically_exact:
+            raise ParameterError(
+                f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file); the "
+                f"{_shaft(args).name} shaft is geometrically exact and meets it: drop the stiffening flag"
+            )
         raise ParameterError(
             f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file): "
             f"use {flag} or drop the flag"

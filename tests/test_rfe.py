@@ -7,6 +7,8 @@ matrix assembled from the segments' Jacobians (not the recursive 3D form of need
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -404,3 +406,48 @@ def test_sensitivities_of_the_chain_against_finite_differences(rfe):
             # the sensitivities are those of the converged step; the simulations' simplified Newton
             # leaves a relative residual up to 5e-7 at the load step (1.0e-5 and 1.5e-5 for Fz on rfe-e04)
             assert err <= 5e-5, (col, name)
+
+
+def test_static_far_beyond_the_paper_load_finds_the_stable_branch(rfe):
+    """5 N at the tip (ten times the paper's): the limited Newton updates of the static solve reach the
+    stable equilibrium, against the elastica (a plain first update would turn the joints by radians)."""
+    from needlegen.simulation.cases import load_case
+
+    m = rfe(8)
+    _, _, EI = _section(m)
+    xB, zB = elastica(5.0, EI, 0.2)
+    eq = ng.equilibrium(m, load_case("paper-fixed"), params={"F_B": 5.0})
+    assert eq.tip[2] / zB - 1 == pytest.approx(0.0, abs=1e-2)
+    assert (0.2 + eq.tip[0]) / xB - 1 == pytest.approx(0.0, abs=1e-2)
+
+
+def test_an_unconverged_step_says_so_and_names_the_fix(models_root):
+    """One simplified-Newton update is not enough at the paper's load step: the run stops with one
+    line naming the residual and newton_iterations."""
+    from needlegen.shafts import make_shaft
+    from needlegen.simulation.cases import load_case
+
+    m = ng.load(ng.ModelSpec(shaft=make_shaft("rfe", elements=2), newton_iterations=1))
+    with pytest.raises(ng.DivergenceError, match="raise newton_iterations"):
+        m.simulate(load_case("paper-fixed"), dt=1e-3)
+
+
+def test_loaded_modes_of_a_bent_shaft_pair_with_their_own_unloaded_modes(rfe, tmp_path):
+    """modes --case on the bent shaft couples torsion with bending: each loaded mode is set beside the
+    nearest unloaded mode of its families, not the first of a merged list."""
+    import json
+    import subprocess
+    import sys
+
+    rfe(4)
+    out = subprocess.run(
+        [sys.executable, "-m", "needlegen.cli", "modes", "--case", "examples/axial_load.toml"]
+        + ["--basis", "rfe", "--elements", "4", "--json"],
+        capture_output=True,
+        text=True,
+        cwd=Path(__file__).resolve().parents[1],
+    )
+    assert out.returncode == 0, out.stderr
+    rows = json.loads(out.stdout)["modes"]
+    for r in rows:
+        assert 0.2 < r["f_hz"] / r["f_unloaded_hz"] < 5.0, r

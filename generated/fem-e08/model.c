@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"87e51f558de8ecb827fda13bc6b431ad699f70033d9df1d13fdc0d0ab09a78e6\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7e58d3576febcf946f792f813d8863470adb25be24208920b9dc5d726702f083\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }

@@ -111,7 +111,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
             "Q_own": list(d.Q_own),
             "K": list(d.K.reshape(nf * nf, 1)),
             "Mcb": list(d.elastic_mass.reshape(nf * nf, 1)),
-            "Kdead": list((d.load_stiffness if d.load_stiffness is not None else sp_zeros(nf)).reshape(nf * nf, 1)),
+            "Kgeo": list((d.load_stiffness if d.load_stiffness is not None else sp_zeros(nf)).reshape(nf * nf, 1)),
         }
     else:
         Fr, Mr = d.reaction()
@@ -506,7 +506,7 @@ def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]
 
 
 #: simplified-Newton updates of a chain shaft's step (``newton_iterations`` = 0)
-CHAIN_ITERATIONS = 3
+CHAIN_ITERATIONS = 4
 
 
 def sp_zeros(n: int):
@@ -520,21 +520,23 @@ def _chain_iteration_parts(out: dict, q, qd, qdd, p, s, nf: int) -> list:
     derivatives of the inertia rows in q and qd (symmetric, factored by the symmetric elimination,
     when the spec has no loads of its own):
 
-        dr/dqdd = M_ff(q),   dr/dqd ~ mu M_ff + kappa K - dQ_own/dqd,   dr/dq ~ K - K_dead - dQ_own/dq,
+        dr/dqdd = M_ff(q),   dr/dqd ~ mu M_ff + kappa K - dQ_own/dqd,   dr/dq ~ K + K_geo - dQ_own/dq,
 
-    M_ff by composite bodies, K_dead the stiffness of the standard dead loads in closed form
-    (:meth:`needlegen.symbolic.chain.ChainLoadContext.dead_load_stiffness`; a tip load's moment arm
-    is of the order of the springs at large deflection), Q_own the virtual work of the spec's own
-    loads (a tissue's springs, far stiffer than the shaft), differentiated. What is left out, the
-    rates of M_ff(q) and of the velocity terms, is of relative size h^2 |qdd| + h |qd| (per radian)
-    against M_ff at a step h: the simplified Newton iteration of the step converges at that rate,
-    its residual is exact, and it avoids the Jacobians of the recursion, O(N) times its cost."""
+    M_ff by composite bodies, K_geo the geometric stiffness of the forces on the bodies held fixed
+    in f, the standard dead loads and the bodies' inertia forces at the predictor, in closed form
+    (:func:`needlegen.symbolic.chain_dynamics.lever_stiffness`: a tip load's moment arm is of the
+    order of the springs at large deflection, and right after a load step so are the inertia
+    forces'), Q_own the virtual work of the spec's own loads (a tissue's springs, far stiffer than
+    the shaft), differentiated. What is left out (the dependence of the inertia forces on q and of
+    the velocity terms on qd, and the bodies' inertia moments) makes the simplified Newton
+    iteration of the step converge linearly; its residual is exact, and it avoids the Jacobians of
+    the recursion, O(N) times its cost."""
     Mff = ca.reshape(out["Mcb"], nf, nf)  # composite bodies (the rows' derivative in qdd costs several times more)
     Kff = ca.reshape(out["K"], nf, nf)
     Q6 = out["Q_own"][6:]
     mu, kappa = p[s_index(s, "mu")], p[s_index(s, "kappa")]
-    Kdead = ca.reshape(out["Kdead"], nf, nf)
-    return [Kff - Kdead - ca.jacobian(Q6, q), mu * Mff + kappa * Kff - ca.jacobian(Q6, qd), Mff]
+    Kgeo = ca.reshape(out["Kgeo"], nf, nf)
+    return [Kff + Kgeo - ca.jacobian(Q6, q), mu * Mff + kappa * Kff - ca.jacobian(Q6, qd), Mff]
 
 
 def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:
@@ -557,9 +559,18 @@ def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:
     r = lhs[6:] - Q[6:] + mu * ca.jtimes(lhs[6:], qdd, qd) + Kq
     lam = lhs[:6] - Q[:6]
     F, M = A @ lam[:3], A @ lam[3:]
-    r, F, M = ca.substitute([r, F, M], [af], [A.T @ b[18:21]])
+    r, F, M, Kgeo = ca.substitute([r, F, M, out["Kgeo"]], [af], [A.T @ b[18:21]])
     Cff = mu * ca.reshape(out["Mcb"], nf, nf) + kappa * Kff
-    return {"Mf": ca.reshape(Mf, -1, 1), "h": h, "r": r, "F": F, "M": M, "C": ca.reshape(Cff, -1, 1), "Kq": Kq}
+    return {
+        "Mf": ca.reshape(Mf, -1, 1),
+        "h": h,
+        "r": r,
+        "F": F,
+        "M": M,
+        "C": ca.reshape(Cff, -1, 1),
+        "Kq": Kq,
+        "Kgeo": Kgeo,
+    }
 
 
 def _in_time_beyond_the_step(residual: list, s) -> bool:

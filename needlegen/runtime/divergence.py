@@ -40,9 +40,14 @@ def first_failed_step(L: float, nf: int, states: list[np.ndarray], Y: np.ndarray
 
 def raise_divergence(what: str, t: float, step: int, dt: float, y: np.ndarray | None, before: np.ndarray) -> None:
     detail = f"y = {one_line(y)}, " if y is not None else ""
+    fix = "reduce dt, lower rho_inf or check the loads"
+    if y is not None and np.all(np.isfinite(y)) and y[9] > RESIDUAL_TOL:  # finite, but not converged
+        fix = (
+            f"the step's Newton updates left a relative residual of {y[9]:.2g} (> {RESIDUAL_TOL:g}): "
+            "raise newton_iterations (ModelSpec), reduce dt or check the loads"
+        )
     raise DivergenceError(
-        f"{what} diverged at t = {t:.6g} s (step {step}, dt = {dt} s): {detail}"
-        f"state before = {one_line(before)}; reduce dt, lower rho_inf or check the loads"
+        f"{what} diverged at t = {t:.6g} s (step {step}, dt = {dt} s): {detail}state before = {one_line(before)}; {fix}"
     )
 
 

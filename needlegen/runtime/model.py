@@ -418,10 +418,11 @@ class Model:
         zero = np.zeros(self.nf)
         p = self._p(p)
         b = _base(b)
-        for _ in range(iterations):
+        limit = self.spec.shaft.newton_step_limit
+        for _ in range(iterations if limit is None else 4 * iterations):
             r = self.residual(t, q, zero, zero, b, p, u, z, m)
             J = self._call("residual_jac_q", float(t), q, zero, zero, b, p, np.asarray(u, float), *self._zm(z, m))[0]
-            dq = np.linalg.solve(J, r)
+            dq = limited_update(np.linalg.solve(J, r), limit)
             q = q - dq
             if np.max(np.abs(dq)) <= 1e-14 * max(1.0, np.max(np.abs(q))):
                 break
@@ -529,3 +530,9 @@ def load_spec(
 def _with_values(model: Model, spec: ModelSpec) -> Model:
     model.declare_values(spec.extra_params)
     return model
+
+
+def limited_update(dq: np.ndarray, limit: float | None) -> np.ndarray:
+    """A Newton update scaled so that no coordinate changes by more than ``limit`` (None: as it is)."""
+    size = float(np.max(np.abs(dq))) if dq.size else 0.0
+    return dq if limit is None or size <= limit else dq * (limit / size)

@@ -108,6 +108,9 @@ class Shaft:
     #: the shaft's equations are geometrically exact (large rotations): the stiffening of axial
     #: loads and spin is in them, and ``ModelSpec(stiffening=True)`` is refused as redundant
     geometrically_exact: ClassVar[bool] = False
+    #: the largest change of a coordinate in one Newton update of a static solve (None: no limit);
+    #: a geometrically exact shaft's first update under a large load would overshoot its rotations
+    newton_step_limit: ClassVar[float | None] = None
 
     def __init__(self, **values: Any) -> None:
         known = {o.name: o for o in self.options}
@@ -233,6 +236,10 @@ class Shaft:
     def basis(self, symbolic_invariants: bool = False) -> ShaftBasis:  # pragma: no cover - abstract
         """The SymPy basis of this shaft (imports SymPy)."""
         raise NotImplementedError
+
+    def state_problem(self, q) -> str:
+        """Why the coordinates q are outside what the shaft's equations hold ("" when they are fine; override)."""
+        return ""
 
     def equations_notes(self, symbol_values: Mapping[Any, float]) -> list[str]:
         """Comment lines for ``needlegen equations`` explaining the coordinates (override)."""

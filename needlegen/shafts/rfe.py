@@ -37,6 +37,10 @@ class RigidElements(Shaft):
     id_format = "rfe-e{elements:02d}"
     #: geometrically exact: the stiffening of axial loads and spin is in the equations themselves
     geometrically_exact = True
+    #: a static Newton update turns no joint by more than this [rad]
+    newton_step_limit = 0.3
+    #: joint angles where the exponential map's series is exact to rounding [rad]
+    max_joint_angle = 1.5
 
     @property
     def per_joint(self) -> int:
@@ -54,6 +58,20 @@ class RigidElements(Shaft):
 
     def coordinate_families(self) -> list[str]:
         return [_JOINT[i][0] for _ in range(self.elements) for i in range(self.per_joint)]
+
+    def state_problem(self, q) -> str:
+        import numpy as np
+
+        per = self.per_joint
+        th = np.asarray(q, dtype=float).reshape(self.elements, per)[:, :3]
+        angle = np.linalg.norm(th, axis=1)
+        k = int(np.argmax(angle))
+        if angle[k] > self.max_joint_angle:
+            return (
+                f"joint {k + 1} turns by {angle[k]:.3g} rad, beyond the {self.max_joint_angle} rad where the "
+                "rigid-element joints are exact: use more elements"
+            )
+        return ""
 
     def linear_solver(self, newton_nnz: int) -> str:
         # the chain's Newton matrix is dense (every joint moves every outboard body); its symmetric part

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..errors import CaseError, EquilibriumError
+from ..runtime.model import limited_update
 
 if TYPE_CHECKING:
     from ..runtime.modal import Mode
@@ -122,7 +123,8 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
     u = np.zeros(3)
     q = np.zeros(nf)
     last = np.inf
-    for k in range(1, iterations + 1):
+    limit = model.spec.shaft.newton_step_limit
+    for k in range(1, (iterations if limit is None else 4 * iterations) + 1):
         r = model.residual(t, q, zero, zero, b, p, u)
         J = model.evaluate("residual_jac_q", t=t, q=q, qd=zero, qdd=zero, b=b, p=p, u=u)["dr_dq"]
         try:
@@ -132,11 +134,15 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
                 f"case {name!r} at t = {t:g} s: the tangent stiffness is singular (the shaft is at its buckling "
                 "load): lower the loads"
             ) from None
+        dq = limited_update(dq, limit)
         q = q - dq
         if not np.all(np.isfinite(q)):
             break
         size, scale = np.max(np.abs(dq)), np.max(np.abs(q))
         if size <= 1e-10 * scale or size == 0.0 or (size >= 0.5 * last and size <= 1e-7 * scale):
+            problem = model.spec.shaft.state_problem(q)
+            if problem:
+                raise EquilibriumError(f"case {name!r} at t = {t:g} s: {problem}")
             F, M = model.reaction(t, q, zero, zero, b, p, u)
             return Equilibrium(
                 name, model.model_id, t, q, model.tip(q, b, p), F, M, b, p, model.spec.geometric_stiffness, k

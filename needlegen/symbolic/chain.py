@@ -178,6 +178,8 @@ class ChainKinematics:
     tip_v: sp.Matrix = field(default_factory=lambda: sp.zeros(3, 1))
     #: the exponential map's coefficients c0, c1, c2, dc1, dc2 of joint k (index 0: none)
     exp: list[dict] = field(default_factory=list)
+    #: the rotation vector of joint k (index 0: zero)
+    theta: list[sp.Matrix] = field(default_factory=list)
 
 
 def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
@@ -195,6 +197,7 @@ def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
     n, nd, ndd = [e1], [zero], [zero]
     Om, Omd = [zero], [zero]
     exps: list[dict] = [{}]
+    thetas: list[sp.Matrix] = [zero]
     p, vp, ap = basis.joint_x(1) * e1, zero, zero
     for k in range(1, N + 1):
         i0 = basis.index(k, "tx")
@@ -202,6 +205,7 @@ def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
         ss = d.let(f"c.s{k}", th.dot(th))
         co = {key: d.let(f"c.exp.{key}.{k}", val) for key, val in exp_coefficients(ss).items()}
         exps.append(co)
+        thetas.append(th)
         X = skew(th)
         X2 = X * X
         R = d.mat(f"c.R{k}", I3 + co["c0"] * X + co["c1"] * X2)
@@ -244,7 +248,7 @@ def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
         ndd.append(nddk)
         Om.append(Omk)
         Omd.append(Omdk)
-    return ChainKinematics(d, C, Gam, es, o, vo, ao, n, nd, ndd, Om, Omd, tip=p, tip_v=vp, exp=exps)
+    return ChainKinematics(d, C, Gam, es, o, vo, ao, n, nd, ndd, Om, Omd, tip=p, tip_v=vp, exp=exps, theta=thetas)
 
 
 @dataclass
@@ -402,60 +406,7 @@ class ChainLoadContext(LoadContext):
         """-g_f . sum_k m_k c_k: the potential of the field relative to A [J] (see :meth:`body_force`)."""
         return -g_f.dot(self._first_moments()[2])
 
-    def dead_load_stiffness(self) -> sp.Matrix | None:
-        r"""dQ/dq (nf, nf) of the standard loads, dead forces in f at the tip (F) and a uniform field g,
-        in the joints' rotations (stretches left out); None without them.
-
-        A dead force F with the lever D_a about joint a (the tip: u_B - o_a; the field: the outboard
-        first moment S_a) gives Q_a = Gamma_a^T (D_a x F) = J_l(theta_a)^T C_{a-1}^T (D_a x F), and
-        dD_a/dtheta_b = g_b x D_{max(a,b)} for a column g_b of Gamma_b, dGamma_a/dtheta_b = g_b~ Gamma_a
-        (b < a). So, for joints a < b and the columns g_a, g_b,
-
-            dQ_a/dtheta_b = g_a . ((g_b x D_b) x F)      (= dQ_b/dtheta_a: the Hessian of -F . u),
-
-        and on the diagonal dJ_l^T/dtheta_beta C_{a-1}^T (D_a x F) + Gamma_a^T ((g_beta x D_a) x F), with
-        dJ_l/dtheta_beta = 2 theta_beta (c_1' theta~ + c_2' theta~^2) + c_1 e_beta~
-        + c_2 (e_beta~ theta~ + theta~ e_beta~).
-        For the step's iteration matrix (:func:`needlegen.codegen.functions._chain_iteration_parts`)."""
+    def dead_forces(self) -> tuple[sp.Matrix | None, sp.Matrix | None]:
+        """The standard loads' dead force at the tip and uniform field (f components), summed; None where absent."""
         tip, field = self.cache.get("dead_tip", []), self.cache.get("dead_field", [])
-        if not tip and not field:
-            return None
-        kin, b = self._kin, self._chain
-        d = kin.defs
-        pairs = []  # (lever of joint k, force)
-        if tip:
-            F = d.vec("c.kF", sp.Add(*tip) if len(tip) > 1 else tip[0])
-            pairs.append(({k: kin.tip - kin.o[k] for k in range(1, b.n + 1)}, F))
-        if field:
-            g = d.vec("c.kg", sp.Add(*field) if len(field) > 1 else field[0])
-            pairs.append((self._first_moments()[0], g))
-        nf = b.nf
-        K = sp.zeros(nf, nf)
-        e = [sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])]
-        q = self.s.q
-        for kb in range(1, b.n + 1):
-            Gb = kin.Gamma[kb]
-            ib = b.index(kb, "tx")
-            z = [
-                d.vec(f"c.kz{kb}.{be}", sp.Add(*[Gb[:, be].cross(D[kb]).cross(F) for D, F in pairs])) for be in range(3)
-            ]
-            for ka in range(1, kb):
-                Ga = kin.Gamma[ka]
-                ia = b.index(ka, "tx")
-                for al in range(3):
-                    for be in range(3):
-                        K[ia + al, ib + be] = K[ib + be, ia + al] = Ga[:, al].dot(z[be])
-            # the diagonal block: the joint's own left Jacobian and the lever
-            th = q[ib : ib + 3, 0]
-            v = d.vec(f"c.kv{kb}", kin.C[kb - 1].T * sp.Add(*[D[kb].cross(F) for D, F in pairs]))
-            co = kin.exp[kb]
-            c1, c2, dc1, dc2 = co["c1"], co["c2"], co["dc1"], co["dc2"]
-            tv = th.cross(v)
-            ttv = th.cross(tv)
-            for be in range(3):
-                ev = e[be].cross(v)
-                col = 2 * th[be] * (-dc1 * tv + dc2 * ttv) - c1 * ev + c2 * (th.cross(ev) + e[be].cross(tv))
-                col += Gb.T * z[be]
-                for al in range(3):
-                    K[ib + al, ib + be] = col[al]
-        return K
+        return (sp.Add(*tip) if tip else None), (sp.Add(*field) if field else None)

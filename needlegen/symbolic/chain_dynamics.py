@@ -130,7 +130,7 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
         kin=kin,
     )
     Q, V_loads, extra = apply_loads(spec, s, ctx0)
-    load_stiffness = ctx0.dead_load_stiffness()
+    load_stiffness = lever_stiffness(basis, kin, fs, *ctx0.dead_forces())
     K = basis.stiffness()
     V = half * (s.q.T * K * s.q)[0, 0]
     for v_load in V_loads:
@@ -227,3 +227,69 @@ def chain_mass(basis: ChainBasis, kin, cs: list) -> sp.Matrix:
                         Mff[sa, ib + be] = Mff[ib + be, sa] = kin.e[a].dot(ws[be])
                 Mff[sa, sb] = Mff[sb, sa] = mc[b] * kin.e[a].dot(kin.e[b])
     return Mff
+
+
+def lever_stiffness(basis: ChainBasis, kin, fs: list, F_tip, g) -> sp.Matrix:
+    r"""-dQ/dq (nf, nf) of forces held fixed in f: the dead tip force F_tip, the field g (m_k g at c_k)
+    and the bodies' inertia forces -f_k at c_k (d'Alembert; their moments tau_k left out), in the
+    joints' rotations (stretches left out): the geometric stiffness of the step's iteration matrix
+    (:func:`needlegen.codegen.functions._chain_iteration_parts`; right after the paper's tip step the
+    inertia forces are as large as the load, and so is their moment arms' stiffness).
+
+    With P_b = sum (x - o_b) F^T over the forces F at points x outboard of joint b (by the backward
+    recursion P_b = sum_{on body b} (x - o_b) F^T + P_{b+1} + (o_{b+1} - o_b) F_{b+1}^T, F_{b+1} their
+    resultant) and its axial vector N_b = sum (x - o_b) x F, the joint rows Q_a = Gamma_a^T N_a of
+    fixed forces change with the rotation g of a column of Gamma_b (b > a) by dN_a = sum (g x (x - o_b)) x F
+    = P_b g - g tr(P_b), so that
+
+        dQ_a/dtheta_b = g_a . (P_b g_b - g_b tr P_b)   (a < b; symmetric: the Hessian of sum F . x, the forces' work),
+
+    and on the diagonal dJ_l^T/dtheta_beta C_{a-1}^T N_a + Gamma_a^T (P_a g_beta - g_beta tr P_a), with
+    dJ_l/dtheta_beta = 2 theta_beta (c_1' theta~ + c_2' theta~^2) + c_1 e_beta~
+    + c_2 (e_beta~ theta~ + theta~ e_beta~). Returns -dQ/dq, the stiffness these forces add."""
+    d = kin.defs
+    N, nf = basis.n, basis.nf
+    P: dict[int, sp.Matrix] = {}
+    Ftot = sp.zeros(3, 1)
+    Pn = sp.zeros(3, 3)
+    for b in range(N, 0, -1):
+        m = basis.body_inertia(b)[0]
+        net = -fs[b] + (m * g if g is not None else sp.zeros(3, 1))
+        lever = basis.body_length(b) / 2 * kin.n[b]
+        Pb = lever * net.T
+        Fb = net
+        if b == N and F_tip is not None:
+            Pb += 2 * lever * F_tip.T
+            Fb = Fb + F_tip
+        if b < N:
+            Pb += Pn + (kin.o[b + 1] - kin.o[b]) * Ftot.T
+        Ftot = d.vec(f"c.kF{b}", Fb + Ftot)
+        Pn = d.mat(f"c.kP{b}", Pb)
+        P[b] = Pn
+    e = [sp.Matrix([1, 0, 0]), sp.Matrix([0, 1, 0]), sp.Matrix([0, 0, 1])]
+    K = sp.zeros(nf, nf)
+    for kb in range(1, N + 1):
+        Gb, Pb = kin.Gamma[kb], P[kb]
+        ib = basis.index(kb, "tx")
+        tr = Pb.trace()
+        z = [d.vec(f"c.kz{kb}.{be}", Pb * Gb[:, be] - tr * Gb[:, be]) for be in range(3)]
+        for ka in range(1, kb):
+            Ga = kin.Gamma[ka]
+            ia = basis.index(ka, "tx")
+            for al in range(3):
+                for be in range(3):
+                    K[ia + al, ib + be] = K[ib + be, ia + al] = -Ga[:, al].dot(z[be])
+        th = kin.theta[kb]
+        Nv = sp.Matrix([Pb[1, 2] - Pb[2, 1], Pb[2, 0] - Pb[0, 2], Pb[0, 1] - Pb[1, 0]])
+        v = d.vec(f"c.kv{kb}", kin.C[kb - 1].T * Nv)
+        co = kin.exp[kb]
+        c1, c2, dc1, dc2 = co["c1"], co["c2"], co["dc1"], co["dc2"]
+        tv = th.cross(v)
+        ttv = th.cross(tv)
+        for be in range(3):
+            ev = e[be].cross(v)
+            col = 2 * th[be] * (-dc1 * tv + dc2 * ttv) - c1 * ev + c2 * (th.cross(ev) + e[be].cross(tv))
+            col += Gb.T * z[be]
+            for al in range(3):
+                K[ib + al, ib + be] = -col[al]
+    return K
