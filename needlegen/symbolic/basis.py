@@ -16,7 +16,7 @@ from typing import Protocol
 
 import sympy as sp
 
-__all__ = ["ShaftBasis"]
+__all__ = ["ShaftBasis", "tube_section"]
 
 
 class ShaftBasis(Protocol):
@@ -41,3 +41,28 @@ class ShaftBasis(Protocol):
     def slope_gram_tip(self) -> sp.Matrix: ...  # G(L)
     def slope_gram_mass(self) -> tuple[sp.Matrix, sp.Matrix]: ...  # int rho A G dx, int rho A x G dx
     def slope_gram_points(self, npts: int = 0) -> list[sp.Matrix]: ...  # G at the load_points(npts)
+
+
+def tube_section(p: dict[str, sp.Symbol], symbolic: bool = False) -> dict[str, sp.Expr]:
+    """The section of the uniform tube: A = pi/4 (Do^2 - Di^2), I = pi/64 (Do^4 - Di^4), J = 2 I and the
+    products with rho, E and G = E / (2 (1 + nu)) [SI]; ``symbolic``: A and I as the symbols A_s, I_s
+    (for display)."""
+    if symbolic:
+        A, I = sp.Symbol("A_s", positive=True), sp.Symbol("I_s", positive=True)
+    else:
+        A = sp.pi / 4 * (p["Do"] ** 2 - p["Di"] ** 2)
+        I = sp.pi / 64 * (p["Do"] ** 4 - p["Di"] ** 4)
+    J = 2 * I
+    rho, E = p["rho"], p["E"]
+    G = E / (2 * (1 + p["nu"]))
+    return {
+        "A": A,
+        "I": I,
+        "J": J,
+        "rhoA": rho * A,
+        "rhoI": rho * I,
+        "rhoJ": rho * J,
+        "EI": E * I,
+        "GJ": G * J,
+        "EA": E * A,
+    }

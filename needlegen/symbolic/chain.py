@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING, Any, cast
 import sympy as sp
 
 from ..errors import SpecError
+from .basis import tube_section
 from .loading import LoadContext, Point, skew
 from .rotations import exp_coefficients
 
@@ -104,25 +105,7 @@ class ChainBasis:
     def bind(self, p: dict[str, sp.Symbol]) -> None:
         """Attach the runtime parameters of the uniform tube (section formulas or, for display, symbols)."""
         self.length = L = p["L"]
-        if self.symbolic_invariants:
-            A, I = sp.Symbol("A_s", positive=True), sp.Symbol("I_s", positive=True)
-        else:
-            A = sp.pi / 4 * (p["Do"] ** 2 - p["Di"] ** 2)
-            I = sp.pi / 64 * (p["Do"] ** 4 - p["Di"] ** 4)
-        J = 2 * I
-        rho, E = p["rho"], p["E"]
-        G = E / (2 * (1 + p["nu"]))
-        self.section = {
-            "A": A,
-            "I": I,
-            "J": J,
-            "rhoA": rho * A,
-            "rhoI": rho * I,
-            "rhoJ": rho * J,
-            "EI": E * I,
-            "GJ": G * J,
-            "EA": E * A,
-        }
+        self.section = tube_section(p, self.symbolic_invariants)
         self.delta = L / self.n
 
     # ------------------------------------------------------------------ layout

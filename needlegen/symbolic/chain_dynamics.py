@@ -42,7 +42,7 @@ import sympy as sp
 
 from ..spec.model import ModelSpec
 from .chain import ChainBasis, ChainLoadContext, chain_kinematics
-from .virtual_work import DerivedModel, apply_loads, model_symbols
+from .virtual_work import DerivedModel, apply_loads, load_fields, model_symbols
 
 __all__ = ["derive_chain"]
 
@@ -151,14 +151,7 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
         tip_f=kin.tip - basis.length * e1,
         wrench_f=lam,
         section=dict(basis.section),
-        z_rate=extra["zr"],
-        z_init=extra["z0"],
-        z_names=extra["zn"],
-        m_next=extra["mm"],
-        m_init=extra["m0"],
-        m_names=extra["mn"],
-        outputs=extra["y"],
-        output_names=extra["yn"],
+        **load_fields(extra),
         definitions=d.items,
         inertia=inertia,
         af=af,

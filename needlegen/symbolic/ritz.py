@@ -29,6 +29,7 @@ import sympy as sp
 
 from ..errors import SpecError
 from ..shafts.cantilever import CantileverModes
+from .basis import tube_section
 
 __all__ = ["RitzBasis"]
 
@@ -87,14 +88,8 @@ class RitzBasis:
     def bind(self, p: dict[str, sp.Symbol]) -> None:
         """Attach the runtime parameters of the uniform shaft (section formulas or, for display, symbols)."""
         self.length = L = p["L"]
-        if self.symbolic_invariants:
-            A, I = sp.Symbol("A_s", positive=True), sp.Symbol("I_s", positive=True)
-        else:
-            A = sp.pi / 4 * (p["Do"] ** 2 - p["Di"] ** 2)
-            I = sp.pi / 64 * (p["Do"] ** 4 - p["Di"] ** 4)
-        J = 2 * I
-        rho, E = p["rho"], p["E"]
-        self.section = {"A": A, "I": I, "J": J, "rhoA": rho * A, "rhoI": rho * I, "rhoJ": rho * J, "EI": E * I}
+        sec = tube_section(p, self.symbolic_invariants)
+        self.section = {k: sec[k] for k in ("A", "I", "J", "rhoA", "rhoI", "rhoJ", "EI")}
         self._L = L
 
     # ------------------------------------------------------------------ fields

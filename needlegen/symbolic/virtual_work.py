@@ -68,7 +68,16 @@ from ..spec.model import ModelSpec
 from .basis import ShaftBasis
 from .loading import LoadContext, skew
 
-__all__ = ["Symbols", "DerivedModel", "derive_field", "model_symbols", "apply_loads", "skew", "BASE_LAYOUT"]
+__all__ = [
+    "Symbols",
+    "DerivedModel",
+    "derive_field",
+    "model_symbols",
+    "apply_loads",
+    "load_fields",
+    "skew",
+    "BASE_LAYOUT",
+]
 
 #: Layout of the base-kinematics input b (24,): name, size, unit, meaning.
 BASE_LAYOUT: tuple[tuple[str, int, str, str], ...] = (
@@ -355,15 +364,14 @@ def derive_field(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
         tip_f=Phi_B * s.q + (fs.tip if fs is not None else sp.zeros(3, 1)),
         wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"], fs),
         section=dict(basis.section),
-        z_rate=extra["zr"],
-        z_init=extra["z0"],
-        z_names=extra["zn"],
-        m_next=extra["mm"],
-        m_init=extra["m0"],
-        m_names=extra["mn"],
-        outputs=extra["y"],
-        output_names=extra["yn"],
+        **load_fields(extra),
     )
+
+
+def load_fields(extra: dict[str, list]) -> dict[str, list]:
+    """The DerivedModel fields of the loads' states, memory and outputs from :func:`apply_loads`' dict."""
+    keys = {"zr": "z_rate", "z0": "z_init", "zn": "z_names", "mm": "m_next", "m0": "m_init", "mn": "m_names"}
+    return {**{v: extra[k] for k, v in keys.items()}, "outputs": extra["y"], "output_names": extra["yn"]}
 
 
 def apply_loads(spec: ModelSpec, s: Symbols, ctx0: LoadContext) -> tuple[sp.Matrix, list, dict[str, list]]:
