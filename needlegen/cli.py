@@ -246,20 +246,21 @@ def _case_model(args):
 
     case = load_case(args.case)
     stiff = case.stiffening if args.stiffening is None else args.stiffening
-    if args.stiffening is None and _shaft(args).geometrically_exact:
+    shaft = _shaft(args)
+    if args.stiffening is None and shaft.geometrically_exact:
         stiff = None  # the shaft's own equations meet the case's need
     elif case.stiffening is not None and stiff != case.stiffening:
         flag = "--stiffening" if case.stiffening else "--no-stiffening"
-        if _shaft(args).geometrically_exact:
+        if shaft.geometrically_exact:
             raise ParameterError(
                 f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file); the "
-                f"{_shaft(args).name} shaft is geometrically exact and meets it: drop the stiffening flag"
+                f"{shaft.name} shaft is geometrically exact and meets it: drop the stiffening flag"
             )
         raise ParameterError(
             f"case {case.name!r} asks for stiffening = {str(case.stiffening).lower()} ([model] in its file): "
             f"use {flag} or drop the flag"
         )
-    model = load_for_case(case, _shaft(args), stiffening=stiff, root=Path(args.root) if args.root else None)
+    model = load_for_case(case, shaft, stiffening=stiff, root=Path(args.root) if args.root else None)
     kw = {"params": _sets(args.set)}
     for k in ("dt", "output_dt", "t_end"):
         if getattr(args, k) is not None:

@@ -102,16 +102,16 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     if chain:  # a chain shaft: its recursion's rows M zdd + h; M, h and the damping are formed below
         af = SX.sym("af", 3)
         assert d.af is not None and d.Q_own is not None and d.inertia is not None
+        assert d.elastic_mass is not None and d.load_stiffness is not None
         mapping.update({sym: af[i] for i, sym in enumerate(d.af)})
         sym_r = list(d.Q)
-        assert d.elastic_mass is not None
         sym_out = {
             "lhs": list(d.inertia),
             "Q": list(d.Q),
             "Q_own": list(d.Q_own),
             "K": list(d.K.reshape(nf * nf, 1)),
             "Mcb": list(d.elastic_mass.reshape(nf * nf, 1)),
-            "Kgeo": list((d.load_stiffness if d.load_stiffness is not None else sp_zeros(nf)).reshape(nf * nf, 1)),
+            "Kgeo": list(d.load_stiffness.reshape(nf * nf, 1)),
         }
     else:
         Fr, Mr = d.reaction()
@@ -298,7 +298,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         if chain:  # the exact Newton matrix (sensitivities) and the step's iteration matrix
             jq, jv, ja = Jfun(q1, v1, qs)
             newton = ca.Function("newton", newton_in, [ja + cq * jq + cv * jv, res1])
-            parts = ca.Function("iteration_parts", elastic_in, _chain_iteration_parts(out, q, qd, qdd, p, s, nf))
+            parts = ca.Function("iteration_parts", elastic_in, _chain_iteration_parts(out, q, qd, nf))
             jq1, jv1, ja1 = parts(t1, q1, v1, qs, b1, p, u1)
             iteration = ca.Function("iteration", newton_in, [ja1 + cq * jq1 + cv * jv1, res1])
             # relative residual: against the sizes of the inertia rows, the springs and the loads (the
@@ -509,13 +509,7 @@ def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]
 CHAIN_ITERATIONS = 4
 
 
-def sp_zeros(n: int):
-    import sympy as sp
-
-    return sp.zeros(n, n)
-
-
-def _chain_iteration_parts(out: dict, q, qd, qdd, p, s, nf: int) -> list:
+def _chain_iteration_parts(out: dict, q, qd, nf: int) -> list:
     r"""The parts (dr/dq, dr/dqd, dr/dqdd) of a chain shaft's iteration matrix, without the
     derivatives of the inertia rows in q and qd (symmetric, factored by the symmetric elimination,
     when the spec has no loads of its own):
@@ -532,11 +526,9 @@ def _chain_iteration_parts(out: dict, q, qd, qdd, p, s, nf: int) -> list:
     iteration of the step converge linearly; its residual is exact, and it avoids the Jacobians of
     the recursion, O(N) times its cost."""
     Mff = ca.reshape(out["Mcb"], nf, nf)  # composite bodies (the rows' derivative in qdd costs several times more)
-    Kff = ca.reshape(out["K"], nf, nf)
+    Kff, Cff, Kgeo = (ca.reshape(out[k], nf, nf) for k in ("K", "C", "Kgeo"))
     Q6 = out["Q_own"][6:]
-    mu, kappa = p[s_index(s, "mu")], p[s_index(s, "kappa")]
-    Kgeo = ca.reshape(out["Kgeo"], nf, nf)
-    return [Kff + Kgeo - ca.jacobian(Q6, q), mu * Mff + kappa * Kff - ca.jacobian(Q6, qd), Mff]
+    return [Kff + Kgeo - ca.jacobian(Q6, q), Cff - ca.jacobian(Q6, qd), Mff]
 
 
 def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:

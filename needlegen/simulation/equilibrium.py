@@ -124,7 +124,8 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
     q = np.zeros(nf)
     last = np.inf
     limit = model.spec.shaft.newton_step_limit
-    for k in range(1, (iterations if limit is None else 4 * iterations) + 1):
+    budget = iterations if limit is None else 4 * iterations  # limited updates take more of them
+    for k in range(1, budget + 1):
         r = model.residual(t, q, zero, zero, b, p, u)
         J = model.evaluate("residual_jac_q", t=t, q=q, qd=zero, qdd=zero, b=b, p=p, u=u)["dr_dq"]
         try:
@@ -149,7 +150,7 @@ def _solve(model: Model, name: str, t: float, b: np.ndarray, p: np.ndarray, iter
             )
         last = size
     raise EquilibriumError(
-        f"case {name!r} at t = {t:g} s: no static equilibrium found in {iterations} Newton iterations "
+        f"case {name!r} at t = {t:g} s: no static equilibrium found in {budget} Newton iterations "
         "(loads that do not settle, or a tangent near singular): check `needlegen buckling`"
     )
 

@@ -46,7 +46,7 @@ if TYPE_CHECKING:
     from ..shafts.base import Shaft
     from .virtual_work import Symbols
 
-__all__ = ["Definitions", "ChainBasis", "ChainKinematics", "ChainLoadContext", "chain_kinematics"]
+__all__ = ["Definitions", "ChainBasis", "ChainKinematics", "ChainLoadContext", "chain_kinematics", "outboard_moments"]
 
 #: Gauss-Legendre points per segment for distributed loads (quadrature_points = 0)
 DEFAULT_POINTS_PER_SEGMENT = 2
@@ -163,6 +163,8 @@ class ChainKinematics:
     exp: list[dict] = field(default_factory=list)
     #: the rotation vector of joint k (index 0: zero)
     theta: list[sp.Matrix] = field(default_factory=list)
+    #: the outboard first moments and masses (:func:`outboard_moments`, made on first use)
+    moments: tuple | None = None
 
 
 def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
@@ -232,6 +234,23 @@ def chain_kinematics(basis: ChainBasis, s: Symbols) -> ChainKinematics:
         Om.append(Omk)
         Omd.append(Omdk)
     return ChainKinematics(d, C, Gam, es, o, vo, ao, n, nd, ndd, Om, Omd, tip=p, tip_v=vp, exp=exps, theta=thetas)
+
+
+def outboard_moments(basis: ChainBasis, kin: ChainKinematics) -> tuple[dict[int, sp.Matrix], dict[int, sp.Expr]]:
+    """The outboard first moments S_k = sum_{j >= k} m_j (c_j - o_k) and masses m_k^out = sum_{j >= k} m_j,
+    k = 1..N + 1 (zero at N + 1), by S_k = m_k (c_k - o_k) + S_{k+1} + m_{k+1}^out (o_{k+1} - o_k); computed
+    once per derivation (gravity's lever arms and the composite bodies of the mass matrix share them)."""
+    if kin.moments is None:
+        d, N = kin.defs, basis.n
+        S: dict[int, sp.Matrix] = {N + 1: sp.zeros(3, 1)}
+        mout: dict[int, sp.Expr] = {N + 1: sp.S.Zero}
+        for k in range(N, 0, -1):
+            m = basis.body_inertia(k)[0]
+            arm = (kin.o[k + 1] - kin.o[k]) if k < N else sp.zeros(3, 1)
+            S[k] = d.vec(f"c.gS{k}", m * basis.body_length(k) / 2 * kin.n[k] + S[k + 1] + mout[k + 1] * arm)
+            mout[k] = m + mout[k + 1]
+        kin.moments = (S, mout)
+    return kin.moments
 
 
 @dataclass
@@ -348,20 +367,10 @@ class ChainLoadContext(LoadContext):
         return sp.Add(*[self._chain.body_inertia(k)[0] for k in range(self._chain.n + 1)])
 
     def _first_moments(self):
-        """(S_k, m_k^out) for k = 1..N and the shaft's first moment about A (the field's lever arms, O(N)):
-        S_k = sum_{j >= k} m_j (c_j - o_k) by S_k = m_k (c_k - o_k) + S_{k+1} + m_{k+1}^out (o_{k+1} - o_k)."""
+        """(S_k, m_k^out) for k = 1..N (:func:`outboard_moments`) and the shaft's first moment about A."""
         if "first_moments" not in self.cache:
             kin, b = self._kin, self._chain
-            d = kin.defs
-            S: dict[int, sp.Matrix] = {}
-            mout: dict[int, sp.Expr] = {b.n + 1: sp.S.Zero}
-            nxt = sp.zeros(3, 1)
-            for k in range(b.n, 0, -1):
-                m = b.body_inertia(k)[0]
-                arm = (kin.o[k + 1] - kin.o[k]) if k < b.n else sp.zeros(3, 1)
-                nxt = d.vec(f"c.gS{k}", m * b.body_length(k) / 2 * kin.n[k] + nxt + mout[k + 1] * arm)
-                S[k] = nxt
-                mout[k] = m + mout[k + 1]
+            S, mout = outboard_moments(b, kin)
             m0 = b.body_inertia(0)[0]
             total = S[1] + mout[1] * kin.o[1] + m0 * b.body_length(0) / 2 * sp.Matrix([1, 0, 0])
             self.cache["first_moments"] = (S, mout, total)

@@ -41,7 +41,7 @@ from typing import Any, cast
 import sympy as sp
 
 from ..spec.model import ModelSpec
-from .chain import ChainBasis, ChainLoadContext, chain_kinematics
+from .chain import ChainBasis, ChainLoadContext, chain_kinematics, outboard_moments
 from .virtual_work import DerivedModel, apply_loads, load_fields, model_symbols
 
 __all__ = ["derive_chain"]
@@ -62,13 +62,9 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
     e1 = sp.Matrix([1, 0, 0])
     half = sp.Rational(1, 2)
 
-    def inertia_of(k: int):
-        m, Ja, Jt = basis.body_inertia(k)
-        return m, Ja, Jt
-
     def body_terms(k: int, c, cd, cdd, Om, Omd, n):
         """(f_k, tau_k, kinetic energy) of body k from its centre's relative motion and its rotation."""
-        m, Ja, Jt = inertia_of(k)
+        m, Ja, Jt = basis.body_inertia(k)
         Acc = d.vec(f"c.A{k}", af + al.cross(c) + w.cross(w.cross(c)) + 2 * w.cross(cd) + cdd)
         W = d.vec(f"c.W{k}", w + Om)
         Wd = d.vec(f"c.Wd{k}", al + Omd + w.cross(Om))
@@ -136,7 +132,7 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
     for v_load in V_loads:
         V += v_load
     lam = inertia[:6, 0] - Q[:6, 0]
-    elastic_mass = chain_mass(basis, kin, cs)
+    elastic_mass = chain_mass(basis, kin)
     return DerivedModel(
         spec=spec,
         s=s,
@@ -161,13 +157,14 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
     )
 
 
-def chain_mass(basis: ChainBasis, kin, cs: list) -> sp.Matrix:
+def chain_mass(basis: ChainBasis, kin) -> sp.Matrix:
     r"""M_ff(q) (nf, nf) of the chain by composite bodies (Walker and Orin's composite-rigid-body
     algorithm, 1982; Featherstone 2008, ch. 6), from the partial velocities of the joints.
 
     The outboard composite of joint b about o_b has the mass m_b^c, the first moment
     S_b = sum_{k >= b} m_k (c_k - o_b) and the inertia I_b^c = sum_{k >= b} [J_k + m_k (rho.rho I - rho rho^T)],
-    rho = c_k - o_b, by the backward recursion with the parallel-axis shift to o_b. A rotation
+    rho = c_k - o_b (m_b^c and S_b from :func:`needlegen.symbolic.chain.outboard_moments`), I_b^c by the
+    backward recursion with the parallel-axis shift to o_b. A rotation
     column g (a column of Gamma) moves a point P outboard of its joint o by g x (P - o), a stretch
     column by e; for joints a <= b (r = o_b - o_a):
 
@@ -181,21 +178,18 @@ def chain_mass(basis: ChainBasis, kin, cs: list) -> sp.Matrix:
     N = basis.n
     nf = basis.nf
     I3 = sp.eye(3)
-    mc: dict[int, sp.Expr] = {N + 1: sp.S.Zero}
-    S: dict[int, sp.Matrix] = {N + 1: sp.zeros(3, 1)}
+    S, mc = outboard_moments(basis, kin)
     Ic: dict[int, sp.Matrix] = {N + 1: sp.zeros(3, 3)}
     for b in range(N, 0, -1):
         m, Ja, Jt = basis.body_inertia(b)
         n = kin.n[b]
-        dd = cs[b] - kin.o[b]
+        dd = basis.body_length(b) / 2 * n  # c_b - o_b
         r = (kin.o[b + 1] - kin.o[b]) if b < N else sp.zeros(3, 1)
         Sn, mn, In = S[b + 1], mc[b + 1], Ic[b + 1]
         Iraw = Jt * I3 + (Ja - Jt) * n * n.T + m * (dd.dot(dd) * I3 - dd * dd.T)
         Iraw += In + mn * (r.dot(r) * I3 - r * r.T) + 2 * r.dot(Sn) * I3 - r * Sn.T - Sn * r.T
         up = {(i, j): d.let(f"c.Ic{b}.{i}{j}", Iraw[i, j]) for i in range(3) for j in range(i, 3)}
         Ic[b] = sp.Matrix([[up[(min(i, j), max(i, j))] for j in range(3)] for i in range(3)])
-        S[b] = d.vec(f"c.Sc{b}", m * dd + Sn + mn * r)
-        mc[b] = m + mn
     Mff = sp.zeros(nf, nf)
     for b in range(1, N + 1):
         Gb = kin.Gamma[b]

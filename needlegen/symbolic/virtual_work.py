@@ -182,8 +182,8 @@ class DerivedModel:
     af: sp.Matrix | None = None
     #: the part of Q from the spec's own loads (beyond the standard ones)
     Q_own: sp.Matrix | None = None
-    #: a chain shaft's M_ff(q) by composite bodies and the stiffness dQ/dq of its standard (dead)
-    #: loads (for the step's iteration matrix)
+    #: a chain shaft's M_ff(q) by composite bodies and the geometric stiffness of the forces on its
+    #: bodies held fixed in f, its dead loads and inertia forces (for the step's iteration matrix)
     elastic_mass: sp.Matrix | None = None
     load_stiffness: sp.Matrix | None = None
 
