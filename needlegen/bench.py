@@ -29,6 +29,7 @@ __all__ = [
     "run_sensitivity_benchmark",
     "time_single_step",
     "time_batch_step",
+    "time_paper_step",
     "baseline_paper_fixed",
 ]
 
@@ -72,6 +73,33 @@ def time_batch_step(model, batches: int = 20) -> float:
             f()
 
     return _best(run) / (batches * nb) * 1e6
+
+
+def time_paper_step(model, F_B: float = 0.5, dt: float = 1e-3) -> tuple[float, float]:
+    """(microseconds per step, largest step residual) inside the compiled batch on the paper's load
+    step: from rest, the tip force F_B [N] stepped on at the batch's 11th step, then free oscillation
+    (model.layout batch_steps steps of dt [s], fixed base), so that the time includes every step a
+    load step makes harder (a chain shaft's refreshed Newton iterations)."""
+    from .runtime.model import identity_base
+
+    nb = int(model.layout["batch_steps"])
+    t_B = 10.5 * dt
+    p = model.parameters(F_B=F_B, t_B=t_B)
+    b = identity_base()
+    x0 = model.initial_state(0.0, np.zeros(model.nf), np.zeros(model.nf), b, p, np.zeros(3))
+    f = model.new_cfunction("batch")
+    f.set("t1", np.arange(1, nb + 1) * dt)
+    f.set("integ", (dt, 0.9))
+    f.set("b1", np.tile(b, nb))
+    f.set("p", p)
+
+    def run():
+        f.set("x", x0)
+        f()
+
+    us = _best(run) / nb * 1e6
+    Y = f.output("Y").reshape(nb, -1)  # column-major (ny, nb): one row per step
+    return us, float(np.max(Y[:, 9]))
 
 
 def baseline_paper_fixed(modes: int, t_end: float = 3.0):

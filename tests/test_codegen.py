@@ -165,6 +165,35 @@ def test_a_built_library_loads_on_a_machine_without_a_compiler(model_copy, monke
     assert m.library == built and m.natural_frequencies()[0] > 0
 
 
+@pytest.mark.parametrize("model_copy", ["ritz-n01"], indirect=True)
+def test_a_library_for_another_instruction_set_is_not_loaded_without_a_compiler(model_copy, monkeypatch):
+    """Built for x86-64-v3 where the CPU has it, the library is not handed to a machine without a compiler
+    whose CPU lacks it: none is found (the model says so), rather than one that would crash."""
+    from needlegen.store import build
+
+    built = ng.Model(model_copy).library
+    flags = json.loads(built.with_suffix(".json").read_text())["flags"]
+    assert flags == list(build.host_flags())
+    monkeypatch.delenv("CC", raising=False)
+    monkeypatch.setenv("PATH", str(model_copy))  # no compiler here
+    sha = _meta(model_copy)["c_sha256"]
+    assert build.find_library(model_copy, sha) == built
+    monkeypatch.setattr(build, "_cpu_has_v3", lambda: False)
+    expected = built if build.V3_FLAG not in flags else None
+    assert build.find_library(model_copy, sha) == expected
+
+
+def test_portable_builds_are_a_separate_library(monkeypatch):
+    """NEEDLEGEN_PORTABLE=1 builds for the baseline instruction set, under its own key."""
+    from needlegen.store import build
+
+    monkeypatch.setenv("NEEDLEGEN_PORTABLE", "1")
+    assert build.host_flags() == build.BASE_FLAGS
+    portable = build.library_key("a" * 64)
+    monkeypatch.delenv("NEEDLEGEN_PORTABLE")
+    assert (build.library_key("a" * 64) == portable) == (build.host_flags() == build.BASE_FLAGS)
+
+
 def _meta(model_dir: Path) -> dict:
     return json.loads((model_dir / "metadata.json").read_text())
 

@@ -1,8 +1,10 @@
-"""The rigid-finite-element shaft (basis "rfe"): beam theory, the elastica and an independent planar chain.
+"""The rigid-finite-element shaft (basis "rfe"): beam theory, the elastica and two independent formulations.
 
 Independent references written here: the elastica of the tip-loaded cantilever by shooting on
-theta'' = -(P / EI) cos(theta), and a planar rigid-segment chain in absolute angles with its mass
-matrix assembled from the segments' Jacobians (not the recursive 3D form of needlegen).
+theta'' = -(P / EI) cos(theta), a planar rigid-segment chain in absolute angles with its mass
+matrix assembled from the segments' Jacobians (not the recursive 3D form of needlegen), and a
+planar co-rotational beam (tests/corotational.py), a geometrically exact finite-element
+formulation of its own.
 """
 
 from __future__ import annotations
@@ -294,6 +296,94 @@ def test_dynamic_paper_case_against_an_independent_planar_chain(rfe):
         errs.append(np.max(np.abs(fz[1:] - fz_ref[1:])) / np.max(np.abs(fz_ref)))
     assert errs[1] < 1e-2
     assert errs[0] / errs[1] > 3.0
+
+
+def _beam(m, n: int):
+    from tests.corotational import CorotationalBeam
+
+    p = dict(zip(m.param_names, m.parameters()))
+    s = ng.section(p["Do"], p["Di"])
+    return CorotationalBeam(n, p["L"], p["E"] * s.A, p["E"] * s.I, p["rho"] * s.A, p["rho"] * s.I), p
+
+
+def _paper_case_on_the_beam(m, name: str, t_end: float, dt: float, n: int = 32):
+    """(t, tip z, Fz) of the paper case ``name`` on the co-rotational beam of ``n`` elements, from t = 0."""
+    beam, p = _beam(m, n)
+    tB, P = p["t_B"], p["F_B"]
+    w = 2 * np.pi * 2.0  # paper-moving: z_f = 0.2 sin(2 pi 2 t) m
+
+    def tip(t):  # the paper's step H(t - t_B) (1/2 at t_B)
+        return P if t > tB + 1e-12 else (P / 2 if abs(t - tB) <= 1e-12 else 0.0)
+
+    def base(t):
+        return -0.2 * w**2 * np.sin(w * t) if name == "paper-moving" else 0.0
+
+    t, _, z, F = beam.simulate(t_end, dt, tip, base, mu=p["mu"], kappa=p["kappa"], rho_inf=0.9, m_hub=p["m_h"])
+    return t, z, F
+
+
+def _loaded_hz(t: np.ndarray, z: np.ndarray) -> float:
+    """The mean frequency [Hz] of z(t) about its mean, from its upward zero crossings."""
+    zz = z - z.mean()
+    i = np.where((zz[:-1] < 0) & (zz[1:] >= 0))[0]
+    tc = t[i] - zz[i] * (t[i + 1] - t[i]) / (zz[i + 1] - zz[i])
+    return (len(tc) - 1) / (tc[-1] - tc[0])
+
+
+@pytest.mark.parametrize("name", ["paper-fixed", "paper-moving"])
+def test_paper_cases_against_a_corotational_beam(rfe, name):
+    """The seed paper's cases at 0.5 N (fixed base, and the base moving 0.2 sin(4 pi t) m along z):
+    tip z(t) and the reaction Fz(t) up to 40 ms after the load step (one loaded period; from t = 0 for
+    the moving base) against a planar co-rotational Euler-Bernoulli beam of 32 elements
+    (tests/corotational.py, an independent geometrically exact formulation), both by
+    generalised-alpha at dt = 5e-5 s. Second order in N; the tip within 1 % at N = 16 (0.4 %); Fz,
+    whose ripple is the higher modes', within 2.5 % at N = 16 (1.9 %), and the Richardson extrapolant
+    of N = 8 and 16 within 1 % of the beam: both formulations converge to the same motion."""
+    import dataclasses
+
+    from needlegen.simulation.cases import load_case
+
+    dt, t_end = 5e-5, 1.04
+    case = dataclasses.replace(load_case(name), t_end=t_end, dt=dt, output_dt=dt)
+    tc, zc, Fc = _paper_case_on_the_beam(rfe(8), name, t_end, dt)
+    t0 = 1.0 if name == "paper-fixed" else 0.0
+    errs, runs = [], []
+    for n in (4, 8, 16):
+        res = rfe(n).simulate(case)
+        sel = (res.t >= t0 - 1e-12) & (res.t > 0)
+        sel[np.argmin(np.abs(res.t - 1.0))] = False  # the step's half value at t_B itself
+        t = res.t[sel]
+        Fr, zr = np.interp(t, tc, Fc), np.interp(t, tc, zc)
+        runs.append((res.tip[sel, 2], res.F[sel, 2]))
+        errs.append(
+            (np.abs(res.tip[sel, 2] - zr).max() / np.abs(zr).max(), np.abs(res.F[sel, 2] - Fr).max() / np.abs(Fr).max())
+        )
+    errs_a = np.array(errs)
+    assert (errs_a[:-1] / errs_a[1:] > 3.0).all(), errs  # second order in N, tip and Fz
+    assert errs_a[2, 0] < 1e-2 and errs_a[2, 1] < 2.5e-2, errs
+    F_ex = (4 * runs[2][1] - runs[1][1]) / 3
+    assert np.abs(F_ex - Fr).max() / np.abs(Fr).max() < 1e-2
+
+
+def test_loaded_oscillation_frequency_against_a_corotational_beam(rfe):
+    """The frequency of the free oscillation after the paper's load step (0.3 s, from the tip's zero
+    crossings about its mean) on rfe against the co-rotational beam of 32 elements at dt = 1e-4 s
+    (28.07 Hz, as the linearised elastica): within 0.5 % at N = 8 (0.4 %), second order."""
+    import dataclasses
+
+    from needlegen.simulation.cases import load_case
+
+    dt = 1e-4
+    tc, zc, _ = _paper_case_on_the_beam(rfe(8), "paper-fixed", 1.3, dt)
+    sel = tc >= 1.05
+    f_ref = _loaded_hz(tc[sel], zc[sel])
+    errs = []
+    for n in (4, 8):
+        res = rfe(n).simulate(dataclasses.replace(load_case("paper-fixed"), t_end=1.3, dt=dt))
+        sel = res.t >= 1.05
+        errs.append(_loaded_hz(res.t[sel], res.tip[sel, 2]) / f_ref - 1)
+    assert abs(errs[1]) < 5e-3, errs
+    assert 3.0 < errs[0] / errs[1] < 5.0, errs
 
 
 def linearised_elastica_hz(P: float, rhoA: float, EI: float, L: float, f_lo: float, f_hi: float) -> float:

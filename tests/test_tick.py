@@ -59,8 +59,10 @@ def test_a_generalised_alpha_tick_is_its_substeps(model4, interpolate):
             f()
             f.set("x", f.output("x1"))
         b_prev, u_prev = b1, u1
-        np.testing.assert_allclose(st.x, f.output("x1"), rtol=1e-12, atol=1e-15)
-        np.testing.assert_allclose(y, f.output("y1"), rtol=1e-12, atol=1e-15)
+        # to rounding: the library's interpolation may fuse b0 + s (b1 - b0) into one multiply-add
+        # (x86-64-v3 builds), 1 ulp from numpy's, which 35 substeps carry to a few 1e-12
+        np.testing.assert_allclose(st.x, f.output("x1"), rtol=1e-10, atol=1e-15)
+        np.testing.assert_allclose(y, f.output("y1"), rtol=1e-10, atol=1e-15)
     assert st.k == 5 * k
     assert st.t == pytest.approx(5 * k * h, rel=1e-15)
 

@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5b05ff9ce23fe92c9478c2e13499862039b3a26f8707cc60affb626cfc2a9617\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"30b1d7b073cf941c54b2980444de006d2bc057a09f053b901ec9bf5d292031ff\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }

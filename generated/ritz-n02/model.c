@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1640e61562bba1fae0627888ed05847be73c26652abd282689d9b9ecdb82cba8\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"12b6b9b910354238a81253f8113f5566f3887d9888fe0992b7303d93276783c7\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }

@@ -10556,4 +10556,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5af5e2db9dfe943ac264f50b9f3dd0369fb8975f6de1db0e53b8377fe7b0ab83\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"58abe6b7c97f55dddca77167da0d8a01826d95d2f3d86f23648645bf20f81833\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }

@@ -189,12 +189,24 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         solver = spec.shaft.linear_solver(int(S_pattern.nnz()))
 
     # explicit ODE (reference path): qdd = -Mff^-1 r(qdd = 0) since r is affine in qdd
-    Mee = ca.jacobian(r, qdd)
     r0 = ca.substitute(r, qdd, ca.DM.zeros(nf))
     ode_in, ode_names = [t, q, qd, b, p, u, *zm_in], ["t", "q", "qd", "b", "p", "u", *zm_names]
+    if chain:  # M_ff by composite bodies (symmetric), less what loads of their own add in qdd
+        dQ = ca.jacobian(out["Q"][6:], qdd)
+        Mee = ca.reshape(out["Mcb"], nf, nf) - dQ
+        symmetric_mass = dQ.nnz() == 0
+    else:
+        Mee = ca.jacobian(r, qdd)
+        symmetric_mass = False
     if solver == "lu":
-        acc = -lu_solve(Mee, r0)
-        ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
+        if chain and nf > CHAIN_UNROLLED:  # CasADi's generated LDL^T (or QR) loops: O(nf^2) code, not O(nf^3)
+            mx_ode = [ca.MX.sym(nm, *v.shape) for nm, v in zip(ode_names, ode_in)]
+            Mm, r0m = ca.Function("ode_parts", ode_in, [Mee, r0])(*mx_ode)
+            acc_m = -ca.solve(Mm, r0m, "ldl" if symmetric_mass else "qr")
+            ode_f = ca.Function("ode", mx_ode, [acc_m], ode_names, ["qdd"])
+        else:
+            acc = -lu_back(lu_factor(Mee, symmetric=symmetric_mass), r0)
+            ode_f = _cse(ca.Function("ode", ode_in, [acc], ode_names, ["qdd"]))
         fns.append(ode_f)
         # d qdd / d(q, qd) = -Mff^-1 dr/d(q, qd): a dense result; one generated sparse QR with 2 nf
         # right-hand sides instead of differentiating the unrolled elimination
@@ -304,7 +316,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
             # relative residual: against the sizes of the inertia rows, the springs and the loads (the
             # matrices of the iteration are not formed at the new state)
             sizes = ca.Function("sizes", elastic_in, [ca.norm_1(out["r"] - out["Kq"]) + ca.norm_1(out["Kq"])])
-            Kd = ca.reshape(out["K"], nf, nf)
+            Kd = ca.sparsify(ca.reshape(out["K"], nf, nf))  # the joints' springs: diagonal
             scale = sizes(t1, q1, v1, qs, b1, p, u1) + 1e-12 * ca.norm_inf(Kd) * p[s_index(s, "L")] + 1e-300
         else:
             jq1, jv1, ja1 = Jfun(q1, v1, qs)
@@ -331,14 +343,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
 
     names_in = ["x", "t1", "integ", "b1", "p", "u1"]
     if chain and not stateful:
-        # simplified Newton: the iteration matrix at the predictor, factored once, and the exact residual
-        ins = [x, t1, integ, b1, p, u1]
-        qdd1 = guess
-        fac = lu_factor(iteration(*ins, qdd1)[0], symmetric=not spec.loads)
-        for _ in range(iters):
-            qdd1 = qdd1 - lu_back(fac, iteration(*ins, qdd1)[1])
-        x1, y1 = ca.cse(finish(*ins, qdd1))
-        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+        step = _chain_step([x, t1, integ, b1, p, u1], guess, iteration, finish, iters, not spec.newton_iterations, spec)
     elif solver in ("symbolic", "lu"):
         ins = [x, t1, integ, b1, p, u1]
         qdd1 = guess
@@ -505,8 +510,73 @@ def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]
     return out
 
 
-#: simplified-Newton updates of a chain shaft's step (``newton_iterations`` = 0)
-CHAIN_ITERATIONS = 4
+#: simplified-Newton updates of a chain shaft's step (``newton_iterations`` = 0), and how many more it
+#: makes, from an iteration matrix formed again, when its relative residual is then above CHAIN_TOL
+CHAIN_ITERATIONS = 3
+CHAIN_REFRESH = 3
+CHAIN_TOL = 1e-8
+#: the largest chain (elastic coordinates) whose eliminations are unrolled into straight-line code;
+#: larger ones use CasADi's generated factorisation loops (the unrolled code grows as nf^3)
+CHAIN_UNROLLED = 24
+
+
+def _chain_step(ins: list, guess, iteration: ca.Function, finish: ca.Function, iters: int, refresh: bool, spec):
+    r"""The step of a chain shaft by simplified Newton: the iteration matrix (``iteration``) at the
+    predictor, factored once (symmetric elimination without loads of its own), ``iters`` updates
+    with the exact residual, then ``finish`` (the new state, the outputs and the relative residual
+    y[9] at the new state).
+
+    The step calls three generated functions: ``chain_start`` (the matrix, its factors and the first
+    update, which share the predictor's kinematics), ``chain_update`` (a residual and a back
+    substitution) once per further update, and ``chain_finish``. As fast as one straight-line
+    function of all updates (9.6 us for N = 8 either way, benchmarks/README.md), with a third less code
+    to compile, and the refresh below reuses them.
+
+    With ``refresh`` (the default ``newton_iterations`` = 0) the step checks that residual: above
+    :data:`CHAIN_TOL` (after the paper's load step at dt = 1 ms, about one step in ten for a few
+    hundred steps) it forms and factors the iteration matrix again at the iterate reached and makes
+    :data:`CHAIN_REFRESH` more updates. The branch is a run-time switch in the generated code
+    (CasADi's ``Function.conditional``), so the usual step pays only for ``iters`` updates; a fixed
+    ``newton_iterations`` gives a step of fixed cost (hard real time) without the check."""
+    names_in = ["x", "t1", "integ", "b1", "p", "u1"]
+    n = guess.size1()
+    symmetric = not spec.loads
+    qa = ca.SX.sym("qdd", n)
+    S, res = iteration(*ins, qa)
+    done = _cse(ca.Function("chain_finish", [*ins, qa], list(finish(*ins, qa))))
+    first_guess = ca.Function("chain_guess", [ins[0]], [guess])
+    if n <= CHAIN_UNROLLED:
+        fac = lu_factor(S, symmetric=symmetric)
+        Fv = ca.SX.sym("factors", len(fac.entries()))
+        start = _cse(ca.Function("chain_start", [*ins, qa], [ca.vertcat(*fac.entries()), qa - lu_back(fac, res)]))
+        upd = _cse(ca.Function("chain_update", [*ins, qa, Fv], [qa - lu_back(fac.like(Fv), iteration(*ins, qa)[1])]))
+
+        def solve(mx: list, at, updates: int):
+            factors, qdd = start(*mx, at)
+            for _ in range(updates - 1):
+                qdd = upd(*mx, qdd, factors)
+            return (*done(*mx, qdd), qdd)
+
+    else:  # a large chain: the matrix factored by CasADi's generated loops at each update (O(n^2) code)
+        matrix = _cse(ca.Function("chain_matrix", [*ins, qa], [S]))
+        residual = _cse(ca.Function("chain_residual", [*ins, qa], [res]))
+
+        def solve(mx: list, at, updates: int):
+            Sm, qdd = matrix(*mx, at), at
+            for _ in range(updates):
+                qdd = qdd - ca.solve(Sm, residual(*mx, qdd), "ldl" if symmetric else "qr")
+            return (*done(*mx, qdd), qdd)
+
+    mx = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names_in, ins)]
+    X1, Y1, Q1 = solve(mx, first_guess(mx[0]), iters)
+    if refresh:
+        ma = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names_in, ins)]
+        xa, ya, qq = ca.MX.sym("x1", X1.sparsity()), ca.MX.sym("y1", Y1.sparsity()), ca.MX.sym("qdd", n)
+        again = ca.Function("chain_refresh", [*ma, xa, ya, qq], list(solve(ma, qq, CHAIN_REFRESH)[:2]))
+        keep = ca.Function("chain_keep", [*ma, xa, ya, qq], [xa, ya])
+        branch = ca.Function.conditional("chain_branch", [keep], again)
+        X1, Y1 = branch(Y1[9] > CHAIN_TOL, *mx, X1, Y1, Q1)
+    return ca.Function("step", mx, [X1, Y1], names_in, ["x1", "y1"])
 
 
 def _chain_iteration_parts(out: dict, q, qd, nf: int) -> list:
@@ -538,8 +608,8 @@ def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:
         M = d lhs / d zdd,   h = lhs(zdd = 0),   lambda = lhs[0:6] - Q[0:6],
         r = lhs[6:] - Q[6:] + mu M_ff qd + K (q + kappa qd)   (C = mu M_ff + kappa K),
 
-    M_ff qd as the directional derivative of the rows in qdd along qd (one forward sweep of the
-    recursion); a_f = A^T Rdd is substituted last (M and h do not depend on it)."""
+    the damping's mu M_ff qd as the rows at the elastic accelerations qdd + mu qd (no extra
+    sweep of the recursion); a_f = A^T Rdd is substituted last (M and h do not depend on it)."""
     lhs, Q = out["lhs"], out["Q"]
     Kff = ca.reshape(out["K"], nf, nf)
     mu, kappa = p[s_index(s, "mu")], p[s_index(s, "kappa")]
@@ -548,7 +618,9 @@ def _chain_rows(out: dict, af, q, qd, qdd, b, p, s, nf: int) -> dict:
     Mf = ca.jacobian(lhs, acc)
     h = ca.substitute(lhs, acc, ca.DM.zeros(acc.shape))
     Kq = Kff @ (q + kappa * qd)
-    r = lhs[6:] - Q[6:] + mu * ca.jtimes(lhs[6:], qdd, qd) + Kq
+    # mu M_ff qd at no cost: the rows are affine in qdd, so the elastic rows at qdd + mu qd are
+    # (M zdd + h)[6:] + mu M_ff qd (the reaction rows keep qdd: the damping acts between the joints)
+    r = ca.substitute(lhs[6:], qdd, qdd + mu * qd) - Q[6:] + Kq
     lam = lhs[:6] - Q[:6]
     F, M = A @ lam[:3], A @ lam[3:]
     r, F, M, Kgeo = ca.substitute([r, F, M, out["Kgeo"]], [af], [A.T @ b[18:21]])

@@ -49,6 +49,18 @@ class LUFactors:
     def __init__(self, n: int, ops: list, rows: list, inv: list):
         self.n, self.ops, self.rows, self.inv = n, ops, rows, inv
 
+    def entries(self) -> list:
+        """The factors as one list: the multipliers, the rows of U, the pivots' inverses."""
+        return [f for _, _, f in self.ops] + [v for row in self.rows for v in row.values()] + list(self.inv)
+
+    def like(self, values) -> LUFactors:
+        """Factors of the same structure holding ``values`` (a vector in the order of :meth:`entries`),
+        e.g. symbols standing for the output of a separate factorisation function."""
+        it = iter(values[i] for i in range(values.numel()))
+        ops = [(i, k, next(it)) for i, k, _ in self.ops]
+        rows = [{j: next(it) for j in row} for row in self.rows]
+        return LUFactors(self.n, ops, rows, [next(it) for _ in self.inv])
+
 
 def lu_factor(S: ca.SX, symmetric: bool = False) -> LUFactors:
     """Symbolic LU of S without pivoting (see :func:`lu_solve`); reuse it for many right-hand sides.

@@ -5,6 +5,14 @@ sources, the compiler (its path and ``--version`` line), the flags and the CasAD
 (``build/libmodel-<key16>.so``), so a library is only ever loaded for the exact source,
 compiler and flags it was built with. Compilation writes to a temporary folder; the library is
 renamed into place.
+
+Flags: ``-fPIC`` and, on an x86-64 CPU that has the x86-64-v3 instruction set (AVX2, FMA, BMI1/2,
+F16C, LZCNT, MOVBE: Intel Haswell and AMD Excavator on) with a compiler that knows the level
+(gcc >= 11, clang >= 12), ``-march=x86-64-v3``: the straight-line step code runs about 30 %
+faster with three-operand AVX instructions and fused multiply-adds (benchmarks/README.md). The
+level is part of the library's key, so a models root shared by machines of different CPUs holds
+one library per level and none is loaded where its instructions are missing. ``NEEDLEGEN_PORTABLE=1``
+builds for the baseline x86-64 instead (a library to copy to unknown machines).
 """
 
 from __future__ import annotations
@@ -13,6 +21,7 @@ import functools
 import hashlib
 import json
 import os
+import platform
 import shlex
 import shutil
 import subprocess
@@ -23,7 +32,8 @@ from ..errors import CompilerError, CorruptModelError
 from .hashing import C_FILES, sources_digest
 
 __all__ = [
-    "DEFAULT_FLAGS",
+    "BASE_FLAGS",
+    "host_flags",
     "find_compiler",
     "compiler_identity",
     "library_key",
@@ -33,7 +43,61 @@ __all__ = [
     "verify_library",
 ]
 
-DEFAULT_FLAGS = ("-fPIC",)
+#: the flags of every build; :func:`host_flags` adds the CPU's instruction-set level
+BASE_FLAGS = ("-fPIC",)
+#: what the x86-64-v3 level needs of the CPU (Linux /proc/cpuinfo names; LZCNT is "abm")
+X86_64_V3 = frozenset({"avx", "avx2", "bmi1", "bmi2", "f16c", "fma", "abm", "movbe", "xsave"})
+
+
+#: the instruction-set flag of the x86-64-v3 build
+V3_FLAG = "-march=x86-64-v3"
+
+
+def host_flags() -> tuple[str, ...]:
+    """The flags libraries are built with on this machine: :data:`BASE_FLAGS`, plus
+    ``-march=x86-64-v3`` where the CPU and the compiler have it and ``NEEDLEGEN_PORTABLE`` is not set
+    (module docstring)."""
+    if os.environ.get("NEEDLEGEN_PORTABLE", "").strip() not in ("", "0") or not _cpu_has_v3():
+        return BASE_FLAGS
+    return BASE_FLAGS + _isa_flags(tuple(_compiler_or_none()))
+
+
+def _compiler_or_none() -> list[str]:
+    try:
+        return find_compiler()
+    except CompilerError:
+        return []
+
+
+def _cpu_flags() -> frozenset[str]:
+    """The CPU's feature flags (Linux); empty where /proc/cpuinfo is not there."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return frozenset()
+    for line in text.splitlines():
+        if line.startswith("flags"):
+            return frozenset(line.split(":", 1)[1].split())
+    return frozenset()
+
+
+@functools.cache
+def _cpu_has_v3() -> bool:
+    """Whether this CPU runs x86-64-v3 code (an x86-64 machine with the flags of :data:`X86_64_V3`)."""
+    return platform.machine().lower() in ("x86_64", "amd64") and X86_64_V3 <= _cpu_flags()
+
+
+@functools.cache
+def _isa_flags(cc: tuple[str, ...]) -> tuple[str, ...]:
+    """(V3_FLAG,) where the compiler ``cc`` accepts it, else ()."""
+    if not cc:
+        return ()
+    cmd = [*cc, V3_FLAG, "-x", "c", "-c", "-", "-o", os.devnull]
+    try:
+        ok = subprocess.run(cmd, input="int f(void) { return 0; }\n", capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.SubprocessError):
+        return ()
+    return (V3_FLAG,) if ok.returncode == 0 else ()
 
 
 def find_compiler() -> list[str]:
@@ -73,9 +137,12 @@ def compiler_identity() -> str:
         return ""
 
 
-def library_key(c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> str:
-    """sha256 over the C digest, the compiler, the flags (per file and common) and the CasADi version."""
+def library_key(c_sha256: str, flags: tuple[str, ...] | None = None) -> str:
+    """sha256 over the C digest, the compiler, the flags (per file and common; default
+    :func:`host_flags`) and the CasADi version."""
     import casadi as ca
+
+    flags = host_flags() if flags is None else flags
 
     h = hashlib.sha256()
     parts = [c_sha256, compiler_identity(), shlex.join(flags), repr(sorted(C_FILES.items())), ca.__version__]
@@ -84,33 +151,41 @@ def library_key(c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> str:
     return h.hexdigest()
 
 
-def library_path(model_dir: Path, c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path:
+def library_path(model_dir: Path, c_sha256: str, flags: tuple[str, ...] | None = None) -> Path:
     """Where the library of these sources, this compiler and these flags lives."""
     return Path(model_dir) / "build" / f"libmodel-{library_key(c_sha256, flags)[:16]}.so"
 
 
-def find_library(model_dir: Path, c_sha256: str, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path | None:
-    """The library to load for these sources: the one of this compiler and flags; on a machine
-    without a compiler (a deployed model), one built elsewhere from the same C sources with the
-    same flags and CasADi version (its record, ``libmodel-<key>.json``, says so); else None."""
+def find_library(model_dir: Path, c_sha256: str, flags: tuple[str, ...] | None = None) -> Path | None:
+    """The library to load for these sources: the one of this compiler and flags (default
+    :func:`host_flags`); on a machine without a compiler (a deployed model), one built elsewhere
+    from the same C sources and CasADi version with those flags or, by default, with flags this
+    CPU can run (its record, ``libmodel-<key>.json``, says so; the x86-64-v3 build first); else None."""
     import casadi as ca
 
     exact = library_path(model_dir, c_sha256, flags)
     if exact.exists() or compiler_identity():
         return exact if exact.exists() else None
+    if flags is not None:
+        runnable = [list(flags)]
+    else:
+        runnable = [list(BASE_FLAGS)]
+        if _cpu_has_v3() and os.environ.get("NEEDLEGEN_PORTABLE", "").strip() in ("", "0"):
+            runnable.insert(0, [*BASE_FLAGS, V3_FLAG])
+    found: dict[int, Path] = {}
     for rec in sorted((Path(model_dir) / "build").glob("libmodel-*.json")):
         try:
             info = json.loads(rec.read_text())
         except (OSError, ValueError):
             continue
         lib = rec.with_suffix(".so")
-        same = (info.get("c_sha256"), info.get("flags"), info.get("casadi")) == (c_sha256, list(flags), ca.__version__)
-        if same and lib.exists():
-            return lib
-    return None
+        same = (info.get("c_sha256"), info.get("casadi")) == (c_sha256, ca.__version__)
+        if same and info.get("flags") in runnable and lib.exists():
+            found.setdefault(runnable.index(info["flags"]), lib)
+    return found[min(found)] if found else None
 
 
-def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str, ...] = DEFAULT_FLAGS) -> Path:
+def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str, ...] | None = None) -> Path:
     """Compile the model's C files (in parallel) and link them; return the library path.
 
     Raises :class:`CompilerError` with the compiler's message; nothing is left in build/ on failure.
@@ -123,6 +198,7 @@ def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str
             "regenerate the model with `needlegen generate ... --force`"
         )
     cc = find_compiler()
+    flags = host_flags() if flags is None else flags
     out = library_path(model_dir, sha, flags)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmpdir = Path(tempfile.mkdtemp(prefix=".tmp-build-", dir=out.parent))
