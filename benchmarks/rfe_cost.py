@@ -1,14 +1,17 @@
 """Cost and accuracy of the rigid-finite-element shaft against the linear shafts, side by side in one run.
 
     python benchmarks/rfe_cost.py                    # rfe 4 8 16 against fem 1 2 4 8 and ritz 4
+    python benchmarks/rfe_cost.py --rfe 4 8 16 32 --portable --rounds 3
     python benchmarks/rfe_cost.py --rfe 4 8 --fem 2 8
 
-For each model: microseconds per step inside the compiled batch (best of 5 after a warm-up,
-dt = 1 ms): at rest (:func:`needlegen.bench.time_batch_step`) and through the paper's 0.5 N load
-step and the oscillation after it (:func:`needlegen.bench.time_paper_step`, which includes the
-steps where a chain shaft refreshes its Newton iteration; with the largest relative residual of
-those steps); with ``--portable`` also at rest for a library built for the baseline x86-64
-(``NEEDLEGEN_PORTABLE=1``) beside the default x86-64-v3 one; the C size, and its accuracy
+For each model: microseconds per step inside the compiled batch (each timing the best of 5 after
+a warm-up, and the best of ``--rounds`` rounds over all models in turn, so that a slow phase of a
+shared machine does not fall on one model only): at rest (:func:`needlegen.bench.time_batch_step`,
+dt = 1e-4 s) and through the paper's 0.5 N load step at dt = 1 ms and the oscillation after it
+(:func:`needlegen.bench.time_paper_step`, which includes the steps where a chain shaft refreshes
+its Newton iteration; with the largest relative residual of those steps); with ``--portable``
+also at rest for a library built for the baseline x86-64 (``NEEDLEGEN_PORTABLE=1``) beside the
+default x86-64-v3 one; the C size, and its accuracy
 
 - at 0.05 N (linear regime): the static tip deflection against P L^3 / (3 EI) and the first
   bending frequency against Euler-Bernoulli;
@@ -44,6 +47,7 @@ def main() -> None:
     ap.add_argument("--fem", type=int, nargs="+", default=[1, 2, 4, 8])
     ap.add_argument("--ritz", type=int, nargs="+", default=[4])
     ap.add_argument("--portable", action="store_true", help="also time a baseline-x86-64 build of each model")
+    ap.add_argument("--rounds", type=int, default=3, help="rounds of timings over all models (best kept)")
     args = ap.parse_args()
     s = ng.section(1.27e-3, 0.84e-3)
     rhoA, EI, L = 8000.0 * s.A, 193e9 * s.I, 0.2
@@ -59,15 +63,23 @@ def main() -> None:
     cols = ("model", "nf", "rest us", "paper us", "max res", "portable", "C kB")
     cols += ("tip 0.05N", "f1 0.05N", "tip 0.5N", "f1 0.5N")
     print(" ".join(f"{c:>{w}}" for c, w in zip(cols, (10, 4, 8, 8, 8, 8, 7, 10, 9, 9, 9))))
+    loaded, portable = [], []
     for basis, kw in models:
-        portable = float("nan")
         if args.portable:
             os.environ["NEEDLEGEN_PORTABLE"] = "1"
-            portable = time_batch_step(ng.load(basis=basis, **kw))
+            portable.append(ng.load(basis=basis, **kw))
             del os.environ["NEEDLEGEN_PORTABLE"]
-        m = ng.load(basis=basis, **kw)
-        us = time_batch_step(m)
-        paper_us, res = time_paper_step(m)
+        loaded.append(ng.load(basis=basis, **kw))
+    nan = float("nan")
+    times = [[np.inf, np.inf, nan, np.inf if args.portable else nan] for _ in models]
+    for _ in range(args.rounds):
+        for i, m in enumerate(loaded):
+            paper, res = time_paper_step(m)
+            t = times[i]
+            t[0], t[1], t[2] = min(t[0], time_batch_step(m)), min(t[1], paper), res
+            if args.portable:
+                t[3] = min(t[3], time_batch_step(portable[i]))
+    for m, (us, paper_us, res, portable_us) in zip(loaded, times):
         kb = sum(f.stat().st_size for f in Path(m.path).glob("model*.c")) / 1000
         small = m.tip(m.static_deflection(u=(0.0, 0.0, 0.05)))[2] / (0.05 * L**3 / (3 * EI)) - 1
         f_small = min(md.f_hz for md in ng.tangent_modes(m, ng.equilibrium(m, case, params={"F_B": 0.05})))
@@ -75,7 +87,7 @@ def main() -> None:
         modes = ng.tangent_modes(m, ng.equilibrium(m, case))
         f_big = next(md.f_hz for md in modes if md.family in ("bending-z", "bending"))
         print(
-            f"{m.model_id:>10} {m.nf:4d} {us:8.2f} {paper_us:8.2f} {res:8.1e} {portable:8.2f} {kb:7.0f} "
+            f"{m.model_id:>10} {m.nf:4d} {us:8.2f} {paper_us:8.2f} {res:8.1e} {portable_us:8.2f} {kb:7.0f} "
             f"{small:10.1e} {f_small / f_eb - 1:9.1e} {big:9.1e} {f_big / f_loaded - 1:9.1e}"
         )
 

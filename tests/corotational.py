@@ -114,6 +114,8 @@ class CorotationalBeam:
                 u += du
                 if np.linalg.norm(du) < 1e-14 * self.L:
                     break
+            else:
+                raise RuntimeError(f"no static equilibrium at {Fz * k / steps} N in 50 iterations")
         return u
 
     # ------------------------------------------------------------------ dynamics
@@ -166,6 +168,8 @@ class CorotationalBeam:
                 u1 += du
                 if np.max(np.abs(du)) < 1e-12 * self.L:
                     break
+            else:
+                raise RuntimeError(f"Newton did not converge at t = {t} s")
             acc1 = (u1 - u - dt * v - dt**2 * (0.5 - bet) * acc) / (bet * dt**2)
             v = v + dt * ((1 - gam) * acc + gam * acc1)
             a = ((1 - am) * acc1 + am * acc - af * a) / (1 - af)

@@ -184,14 +184,20 @@ def test_a_library_for_another_instruction_set_is_not_loaded_without_a_compiler(
 
 
 def test_portable_builds_are_a_separate_library(monkeypatch):
-    """NEEDLEGEN_PORTABLE=1 builds for the baseline instruction set, under its own key."""
+    """NEEDLEGEN_PORTABLE=1 builds for the baseline instruction set (on x86-64 named explicitly,
+    whatever the compiler's default), under its own key."""
+    import platform
+
     from needlegen.store import build
 
     monkeypatch.setenv("NEEDLEGEN_PORTABLE", "1")
-    assert build.host_flags() == build.BASE_FLAGS
+    portable_flags = build.host_flags()
+    assert build.V3_FLAG not in portable_flags
+    if platform.machine().lower() in ("x86_64", "amd64"):
+        assert portable_flags == (*build.BASE_FLAGS, *build.X86_64_FLAGS)
     portable = build.library_key("a" * 64)
     monkeypatch.delenv("NEEDLEGEN_PORTABLE")
-    assert (build.library_key("a" * 64) == portable) == (build.host_flags() == build.BASE_FLAGS)
+    assert (build.library_key("a" * 64) == portable) == (build.host_flags() == portable_flags)
 
 
 def _meta(model_dir: Path) -> dict:

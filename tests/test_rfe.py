@@ -334,18 +334,19 @@ def _loaded_hz(t: np.ndarray, z: np.ndarray) -> float:
 def test_paper_cases_against_a_corotational_beam(rfe, name):
     """The seed paper's cases at 0.5 N (fixed base, and the base moving 0.2 sin(4 pi t) m along z):
     tip z(t) and the reaction Fz(t) up to 40 ms after the load step (one loaded period; from t = 0 for
-    the moving base) against a planar co-rotational Euler-Bernoulli beam of 32 elements
+    the moving base) against a planar co-rotational Euler-Bernoulli beam of 48 elements
     (tests/corotational.py, an independent geometrically exact formulation), both by
-    generalised-alpha at dt = 5e-5 s. Second order in N; the tip within 1 % at N = 16 (0.4 %); Fz,
-    whose ripple is the higher modes', within 2.5 % at N = 16 (1.9 %), and the Richardson extrapolant
-    of N = 8 and 16 within 1 % of the beam: both formulations converge to the same motion."""
+    generalised-alpha at dt = 5e-5 s. Second order in N (ratios 3.4 to 3.8); the tip within 1 % at
+    N = 16 (0.36 %); Fz, whose ripple is the higher modes', within 2.5 % at N = 16 (2.0 %), and the
+    Richardson extrapolant of N = 8 and 16 within 1 % of the beam (0.55 %): both formulations
+    converge to the same motion."""
     import dataclasses
 
     from needlegen.simulation.cases import load_case
 
     dt, t_end = 5e-5, 1.04
     case = dataclasses.replace(load_case(name), t_end=t_end, dt=dt, output_dt=dt)
-    tc, zc, Fc = _paper_case_on_the_beam(rfe(8), name, t_end, dt)
+    tc, zc, Fc = _paper_case_on_the_beam(rfe(8), name, t_end, dt, n=48)
     t0 = 1.0 if name == "paper-fixed" else 0.0
     errs, runs = [], []
     for n in (4, 8, 16):
@@ -494,7 +495,7 @@ def test_sensitivities_of_the_chain_against_finite_differences(rfe):
             ex = res.sens[col][name]
             err = np.max(np.abs(ex - fd)) / np.max(np.abs(fd))
             # the sensitivities are those of the converged step; the simulations' simplified Newton
-            # leaves a relative residual up to 5e-7 at the load step (1.0e-5 and 1.5e-5 for Fz on rfe-e04)
+            # leaves a relative residual up to 1e-8 (CHAIN_TOL) at the load step
             assert err <= 5e-5, (col, name)
 
 
@@ -509,6 +510,43 @@ def test_static_far_beyond_the_paper_load_finds_the_stable_branch(rfe):
     eq = ng.equilibrium(m, load_case("paper-fixed"), params={"F_B": 5.0})
     assert eq.tip[2] / zB - 1 == pytest.approx(0.0, abs=1e-2)
     assert (0.2 + eq.tip[0]) / xB - 1 == pytest.approx(0.0, abs=1e-2)
+
+
+def test_the_step_refreshes_its_newton_matrix_where_three_updates_are_not_enough(rfe):
+    """paper-fixed at 0.5 N and dt = 1 ms on rfe-e04: three fixed simplified-Newton updates leave a
+    relative residual above 1e-8 after the load step; the default step (three, then a refreshed
+    matrix and five more where needed) keeps every step at or below 1e-8 and matches eight fixed
+    updates."""
+    from needlegen.codegen.functions import CHAIN_TOL
+    from needlegen.shafts import make_shaft
+
+    case = ng.Case(name="step", t_end=1.5, dt=1e-3, output_dt=1e-3)
+    runs = {}
+    for iters in (0, 3, 8):
+        spec = ng.ModelSpec(shaft=make_shaft("rfe", elements=4), newton_iterations=iters)
+        runs[iters] = (rfe(4) if iters == 0 else ng.load(spec)).simulate(case)
+    assert runs[3].info["max_residual"] > 10 * CHAIN_TOL
+    assert runs[0].info["max_residual"] <= CHAIN_TOL
+    assert np.abs(runs[0].F - runs[8].F).max() < 1e-6 * np.abs(runs[8].F).max()
+
+
+def test_a_large_chain_steps_with_generated_factorisation_loops():
+    """N = 9 (27 coordinates, above CHAIN_UNROLLED): the step and the ODE factor with CasADi's loops;
+    at 0.5 N every step converges to 1e-8 and the ODE's accelerations zero the residual (to rounding)."""
+    from needlegen.codegen.functions import CHAIN_TOL, CHAIN_UNROLLED
+    from needlegen.runtime.model import identity_base
+
+    m = ng.load(basis="rfe", elements=9)
+    assert m.nf > CHAIN_UNROLLED
+    res = m.simulate(ng.Case(name="step", t_end=1.3, dt=1e-3, output_dt=1e-3))
+    assert res.info["max_residual"] <= CHAIN_TOL and np.isfinite(res.F).all()
+    p, b = m.parameters(), identity_base()
+    rng = np.random.default_rng(3)
+    q, qd = 0.05 * rng.standard_normal(m.nf), 0.5 * rng.standard_normal(m.nf)
+    qdd = m._call("ode", 0.2, q, qd, b, p, np.zeros(3))[0].ravel()
+    r = m._call("residual", 0.2, q, qd, qdd, b, p, np.zeros(3))[0].ravel()
+    r0 = m._call("residual", 0.2, q, qd, np.zeros(m.nf), b, p, np.zeros(3))[0].ravel()
+    assert np.abs(r).max() < 1e-9 * np.abs(r0).max()  # 9e-12 measured: rounding times the mass's condition
 
 
 def test_an_unconverged_step_says_so_and_names_the_fix(models_root):

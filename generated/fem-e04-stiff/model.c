@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c533cd966ae1e644f8df853d0ffaf9be517896d8334d6909fc805e674ff77f0b\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2b0328523670238c1bc5297fb77d1a56e5b8f66198510da435014b3d6fbeaf37\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"610bd1dffce11cbb7ebd7522a875969f49f0bb6c1cfdcde2df2e4602b289ca79\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2b0328523670238c1bc5297fb77d1a56e5b8f66198510da435014b3d6fbeaf37\"}"; }

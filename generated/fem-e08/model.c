@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"30b1d7b073cf941c54b2980444de006d2bc057a09f053b901ec9bf5d292031ff\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d957751dc9576323aff4da2ed4d1f57e0943ed6f16989bd9b07ce8f983464e19\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }

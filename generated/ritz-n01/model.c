@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ab298380f27e4fb0b9919f2d6387c9a016fc4926d3e067201bea27dc9e64d8da\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"881680e8a5c3f85fdffdd1da45ca51ecf52783cd391e3db705995eecc783ed2b\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }

@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e7a0121e7c3e0a6c54a2234de2d94ac6a7dda61d51e9278868736d2704195af9\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a55b71f786a43fcf5ebaa9dcd91a8e7a8cf682defa126608ee7507487e8bba0c\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }

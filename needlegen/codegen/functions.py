@@ -380,9 +380,11 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
             qa, va, aa = kin(a_s)
             xa = ca.vertcat(qa, va, a_s, aa)
             jq_a, jv_a, _ = Jfun(qa, va, a_s)
-            sens = _sensitivity_step(
-                K, newton, iters, linear, [x, t1, integ, b1, p, u1], a_s, rfun(qa, va, a_s), xa, guess, (jq_a, jv_a)
-            )
+            # a chain's default step may refresh and make CHAIN_REFRESH more updates: the sensitivity
+            # step (exact Newton, its residual unchecked) makes them all
+            sens_iters = iters + CHAIN_REFRESH if chain and not spec.newton_iterations else iters
+            ra, step_in = rfun(qa, va, a_s), [x, t1, integ, b1, p, u1]
+            sens = _sensitivity_step(K, newton, sens_iters, linear, step_in, a_s, ra, xa, guess, (jq_a, jv_a))
         fns.append(sens)
         fns.append(_sensitivity_batch(sens, spec.batch_steps))
         # outputs after a step, from its state x1 = [q1, v1, qdd1, a1]
@@ -513,7 +515,7 @@ def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]
 #: simplified-Newton updates of a chain shaft's step (``newton_iterations`` = 0), and how many more it
 #: makes, from an iteration matrix formed again, when its relative residual is then above CHAIN_TOL
 CHAIN_ITERATIONS = 3
-CHAIN_REFRESH = 3
+CHAIN_REFRESH = 5
 CHAIN_TOL = 1e-8
 #: the largest chain (elastic coordinates) whose eliminations are unrolled into straight-line code;
 #: larger ones use CasADi's generated factorisation loops (the unrolled code grows as nf^3)
@@ -529,15 +531,16 @@ def _chain_step(ins: list, guess, iteration: ca.Function, finish: ca.Function, i
     The step calls three generated functions: ``chain_start`` (the matrix, its factors and the first
     update, which share the predictor's kinematics), ``chain_update`` (a residual and a back
     substitution) once per further update, and ``chain_finish``. As fast as one straight-line
-    function of all updates (9.6 us for N = 8 either way, benchmarks/README.md), with a third less code
-    to compile, and the refresh below reuses them.
+    function of all updates (measured for N = 8 side by side: 9.6 and 9.7 us per step), with a
+    third less code to compile, and the refresh below reuses them.
 
     With ``refresh`` (the default ``newton_iterations`` = 0) the step checks that residual: above
     :data:`CHAIN_TOL` (after the paper's load step at dt = 1 ms, about one step in ten for a few
     hundred steps) it forms and factors the iteration matrix again at the iterate reached and makes
-    :data:`CHAIN_REFRESH` more updates. The branch is a run-time switch in the generated code
-    (CasADi's ``Function.conditional``), so the usual step pays only for ``iters`` updates; a fixed
-    ``newton_iterations`` gives a step of fixed cost (hard real time) without the check."""
+    :data:`CHAIN_REFRESH` more updates (calls of the same code). The branch is a run-time switch in
+    the generated code (CasADi's ``Function.conditional``), so the usual step pays only for ``iters``
+    updates; a fixed ``newton_iterations`` gives a step of fixed cost (hard real time) without the
+    check."""
     names_in = ["x", "t1", "integ", "b1", "p", "u1"]
     n = guess.size1()
     symmetric = not spec.loads

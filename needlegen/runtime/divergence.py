@@ -44,7 +44,8 @@ def raise_divergence(what: str, t: float, step: int, dt: float, y: np.ndarray | 
     if y is not None and np.all(np.isfinite(y)) and y[9] > RESIDUAL_TOL:  # finite, but not converged
         fix = (
             f"the step's Newton updates left a relative residual of {y[9]:.2g} (> {RESIDUAL_TOL:g}): "
-            "raise newton_iterations (ModelSpec), reduce dt or check the loads"
+            "raise newton_iterations (ModelSpec; on the rigid-finite-element shaft a count given replaces its "
+            "3 updates and refresh: give 8 or more), reduce dt or check the loads"
         )
     raise DivergenceError(
         f"{what} diverged at t = {t:.6g} s (step {step}, dt = {dt} s): {detail}state before = {one_line(before)}; {fix}"

@@ -8,11 +8,14 @@ renamed into place.
 
 Flags: ``-fPIC`` and, on an x86-64 CPU that has the x86-64-v3 instruction set (AVX2, FMA, BMI1/2,
 F16C, LZCNT, MOVBE: Intel Haswell and AMD Excavator on) with a compiler that knows the level
-(gcc >= 11, clang >= 12), ``-march=x86-64-v3``: the straight-line step code runs about 30 %
+(gcc >= 11, clang >= 12), ``-march=x86-64-v3``, else ``-march=x86-64 -mtune=generic`` (the
+baseline, whatever the compiler's default): the straight-line step code runs about 30 %
 faster with three-operand AVX instructions and fused multiply-adds (benchmarks/README.md). The
 level is part of the library's key, so a models root shared by machines of different CPUs holds
 one library per level and none is loaded where its instructions are missing. ``NEEDLEGEN_PORTABLE=1``
-builds for the baseline x86-64 instead (a library to copy to unknown machines).
+builds for the baseline x86-64 instead (a library to copy to unknown machines; ISA options put
+into ``CC`` itself are the user's). The build record names the machine type, and a machine
+without a compiler loads only a library of its own type and of a level its CPU runs.
 """
 
 from __future__ import annotations
@@ -43,23 +46,48 @@ __all__ = [
     "verify_library",
 ]
 
-#: the flags of every build; :func:`host_flags` adds the CPU's instruction-set level
+#: the flags of every build; :func:`host_flags` adds the instruction-set level on x86-64
 BASE_FLAGS = ("-fPIC",)
-#: what the x86-64-v3 level needs of the CPU (Linux /proc/cpuinfo names; LZCNT is "abm")
-X86_64_V3 = frozenset({"avx", "avx2", "bmi1", "bmi2", "f16c", "fma", "abm", "movbe", "xsave"})
-
-
 #: the instruction-set flag of the x86-64-v3 build
 V3_FLAG = "-march=x86-64-v3"
+#: the baseline x86-64 build, whatever the compiler's own default (some distributions default to v2)
+X86_64_FLAGS = ("-march=x86-64", "-mtune=generic")
+#: what the x86-64-v3 level needs of the CPU, with the v2 level below it (Linux /proc/cpuinfo names;
+#: LZCNT is "abm")
+X86_64_V3 = frozenset(
+    {"avx", "avx2", "bmi1", "bmi2", "f16c", "fma", "abm", "movbe", "xsave"}
+    | {"cx16", "lahf_lm", "popcnt", "sse4_1", "sse4_2", "ssse3"}
+)
+
+
+def _portable() -> bool:
+    return os.environ.get("NEEDLEGEN_PORTABLE", "").strip() not in ("", "0")
 
 
 def host_flags() -> tuple[str, ...]:
-    """The flags libraries are built with on this machine: :data:`BASE_FLAGS`, plus
-    ``-march=x86-64-v3`` where the CPU and the compiler have it and ``NEEDLEGEN_PORTABLE`` is not set
-    (module docstring)."""
-    if os.environ.get("NEEDLEGEN_PORTABLE", "").strip() not in ("", "0") or not _cpu_has_v3():
+    """The flags libraries are built with on this machine: :data:`BASE_FLAGS`, and on x86-64
+    ``-march=x86-64-v3`` where the CPU and the compiler have it and ``NEEDLEGEN_PORTABLE`` is not
+    set, else the baseline :data:`X86_64_FLAGS` (module docstring)."""
+    if not _is_x86_64():
         return BASE_FLAGS
-    return BASE_FLAGS + _isa_flags(tuple(_compiler_or_none()))
+    cc = tuple(_compiler_or_none())
+    if not _portable() and _cpu_has_v3() and _accepts(cc, (V3_FLAG,)):
+        return (*BASE_FLAGS, V3_FLAG)
+    return BASE_FLAGS + (X86_64_FLAGS if _accepts(cc, X86_64_FLAGS) else ())
+
+
+def _runnable_flags() -> list[list[str]]:
+    """The flags of the libraries this machine can run, preferred first (for a machine without a compiler)."""
+    if not _is_x86_64():
+        return [list(BASE_FLAGS)]
+    out = [[*BASE_FLAGS, *X86_64_FLAGS]]
+    if _cpu_has_v3() and not _portable():
+        out.insert(0, [*BASE_FLAGS, V3_FLAG])
+    return out
+
+
+def _is_x86_64() -> bool:
+    return platform.machine().lower() in ("x86_64", "amd64")
 
 
 def _compiler_or_none() -> list[str]:
@@ -84,20 +112,20 @@ def _cpu_flags() -> frozenset[str]:
 @functools.cache
 def _cpu_has_v3() -> bool:
     """Whether this CPU runs x86-64-v3 code (an x86-64 machine with the flags of :data:`X86_64_V3`)."""
-    return platform.machine().lower() in ("x86_64", "amd64") and X86_64_V3 <= _cpu_flags()
+    return _is_x86_64() and X86_64_V3 <= _cpu_flags()
 
 
 @functools.cache
-def _isa_flags(cc: tuple[str, ...]) -> tuple[str, ...]:
-    """(V3_FLAG,) where the compiler ``cc`` accepts it, else ()."""
+def _accepts(cc: tuple[str, ...], flags: tuple[str, ...]) -> bool:
+    """Whether the compiler ``cc`` compiles with ``flags``."""
     if not cc:
-        return ()
-    cmd = [*cc, V3_FLAG, "-x", "c", "-c", "-", "-o", os.devnull]
+        return False
+    cmd = [*cc, *flags, "-x", "c", "-c", "-", "-o", os.devnull]
     try:
         ok = subprocess.run(cmd, input="int f(void) { return 0; }\n", capture_output=True, text=True, timeout=60)
     except (OSError, subprocess.SubprocessError):
-        return ()
-    return (V3_FLAG,) if ok.returncode == 0 else ()
+        return False
+    return ok.returncode == 0
 
 
 def find_compiler() -> list[str]:
@@ -166,12 +194,7 @@ def find_library(model_dir: Path, c_sha256: str, flags: tuple[str, ...] | None =
     exact = library_path(model_dir, c_sha256, flags)
     if exact.exists() or compiler_identity():
         return exact if exact.exists() else None
-    if flags is not None:
-        runnable = [list(flags)]
-    else:
-        runnable = [list(BASE_FLAGS)]
-        if _cpu_has_v3() and os.environ.get("NEEDLEGEN_PORTABLE", "").strip() in ("", "0"):
-            runnable.insert(0, [*BASE_FLAGS, V3_FLAG])
+    runnable = [list(flags)] if flags is not None else _runnable_flags()
     found: dict[int, Path] = {}
     for rec in sorted((Path(model_dir) / "build").glob("libmodel-*.json")):
         try:
@@ -179,7 +202,11 @@ def find_library(model_dir: Path, c_sha256: str, flags: tuple[str, ...] | None =
         except (OSError, ValueError):
             continue
         lib = rec.with_suffix(".so")
-        same = (info.get("c_sha256"), info.get("casadi")) == (c_sha256, ca.__version__)
+        same = (info.get("c_sha256"), info.get("casadi"), info.get("machine")) == (
+            c_sha256,
+            ca.__version__,
+            platform.machine(),
+        )
         if same and info.get("flags") in runnable and lib.exists():
             found.setdefault(runnable.index(info["flags"]), lib)
     return found[min(found)] if found else None
@@ -228,6 +255,7 @@ def compile_model(model_dir: Path, c_sha256: str | None = None, flags: tuple[str
         import casadi as ca
 
         record = {"c_sha256": sha, "compiler": compiler_identity(), "flags": list(flags), "casadi": ca.__version__}
+        record["machine"] = platform.machine()
         record.update(_file_identity(tmp))
         (tmpdir / "lib.json").write_text(json.dumps(record, indent=1, sort_keys=True) + "\n")
         os.replace(tmpdir / "lib.json", out.with_suffix(".json"))
