@@ -68,16 +68,21 @@ def models_root() -> Path:
     return _ROOT
 
 
-@pytest.fixture(scope="session")
-def models():
+def _loader(count: str, **options):
+    """n -> the model of ``options`` with ``count`` = n (the shaft's size option), each loaded once."""
     cache: dict[int, ng.Model] = {}
 
     def get(n: int) -> ng.Model:
         if n not in cache:
-            cache[n] = ng.load(modes=n)
+            cache[n] = ng.load(**options, **{count: n})
         return cache[n]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def models():
+    return _loader("modes")
 
 
 @pytest.fixture(scope="session")
@@ -87,14 +92,13 @@ def model4(models):
 
 @pytest.fixture(scope="session")
 def fem_models():
-    cache: dict[int, ng.Model] = {}
+    return _loader("elements", basis="fem")
 
-    def get(n: int) -> ng.Model:
-        if n not in cache:
-            cache[n] = ng.load(basis="fem", elements=n)
-        return cache[n]
 
-    return get
+@pytest.fixture(scope="session")
+def rfe():
+    """n -> the rigid-finite-element model of n elements."""
+    return _loader("elements", basis="rfe")
 
 
 #: the small model of each basis that the shared (basis-parametrised) tests run on

@@ -23,18 +23,6 @@ from needlegen.symbolic import derive
 pytestmark = pytest.mark.slow
 
 
-@pytest.fixture(scope="module")
-def rfe():
-    cache: dict[int, ng.Model] = {}
-
-    def get(n: int) -> ng.Model:
-        if n not in cache:
-            cache[n] = ng.load(basis="rfe", elements=n)
-        return cache[n]
-
-    return get
-
-
 def _section(m):
     p = dict(zip(m.param_names, m.parameters()))
     s = ng.section(p["Do"], p["Di"])
