@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1b7870a13a6224e3822db6d3d1b36e60af67c2d15a7b6000d619070ca256a6ad\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"602e828d479a923009be7d58ca881130d1211932302df221cb13f65ddff68de1\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }

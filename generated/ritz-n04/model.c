@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5e27c92f2da025a4eee30ad8be010a38a9df44243266e35625f99b04602a843a\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"fd4db2e721beaef9bf864c439741c44c6befbe78278a6b72b5a4e07199c8fe85\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }

@@ -11686,4 +11686,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d7be0b0cb271fc8832e1f1f5c3e2edcde5a4bb5832e02b83c3bb47afe6654f16\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a0cb60f0b114b45a72ce42788988bd8f7df23bfea83056bf054f476888a3212c\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }

@@ -64,7 +64,7 @@ class ModelSpec:
     declared parameters are ``extra_params``.
 
     Solver options: ``batch_steps`` per compiled batch call; ``newton_iterations`` (0: 1 when the
-    elastic equations are linear, else 4; a chain shaft's simplified Newton: 3, and 3 more from a
+    elastic equations are linear, else 4; a chain shaft's simplified Newton: 3, and 5 more from a
     refreshed matrix when the residual is still above 1e-8; a number given is a fixed count);
     ``quadrature_points`` of distributed loads (0: automatic); ``linear_solver`` of the Newton
     update ("auto": the shaft's choice, "symbolic", "lu", "qr"); ``sensitivity_directions`` K > 0
