@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"816dfe485a09d44e232af7196635b6a1a4f632ff7717710e9f7e9161e82f63d0\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2b0328523670238c1bc5297fb77d1a56e5b8f66198510da435014b3d6fbeaf37\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3ef2dcd74294d14b88fa33e7621d51a48fa5f1ccf886e0dd2264eb91a7258ee9\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2b0328523670238c1bc5297fb77d1a56e5b8f66198510da435014b3d6fbeaf37\"}"; }

@@ -17737,4 +17737,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"69904cb09a4c5e14861ab4bffc60c0bcd96834ad6c4b20a5507b45576e76fe0f\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"00ddb4a836b3be4b370c3c198f6c2f8be6f477f268a2dc34b7ca67e1a5e5de17\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c9e48c146dc1beb99d8a4c40936f9cf3e32292917c56c345ee4f214494f5a19c\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"00ddb4a836b3be4b370c3c198f6c2f8be6f477f268a2dc34b7ca67e1a5e5de17\"}"; }

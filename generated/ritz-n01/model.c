@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d673868f2b4a123756b4da3f053c1c7cb1920dbc3c88356f7e0d1ef8b5136e25\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"167cdc1e7f5b95688eed736078475553072498fa1d54f7cb468804a54accf8f7\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }

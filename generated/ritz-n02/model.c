@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"602e828d479a923009be7d58ca881130d1211932302df221cb13f65ddff68de1\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d2640a3fa1556a6afcfa80bf1a6e26645f3784dee4f17ec4dc233acc8c5fca65\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }

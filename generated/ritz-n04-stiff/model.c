@@ -10556,4 +10556,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c5777497c9720455c30ad3253fac256d879fd1753d6f6cb82a4207dd7089367f\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"11dae7c4665c5805efbc3bcb389dd4f2f4a2c0fe25efd4e58496be6cff2b8c5f\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }

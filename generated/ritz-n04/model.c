@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"fd4db2e721beaef9bf864c439741c44c6befbe78278a6b72b5a4e07199c8fe85\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"58043845a3e908c69f6f874c11e74e9101f5b37a62bab8a245e1d7284c09d22a\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }

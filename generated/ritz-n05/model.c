@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"40d47f979491f55d99b2ed31a35ff9fe82f04099773505e0403d88b351bb119d\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"fa0a61d1b726bc369db89f83183f04d06d943f7613700424036d8f1b5c340f12\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }

@@ -8690,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"279da15d2df564687a054ee3871a23c458fd020d8b9141d841f26035b0839542\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"5c71d92e9d3075af81c047a61ba46cd187689b58340a6340781b9cfd892b2c60\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2485529042c1dd6c197c013431334f1ea11a910e0fa0be00f02fd7102cee3954\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"5c71d92e9d3075af81c047a61ba46cd187689b58340a6340781b9cfd892b2c60\"}"; }

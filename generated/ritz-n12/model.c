@@ -11686,4 +11686,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a0cb60f0b114b45a72ce42788988bd8f7df23bfea83056bf054f476888a3212c\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"02d3125a9c9af57cf69a2a1ca0dce1c39adae7d3be00fe1c2088a5ef373cf4bb\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }

@@ -120,9 +120,13 @@ def _node(e: sp.Basic, rec) -> ca.SX:
     if f is sp.atan2:
         return ca.atan2(rec(e.args[0]), rec(e.args[1]))
     if f is sp.Heaviside:
-        if len(e.args) > 1 and e.args[1] != sp.S.Half:
-            raise SpecError("only Heaviside(x, 1/2) (value 1/2 at 0) is supported")
-        return heaviside(rec(e.args[0]))
+        h0 = e.args[1] if len(e.args) > 1 else sp.S.Half
+        if h0 == sp.S.Half:
+            return heaviside(rec(e.args[0]))
+        if h0 in (sp.S.Zero, sp.S.One):  # the step closed on the right (H(0) = 1) or open (H(0) = 0)
+            z = rec(e.args[0])
+            return ca.if_else(z >= 0 if h0 == 1 else z > 0, 1.0, 0.0)
+        raise SpecError("only Heaviside(x, H0) with H0 = 0, 1/2 or 1 is supported")
     if f in (sp.Min, sp.Max):
         op = ca.fmin if f is sp.Min else ca.fmax
         args = [rec(a) for a in e.args]

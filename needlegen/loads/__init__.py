@@ -15,6 +15,7 @@ from ..errors import SpecError
 from .base import Load
 from .formula import LOAD_SYMBOLS, DistributedLoad, PointLoad
 from .standard import STANDARD_LOADS, Gravity, TipInput, TipStep
+from .tissue import Layer, Tissue
 
 __all__ = [
     "LOADS",
@@ -22,10 +23,12 @@ __all__ = [
     "STANDARD_LOADS",
     "DistributedLoad",
     "Gravity",
+    "Layer",
     "Load",
     "PointLoad",
     "TipInput",
     "TipStep",
+    "Tissue",
     "load_class",
     "load_from_json",
     "register_load",
@@ -38,6 +41,7 @@ LOADS: dict[str, type[Load]] = {
     Gravity.kind: Gravity,
     PointLoad.kind: PointLoad,
     DistributedLoad.kind: DistributedLoad,
+    Tissue.kind: Tissue,
 }
 
 

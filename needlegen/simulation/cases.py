@@ -16,6 +16,10 @@ TOML layout (``needlegen case show paper-moving`` prints a complete example)::
     [[loads.tip]]           frame = "f" | "F"; force = [3 formulas] (N)
     [[loads.distributed]]   frame = "f" | "F"; force = [3 formulas] (N/m)
     [loads.params.NAME]     value, unit, doc: a new parameter for the load formulas
+    [tissue]    layered tissue for needle insertion (README, "Needle insertion"): surface_point,
+                surface_normal, motion, tip_stiffness, track_nodes, points_per_layer, and
+                [[tissue.layers]] name, thickness, stiffness, damping, cutting, friction = {...},
+                puncture = {...}
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ from pathlib import Path
 
 from ..errors import CaseError, NeedlegenError
 from ..loads import LOADS, DistributedLoad, Load, PointLoad
+from ..loads.tissue import Tissue, tissue_from_case, tissue_to_case
 from ..shafts import make_shaft
 from ..shafts.base import Shaft
 from ..spec.expressions import three_formulas
@@ -175,7 +180,7 @@ def builtin(name: str) -> Case:
     return BUILTIN[name]()
 
 
-_TOP = {"name", "description", "time", "model", "params", "base", "loads"}
+_TOP = {"name", "description", "time", "model", "params", "base", "loads", "tissue"}
 _TIME = {"t_end", "dt", "output_dt", "rho_inf", "breakpoints", "integrator"}
 _BASE = {"position", "euler_zyx"}
 _LPARAM = {"value", "unit", "doc"}
@@ -277,6 +282,10 @@ def parse_case(d: dict, source: str = "case") -> Case:
             by_kind[key if key in ("tip", "distributed") else "other"].append(load)
     kw["tip_loads"] = tuple(by_kind["tip"])
     kw["distributed_loads"] = tuple(by_kind["distributed"])
+    tissue_values: dict[str, float] = {}
+    if "tissue" in d:
+        tissue, tissue_values = tissue_from_case(d["tissue"], source)
+        by_kind["other"].append(tissue)
     kw["loads"] = tuple(by_kind["other"])
     base = d.get("base", {})
     if not isinstance(base, dict):
@@ -291,7 +300,10 @@ def parse_case(d: dict, source: str = "case") -> Case:
     known = {p.name for p in BASE_PARAMETERS} | {p.name for p in extra}
     known |= {q.name for ld in kw["loads"] for q in ld.parameters()}
     _unknown(params, known, f"{source} [params]")
-    kw["params"] = {k: _num(v, f"{source} [params] {k}") for k, v in params.items()}
+    both = sorted(set(params) & set(tissue_values))
+    if both:
+        raise CaseError(f"{source}: {', '.join(both)} given both in [tissue] and in [params]; give each once")
+    kw["params"] = {**tissue_values, **{k: _num(v, f"{source} [params] {k}") for k, v in params.items()}}
     try:
         case = Case(**kw)
         # check every formula now (whitelist), before anything is generated
@@ -369,7 +381,9 @@ def case_to_toml(case: Case) -> str:
     d["time"] = time
     if case.stiffening is not None:
         d["model"] = {"stiffening": case.stiffening}
-    d["params"] = dict(case.params)
+    tissues = [ld for ld in case.loads if isinstance(ld, Tissue)]
+    own = {q.name for ld in tissues for q in ld.parameters()}
+    d["params"] = {k: v for k, v in case.params.items() if k not in own}
     d["base"] = {"position": list(case.position), "euler_zyx": list(case.euler_zyx)}
     loads: dict = {}
     for ld in (*case.tip_loads, *case.distributed_loads, *case.loads):
@@ -379,4 +393,6 @@ def case_to_toml(case: Case) -> str:
         loads["params"] = {p.name: {"value": p.default, "unit": p.unit, "doc": p.doc} for p in case.extra_params}
     if loads:
         d["loads"] = loads
+    if tissues:
+        d["tissue"] = tissue_to_case(tissues[0], case.params)
     return tomli_w.dumps(d)

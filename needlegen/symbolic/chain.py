@@ -300,6 +300,12 @@ class ChainLoadContext(LoadContext):
     def integrate(self, expr, density: str = "rhoA"):
         return self._no_field("integral")
 
+    def point_at(self, x, weight: Any = 1) -> Point:
+        raise SpecError(
+            "loads at a moving arc coordinate (tissue insertion) are not available on the rigid-finite-element "
+            "shaft yet: use the ritz or fem shaft (--basis ritz, --basis fem)"
+        )
+
     def body_point(self, k: int, xi, weight: Any = 1) -> Point:
         """The material point at distance ``xi`` [m] along body k (0: the clamped piece), arc x = x_k + xi."""
         kin, b, s = self._kin, self._chain, self.s

@@ -214,6 +214,25 @@ class FemBasis:
                     P[row, self.idx(j, d)] = f.subs(_xi, 1) * le**pw
         return P
 
+    def element_Phi(self, e: int, xi) -> sp.Matrix:
+        """Phi (3 x nf) at the local coordinate ``xi`` (a number or a SymPy expression in [0, 1]) of element e."""
+        le = self.elem[e][0]
+        P = sp.zeros(3, self.nf)
+        for j, side in ((e, 1), (e + 1, 0)):  # left node uses its right-side function
+            if j == 0:
+                continue
+            vals = {}
+            for kd in KINDS:
+                f, pw = LOCAL[KINDS[kd][side]]
+                val = f.subs(_xi, xi)
+                vals[kd] = (sp.Float(float(val)) if val.is_number else val) * le**pw
+            P[0, self.idx(j, "u")] = vals["N"]
+            P[1, self.idx(j, "v")] = vals["Hv"]
+            P[1, self.idx(j, "dv")] = vals["Hs"]
+            P[2, self.idx(j, "w")] = vals["Hv"]
+            P[2, self.idx(j, "dw")] = vals["Hs"]
+        return P
+
     def load_points(self, npts: int = 0) -> list[tuple[sp.Expr, sp.Expr, sp.Matrix]]:
         """Gauss-Legendre points per element: (x, weight, Phi(x)) with symbolic element lengths.
 
@@ -225,21 +244,26 @@ class FemBasis:
         out = []
         for e, (le, x0, _sec) in enumerate(self.elem):
             for xg, wg in zip(xi.tolist(), wq.tolist()):
-                P = sp.zeros(3, self.nf)
-                for j, side in ((e, 1), (e + 1, 0)):  # left node uses its right-side function
-                    if j == 0:
-                        continue
-                    vals = {}
-                    for kd in KINDS:
-                        f, pw = LOCAL[KINDS[kd][side]]
-                        vals[kd] = sp.Float(float(f.subs(_xi, sp.Float(xg)))) * le**pw
-                    P[0, self.idx(j, "u")] = vals["N"]
-                    P[1, self.idx(j, "v")] = vals["Hv"]
-                    P[1, self.idx(j, "dv")] = vals["Hs"]
-                    P[2, self.idx(j, "w")] = vals["Hv"]
-                    P[2, self.idx(j, "dw")] = vals["Hs"]
-                out.append((x0 + sp.Float(xg) * le, sp.Float(wg) * le, P))
+                out.append((x0 + sp.Float(xg) * le, sp.Float(wg) * le, self.element_Phi(e, sp.Float(xg))))
         return out
+
+    def Phi_of(self, x) -> sp.Matrix:
+        """Phi at a symbolic arc coordinate x in [0, L] (3 x nf): each entry piecewise over the elements
+        (a Piecewise on x; the element ends are runtime parameters)."""
+        local = [self.element_Phi(e, (x - x0) / le) for e, (le, x0, _sec) in enumerate(self.elem)]
+        ends = [x0 + le for le, x0, _sec in self.elem]
+        P = sp.zeros(3, self.nf)
+        for i in range(3):
+            for j in range(self.nf):
+                live = [e for e in range(self.N) if local[e][i, j] != 0]
+                if not live:
+                    continue
+                pieces = [(sp.S.Zero, x < ends[live[0] - 1])] if live[0] > 0 else []
+                pieces += [(local[e][i, j], x < ends[e] if e < self.N - 1 else True) for e in live]
+                if live[-1] < self.N - 1:
+                    pieces.append((sp.S.Zero, True))
+                P[i, j] = sp.Piecewise(*pieces)
+        return P
 
     # ------------------------------------------------------------------ integration
     def _local(self, sym: sp.Symbol, e: int) -> str | None:

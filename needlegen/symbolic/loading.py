@@ -206,6 +206,15 @@ class LoadContext:
         curvature = None if ddPhi is None else ddPhi * s.q
         return Point(x, Phi, u, du, r, v, L, weight, tangent, curvature)
 
+    def point_at(self, x, weight: Any = 1) -> Point:
+        """The material point at a symbolic arc coordinate x in [0, L] (a moving load point, such as the
+        part of the shaft inside tissue), from the basis' ``Phi_of(x)``. It carries no foreshortening:
+        a force on it does not stiffen the shaft geometrically."""
+        Phi_of = getattr(self.basis, "Phi_of", None)
+        if Phi_of is None:
+            raise SpecError("this shaft's basis gives no shape field at a variable arc coordinate (Phi_of)")
+        return self.point(x, Phi_of(x), weight)
+
     @property
     def tip(self) -> Point:
         """The tip B (x = L)."""

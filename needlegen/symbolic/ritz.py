@@ -146,6 +146,23 @@ class RitzBasis:
             out.append(P)
         return out
 
+    def Phi_of(self, x) -> sp.Matrix:
+        """Phi at a symbolic arc coordinate x in [0, L] (3 x nf): the modes in the stable form of
+        :meth:`needlegen.shafts.cantilever.CantileverModes.eval_exact` (exponentials of non-positive
+        arguments only), psi_k(x) = (c_k e^{b_k (xi - 1)} + (1 + s_k) e^{-b_k xi}) / 2 - cos b_k xi
+        + s_k sin b_k xi, xi = x / L."""
+        n = self.n
+        xi = x / self._L
+        P = sp.zeros(3, self.nf)
+        for k, (b, s, cp) in enumerate(
+            zip(self.modes.b.tolist(), self.modes.sigma.tolist(), self.modes._c_plus.tolist())
+        ):
+            b, s, cp = sp.Float(b), sp.Float(s), sp.Float(cp)
+            bx = b * xi
+            val = (cp * sp.exp(bx - b) + (1 + s) * sp.exp(-bx)) / 2 - sp.cos(bx) + s * sp.sin(bx)
+            P[1, k] = P[2, n + k] = val
+        return P
+
     def stiffness(self) -> sp.Matrix:
         """K_ff = int E I Phi''^T Phi'' dx (nf x nf), block diagonal over the two planes."""
         Kb = (self.section["EI"] / self._L**3) * self.inv["k"]

@@ -1,0 +1,299 @@
+"""Needle insertion into layered tissue (needlegen/loads/tissue.py) against closed forms.
+
+The fast tests run the committed model of examples/insertion.toml (skin with a membrane, fat, the
+prostate with its capsule; 4 + 4 modes); the slow ones the same tissue on more modes and on the
+element shaft.
+"""
+
+import re
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import needlegen as ng
+from needlegen.errors import CaseError
+from needlegen.simulation.cases import case_to_toml, parse_case_text
+
+from .conftest import section_props
+
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "insertion.toml"
+SURFACE = 0.21  # the example's skin surface, x in F [m]
+
+
+@pytest.fixture(scope="module")
+def example():
+    return ng.load_case(EXAMPLE)
+
+
+@pytest.fixture(scope="module")
+def model(example):
+    return ng.load_for_case(example, modes=4)
+
+
+def beam_on_foundation(EI: float, k: float, L: float, d: float, delta: float) -> dict[str, float]:
+    """A cantilever clamped at x = 0 and displaced by delta (slope 0), resting on a Winkler
+    foundation k [N/m^2] along its last d metres, tip free (Hetenyi, *Beams on Elastic Foundation*,
+    1946, ch. II, with the free part a cubic): EI w'''' = 0 on [0, a], EI w'''' + k w = 0 on [a, L],
+    a = L - d, solved exactly (8 constants). Returns the force and moment about the clamp that
+    the clamp applies (F = k int w, M = k int x w over the foundation) and w(L)."""
+    a = L - d
+    b = (k / (4 * EI)) ** 0.25
+    lam = (-1 + 1j) * b
+
+    def decaying(t: float, n: int, mirrored: bool) -> np.ndarray:
+        """n-th x-derivative of e^{-b s} (cos b s, sin b s), s = t (from the foundation's start) or d - t."""
+        s = d - t if mirrored else t
+        z = lam**n * np.exp(lam * s) * (-1) ** (n if mirrored else 0)
+        return np.array([z.real, z.imag])
+
+    def w2(t: float, n: int) -> np.ndarray:
+        return np.concatenate([decaying(t, n, False), decaying(t, n, True)])
+
+    def w1(x: float, n: int) -> np.ndarray:
+        return np.array([[1, x, x**2, x**3], [0, 1, 2 * x, 3 * x**2], [0, 0, 2, 6 * x], [0, 0, 0, 6]][n], float)
+
+    rows, rhs = [], []
+    rows.append(np.r_[w1(0, 0), np.zeros(4)])
+    rhs.append(delta)
+    rows.append(np.r_[w1(0, 1), np.zeros(4)])
+    rhs.append(0.0)
+    for n in range(4):
+        rows.append(np.r_[w1(a, n), -w2(0.0, n)])
+        rhs.append(0.0)
+    for n in (2, 3):
+        rows.append(np.r_[np.zeros(4), w2(d, n)])
+        rhs.append(0.0)
+    c = np.linalg.solve(np.array(rows), np.array(rhs))
+    t, wq = np.polynomial.legendre.leggauss(60)
+    t = 0.5 * d * (t + 1)
+    wq = 0.5 * d * wq
+    w = np.array([w2(tt, 0) @ c[4:] for tt in t])
+    return {"F": k * wq @ w, "M": k * wq @ (w * (a + t)), "w_tip": float(w2(d, 0) @ c[4:])}
+
+
+def test_beam_on_foundation_reference_limits():
+    """The reference in its limits: a weak foundation barely bends the displaced shaft, so it
+    pushes back with k d delta; a long one is the semi-infinite beam with a guided end (Hetenyi:
+    half of the infinite beam under 2 F), F = 4 EI beta^3 delta, beta = (k / 4 EI)^(1/4)."""
+    EI, L, delta = 0.02, 0.2, 1e-3
+    weak = beam_on_foundation(EI, 1e-3, L, 0.05, delta)
+    assert weak["F"] == pytest.approx(1e-3 * 0.05 * delta, rel=1e-6)
+    assert weak["M"] == pytest.approx(1e-3 * delta * (L**2 - 0.15**2) / 2, rel=1e-6)
+    beta = (2e4 / (4 * EI)) ** 0.25
+    long = beam_on_foundation(EI, 2e4, 2.0, 2.0 - 1e-9, delta)
+    assert long["F"] == pytest.approx(4 * EI * beta**3 * delta, rel=1e-6)
+
+
+def axial_case(example, **kw):
+    """The example started inserted to 10 mm (in the fat: the skin ruptured), then: insert at 10 mm/s
+    for 0.8 s, hold 0.4 s, retract at 10 mm/s for 0.6 s."""
+    x0 = 0.02  # tip at 0.22: 10 mm below the surface
+    motion = f"{x0} + 0.01*min(t, 0.8) - 0.01*max(t - 1.2, 0)"
+    return replace(example, t_end=1.8, position=(motion, "0", "0"), **kw)
+
+
+def test_axial_insertion_is_cutting_plus_friction(model, example):
+    """Straight insertion at constant speed: the handle's axial force is the cutting force of the
+    tip's layer plus the friction per length times the inserted length in each layer (Okamura,
+    Simone and O'Leary 2004), to 1 %; with the hand stopped the friction stays within the kinetic
+    and static bounds; retracting removes the cutting force and reverses the friction."""
+    case = axial_case(example)
+    res = model.simulate(case)
+    p = case.params
+    o = res.outputs
+    t = res.t
+    depth = o["depth"]
+    skin = 0.003
+    v = 0.01
+
+    def sliding(d, sign):
+        kin = p["skin_kinetic"] * skin + p["fat_kinetic"] * (d - skin)
+        visc = (p["skin_viscous"] * skin + p["fat_viscous"] * (d - skin)) * v
+        return sign * (kin + visc)
+
+    ins = (t > 0.1) & (t < 0.8)
+    assert np.all(np.abs(depth[ins] - (0.01 + v * t[ins])) < 1e-12)
+    expected = p["fat_cutting"] + sliding(depth[ins], 1)
+    assert np.max(np.abs(res.F[ins, 0] - expected) / expected) < 0.01
+    assert np.allclose(o["cutting"][ins], p["fat_cutting"])
+    assert np.all(o["layer"][ins] == 1)
+    # held: the friction neither vanishes nor exceeds the static bound; the tip still presses the uncut tissue
+    held = (t > 0.85) & (t < 1.2)
+    d_held = depth[held]
+    static = p["skin_static"] * skin + p["fat_static"] * (d_held - skin)
+    kinetic = p["skin_kinetic"] * skin + p["fat_kinetic"] * (d_held - skin)
+    assert np.all(o["friction"][held] > 0.5 * kinetic) and np.all(o["friction"][held] <= static)
+    assert np.all(np.abs(np.diff(o["friction"][held])) < 1e-9)  # a stuck needle: the friction stays
+    # retracting: no cutting, friction reversed to the kinetic value (after the bristles turn over)
+    back = t > 1.3
+    assert np.all(o["cutting"][back] == 0)
+    expected_back = sliding(depth[back], -1)
+    assert np.max(np.abs(res.F[back, 0] - expected_back) / np.abs(expected_back)) < 0.01
+    # the axial reaction is these three forces exactly (the modal shaft is axially rigid)
+    assert np.max(np.abs(res.F[:, 0] - o["friction"] - o["cutting"] - o["membrane"])) < 1e-12
+
+
+def test_puncture_peak_and_drop(model, example):
+    """From outside: the skin deforms until its membrane carries the rupture force, then ruptures
+    (the force drops to the cutting force); the capsule's peak is its rupture force plus the
+    friction acting then."""
+    res = model.simulate(example)
+    p, o, t = example.params, res.outputs, res.t
+    Fx = res.F[:, 0]
+    k_skin = np.argmax(o["ruptured_skin"] > 0)
+    assert t[k_skin] == pytest.approx(1.0 + p["skin_puncture_force"] / p["skin_puncture_stiffness"] / 0.01, abs=2e-3)
+    # the step that ruptures it carries the rupture force: the peak
+    assert Fx[k_skin] == pytest.approx(p["skin_puncture_force"], rel=1e-9)
+    assert np.max(Fx[: k_skin + 1]) == Fx[k_skin]
+    # before it ruptures the skin is an elastic membrane: F = k_p x indentation
+    pressing = (t > 1.02) & (t < t[k_skin] - 1e-3)
+    assert np.allclose(Fx[pressing], p["skin_puncture_stiffness"] * 0.01 * (t[pressing] - 1.0), rtol=1e-9)
+    assert Fx[k_skin + 1] < 0.5 * p["skin_puncture_force"]  # the drop
+    assert Fx[k_skin + 1] == pytest.approx(p["skin_cutting"] + o["friction"][k_skin + 1], rel=1e-9)
+    k_cap = np.argmax(o["ruptured_prostate"] > 0)
+    peak = Fx[k_cap]
+    assert peak == pytest.approx(p["prostate_puncture_force"] + o["friction"][k_cap], rel=1e-9)
+    assert np.max(Fx[(t > t[k_skin] + 0.01) & (t < t[k_cap])]) <= peak
+    assert Fx[k_cap + 1] < peak - 0.3
+    assert np.all(o["layer"][t > t[k_cap] + 0.01] == 2)
+
+
+def lateral_case(example, y: str, x: str = "0.06", t_end: float = 1.0, **params):
+    """The example with the same lateral modulus in every layer, the needle started 50 mm deep
+    (x = 0.06), then the handle moved sideways by the formula ``y``."""
+    values = dict(example.params, skin_stiffness=2e4, fat_stiffness=2e4, prostate_stiffness=2e4)
+    values.update(skin_damping=20.0, fat_damping=20.0, prostate_damping=20.0, **params)
+    return replace(example, t_end=t_end, position=(x, y, "0"), params=values)
+
+
+def _lateral_check(model, example, rtol: float):
+    case = lateral_case(example, "0.001*(1 - cos(pi*min(t, 0.5)/0.5))/2")
+    res = model.simulate(case)
+    pd = model.params.as_dict(model.parameters(case.params))
+    _, EI = section_props(pd)
+    ref = beam_on_foundation(EI, 2e4, pd["L"], 0.05, 1e-3)
+    assert res.F[-1, 1] == pytest.approx(ref["F"], rel=rtol)
+    assert res.M[-1, 2] == pytest.approx(ref["M"], rel=rtol)
+    assert res.tip[-1, 1] == pytest.approx(ref["w_tip"] - 1e-3, rel=rtol)
+    assert np.max(np.abs(res.F[:, 2])) < 1e-15 and np.max(np.abs(res.F[:, 0])) < 1e-12
+
+
+def test_lateral_reaction_is_the_beam_on_elastic_foundation(model, example):
+    """Inserted 50 mm, the handle then moved sideways by 1 mm with its orientation kept: the static
+    reaction force, moment and tip against the beam partly on an elastic foundation (4 + 4 modes:
+    0.34 %; more modes and the element shaft: the slow tests)."""
+    _lateral_check(model, example, 5e-3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("basis,options,rtol", [("ritz", {"modes": 8}, 2e-4), ("fem", {"elements": 8}, 3e-4)])
+def test_lateral_reaction_converges(example, basis, options, rtol):
+    _lateral_check(ng.load_for_case(example, basis=basis, **options), example, rtol)
+
+
+def test_track_is_where_the_tip_cut(model, example):
+    """The track is recorded, not assumed: a needle moved 1 mm sideways before it touched the skin,
+    inserted there to 50 mm and then brought back is pushed as the 1 mm offset the other way is
+    (the foundation acts towards the cut path, not the needle's initial axis)."""
+    y = "0.001*min(t/0.2, 1) - 0.001*(1 - cos(pi*min(max(t - 6.2, 0), 0.5)/0.5))/2"
+    x = "0.01*min(t, 6)"  # the tip reaches the skin at t = 1 s and 50 mm depth at t = 6 s
+    axial = {k: 1e-9 for k in example.params if k.endswith(("_cutting", "_kinetic", "_static", "_viscous"))}
+    case = lateral_case(example, y, x=x, t_end=7.2, tissue_sway=0.0, **axial)  # no axial loads at the end
+    res = model.simulate(case)
+    pd = model.params.as_dict(model.parameters(case.params))
+    _, EI = section_props(pd)
+    ref = beam_on_foundation(EI, 2e4, pd["L"], 0.05, 1e-3)
+    # the lateral reaction while inserting with the track under the needle: none beyond the axial loads'
+    inserting = (res.t > 2.0) & (res.t < 6.0)
+    assert np.max(np.abs(res.F[inserting, 1])) < 1e-3 * abs(ref["F"])
+    assert res.F[-1, 1] == pytest.approx(-ref["F"], rel=0.01)
+
+
+def test_moving_tissue_loads_the_needle_as_the_base_moving_back(model, example):
+    """Tissue translating sideways with the needle held still loads the needle as the base
+    translating the other way would (the inertia forces of the moving base are 1e-4 of the tissue's)."""
+    inserted = lateral_case(example, "0", x="0.04", t_end=4.0, tissue_sway=0.002)
+    res_t = model.simulate(inserted)
+    moving = lateral_case(example, "-0.002*sin(2*pi*0.25*t)", x="0.04", t_end=4.0, tissue_sway=0.0)
+    res_b = model.simulate(moving)
+    amp = np.max(np.abs(res_b.F[:, 1]))
+    assert amp > 0.01
+    assert np.max(np.abs(res_t.F[:, 1] - res_b.F[:, 1])) < 1e-3 * amp
+    assert np.max(np.abs(res_t.tip - res_b.tip)) < 1e-3 * np.max(np.abs(res_b.tip))
+
+
+def _power_of_the_base(case, res) -> np.ndarray:
+    """F . Rd [W]: the power of the reaction force on the base's velocity (the base does not turn)."""
+    Rd = case.trajectory().kinematics(res.t)[:, 12:15]
+    return np.einsum("ij,ij->i", res.F, Rd)
+
+
+def test_tissue_only_removes_energy(model, example):
+    """Over a closed cycle of the hand (in, sideways and back, out: the needle ends at rest where
+    it started) the hand's work is what the tissue dissipated: positive. Without dissipation (no
+    damping, friction or cutting; an undamped shaft, the trapezoidal rule) and without new
+    cutting, a lateral cycle of the inserted needle gives back the work it took, to what the
+    quadrature of the 1 ms samples and the vibration left in the undamped needle hold (3e-4 of
+    the energy stored on the way; a damping-like error would be of order one)."""
+    y = "0.002*sin(pi*min(t, 1))**2"
+    x = "0.04 + 0.01*min(t, 1) - 0.01*max(t - 1, 0)"
+    cycle = lateral_case(example, y, x=x, t_end=2.5)
+    res = model.simulate(cycle)
+    work = np.trapezoid(_power_of_the_base(cycle, res), res.t)
+    assert work > 0
+    lossy = ("_damping", "_kinetic", "_viscous", "_cutting", "_static")
+    values = {k: (1e-9 if k.endswith(("_kinetic", "_static")) else 0.0) for k in cycle.params if k.endswith(lossy)}
+    lossless = lateral_case(example, "0.002*sin(pi*t)**2", x="0.04", t_end=1.0)
+    lossless = replace(lossless, rho_inf=1.0, params={**lossless.params, **values, "mu": 0.0, "kappa": 0.0})
+    res = model.simulate(lossless)
+    P = _power_of_the_base(lossless, res)
+    stored = np.max(np.abs(np.cumsum(P))) * (res.t[1] - res.t[0])
+    net = np.trapezoid(P, res.t)
+    print(f"work of the cycle {work:.3e} J; lossless: stored {stored:.3e} J, returned to {net:.3e} J")
+    assert abs(net) < 1e-3 * stored
+
+
+def test_case_round_trip(example):
+    text = case_to_toml(example)
+    again = parse_case_text(text, "round trip")
+    assert again.model_spec().model_id == example.model_spec().model_id
+    assert again.params == example.params
+
+
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ("[tissue.bevel]\nangle_deg = 30.0\n", "bevelled tips are not implemented yet"),
+        ("", None),
+    ],
+)
+def test_bevel_is_refused_until_built(change, message):
+    text = EXAMPLE.read_text() + change
+    if message is None:
+        parse_case_text(text, "x")
+        return
+    with pytest.raises(CaseError, match=re.escape(message)):
+        parse_case_text(text, "x")
+
+
+@pytest.mark.parametrize(
+    "old,new,message",
+    [
+        ("surface_normal = [-1.0, 0.0, 0.0]", "surface_normal = [-2.0, 0.0, 0.0]", "unit vector"),
+        ('name = "skin"\nthickness = 0.003\n', 'name = "skin"\n', "thickness is missing"),
+        ("kinetic = 20.0, static = 30.0", "kinetic = 20.0, static = 10.0", "must be >= kinetic"),
+        ("stiffness = 600.0, force = 1.2", "stiffness = 600.0", "missing value: 'force'"),
+        ('name = "fat"', 'name = "skin"', "layer names must differ"),
+        ('name = "fat"', 'name = "fat layer"', "letters and digits"),
+        ("thickness = 0.02", "thickness = -0.02", "must be > 0"),
+        ("cutting = 0.1", "cutting = 0.1\ncolour = 2", "unknown key"),
+        ("[params]\nF_B = 0.0", "[params]\nF_B = 0.0\nfat_cutting = 0.2", "both in [tissue] and in [params]"),
+    ],
+)
+def test_bad_tissue_tables(old, new, message):
+    text = EXAMPLE.read_text()
+    assert old in text
+    with pytest.raises(CaseError, match=re.escape(message)):
+        parse_case_text(text.replace(old, new, 1), "x")
