@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3ef2dcd74294d14b88fa33e7621d51a48fa5f1ccf886e0dd2264eb91a7258ee9\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2b0328523670238c1bc5297fb77d1a56e5b8f66198510da435014b3d6fbeaf37\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"27e265f8e53c22724279903f2c190f304b2fb0a430d5dc87c25e406b306c7ea8\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"cb2260ad600e60946a2777c115ab71ef2a6e480ca150f4a0e0115275647b5b1c\"}"; }

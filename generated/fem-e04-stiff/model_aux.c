@@ -94,9 +94,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -107,7 +107,7 @@ void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   }
 }
 
-void casadi_clear(casadi_real* x, casadi_int n) {
+static void casadi_clear(casadi_real* x, casadi_int n) {
   casadi_int i;
   if (x) {
     for (i=0; i<n; ++i) *x++ = 0;
@@ -116,7 +116,7 @@ void casadi_clear(casadi_real* x, casadi_int n) {
 
 #define CASADI_CAST(x,y) ((x) y)
 
-void casadi_densify(const casadi_real* x, const casadi_int* sp_x, casadi_real* y, casadi_int tr) {
+static void casadi_densify(const casadi_real* x, const casadi_int* sp_x, casadi_real* y, casadi_int tr) {
   casadi_int nrow_x, ncol_x, i, el;
   const casadi_int *colind_x, *row_x;
   if (!y) return;
@@ -140,22 +140,22 @@ void casadi_densify(const casadi_real* x, const casadi_int* sp_x, casadi_real* y
   }
 }
 
-casadi_real casadi_if_else(casadi_real c, casadi_real x, casadi_real y) { return c!=0 ? x : y;}
+static casadi_real casadi_if_else(casadi_real c, casadi_real x, casadi_real y) { return c!=0 ? x : y;}
 
-void casadi_scal(casadi_int n, casadi_real alpha, casadi_real* x) {
+static void casadi_scal(casadi_int n, casadi_real alpha, casadi_real* x) {
   casadi_int i;
   if (!x) return;
   for (i=0; i<n; ++i) *x++ *= alpha;
 }
 
-casadi_real casadi_dot(casadi_int n, const casadi_real* x, const casadi_real* y) {
+static casadi_real casadi_dot(casadi_int n, const casadi_real* x, const casadi_real* y) {
   casadi_int i;
   casadi_real r = 0;
   for (i=0; i<n; ++i) r += *x++ * *y++;
   return r;
 }
 
-casadi_real casadi_house(casadi_real* v, casadi_real* beta, casadi_int nv) {
+static casadi_real casadi_house(casadi_real* v, casadi_real* beta, casadi_int nv) {
   casadi_int i;
   casadi_real v0, sigma, s, sigma_is_zero, v0_nonpos;
   v0 = v[0];
@@ -169,7 +169,7 @@ casadi_real casadi_house(casadi_real* v, casadi_real* beta, casadi_int nv) {
   *beta = casadi_if_else(sigma_is_zero, 2*v0_nonpos, -1/(s*v[0]));
   return s;
 }
-void casadi_qr(const casadi_int* sp_a, const casadi_real* nz_a, casadi_real* x,
+static void casadi_qr(const casadi_int* sp_a, const casadi_real* nz_a, casadi_real* x,
                const casadi_int* sp_v, casadi_real* nz_v, const casadi_int* sp_r, casadi_real* nz_r, casadi_real* beta,
                const casadi_int* prinv, const casadi_int* pc) {
    casadi_int ncol, nrow, r, c, k, k1;
@@ -198,7 +198,7 @@ void casadi_qr(const casadi_int* sp_a, const casadi_real* nz_a, casadi_real* x,
      *nz_r++ = casadi_house(nz_v + v_colind[c], beta + c, v_colind[c+1] - v_colind[c]);
    }
  }
-void casadi_qr_mv(const casadi_int* sp_v, const casadi_real* v, const casadi_real* beta, casadi_real* x,
+static void casadi_qr_mv(const casadi_int* sp_v, const casadi_real* v, const casadi_real* beta, casadi_real* x,
                   casadi_int tr) {
   casadi_int ncol, c, c1, k;
   casadi_real alpha;
@@ -213,7 +213,7 @@ void casadi_qr_mv(const casadi_int* sp_v, const casadi_real* v, const casadi_rea
     for (k=colind[c]; k<colind[c+1]; ++k) x[row[k]] -= alpha*v[k];
   }
 }
-void casadi_qr_trs(const casadi_int* sp_r, const casadi_real* nz_r, casadi_real* x, casadi_int tr) {
+static void casadi_qr_trs(const casadi_int* sp_r, const casadi_real* nz_r, casadi_real* x, casadi_int tr) {
   casadi_int ncol, r, c, k;
   const casadi_int *colind, *row;
   ncol=sp_r[1];
@@ -242,7 +242,7 @@ void casadi_qr_trs(const casadi_int* sp_r, const casadi_real* nz_r, casadi_real*
     }
   }
 }
-void casadi_qr_solve(casadi_real* x, casadi_int nrhs, casadi_int tr,
+static void casadi_qr_solve(casadi_real* x, casadi_int nrhs, casadi_int tr,
                      const casadi_int* sp_v, const casadi_real* v, const casadi_int* sp_r, const casadi_real* r,
                      const casadi_real* beta, const casadi_int* prinv, const casadi_int* pc, casadi_real* w) {
   casadi_int k, c, nrow_ext, ncol;
@@ -263,7 +263,7 @@ void casadi_qr_solve(casadi_real* x, casadi_int nrhs, casadi_int tr,
     x += ncol;
   }
 }
-casadi_int casadi_qr_singular(casadi_real* rmin, casadi_int* irmin, const casadi_real* nz_r,
+static casadi_int casadi_qr_singular(casadi_real* rmin, casadi_int* irmin, const casadi_real* nz_r,
                              const casadi_int* sp_r, const casadi_int* pc, casadi_real eps) {
   casadi_real rd, rd_min;
   casadi_int ncol, c, nullity;
@@ -283,7 +283,7 @@ casadi_int casadi_qr_singular(casadi_real* rmin, casadi_int* irmin, const casadi
   }
   return nullity;
 }
-void casadi_qr_colcomb(casadi_real* v, const casadi_real* nz_r, const casadi_int* sp_r,
+static void casadi_qr_colcomb(casadi_real* v, const casadi_real* nz_r, const casadi_int* sp_r,
                        const casadi_int* pc, casadi_real eps, casadi_int ind) {
   casadi_int ncol, r, c, k;
   const casadi_int *r_colind, *r_row;

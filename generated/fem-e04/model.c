@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -17737,4 +17737,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c9e48c146dc1beb99d8a4c40936f9cf3e32292917c56c345ee4f214494f5a19c\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"00ddb4a836b3be4b370c3c198f6c2f8be6f477f268a2dc34b7ca67e1a5e5de17\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5d763817492079ae977f054c29ae11f2505998fed665757aae34ab454507bfb7\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"92f54191961f0191bebae05bbed17ea228a092616b4a35af0302308f0b9006ca\"}"; }

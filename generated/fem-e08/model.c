@@ -62,9 +62,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -73,7 +73,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"cbf406ee544a4c279db5e7063c3f4930fa79cf293ecea30e8b467cc233582f21\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"366c3675c6bd1a3ff3f9ae634e9f8a257a9741289c6f2281da25f4a36b8c74a0\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"819c4510755ac4be9415ea5da053c21cfbb5e7b79136096efb7a263663f90f65\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"c9656aa678d4f356e21a2d97219f69cb466c6c4eceb0b057f0869d12004c552d\"}"; }

@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"167cdc1e7f5b95688eed736078475553072498fa1d54f7cb468804a54accf8f7\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"acf4a80150169c936df9bb6755a13c449b9ef16ad725a0fc80bde13a820fe87d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dce7ca276b3abb4d8010d4e686f3003daff89787cd989335464e89e2ef796dc7\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }

@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d2640a3fa1556a6afcfa80bf1a6e26645f3784dee4f17ec4dc233acc8c5fca65\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"452c7c0c83cc11d430ee738c8fbf6eca27d04049d1a1b5a4229f36f981b3fbf2\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a3024b31c3f3b28bb471095c32acdecc8826c24a9b66877d8160de258226b4a2\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"c34941b811ca72aa47c65988d36c31c9bb0c902327066c940d3a4a3d57929f23\"}"; }

@@ -62,9 +62,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -73,7 +73,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -10556,4 +10556,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"11dae7c4665c5805efbc3bcb389dd4f2f4a2c0fe25efd4e58496be6cff2b8c5f\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"56f13f3a8f796ec3ba837481c4cbad29aa5ddc974461b7eaf2cd8ef3ed1ddb28\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4e588917c874d147501a4fe06878a9d4424d2e6f6bb475b50bbafd122ddf0906\",\"model_id\":\"ritz-n04-stiff\",\"sources_sha256\":\"d995aabc0f9ea0eaf9981d8947e0f08d521256ba77448c55f8724a4e5ce054d3\"}"; }

@@ -62,9 +62,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -73,7 +73,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"58043845a3e908c69f6f874c11e74e9101f5b37a62bab8a245e1d7284c09d22a\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"55358ac9f49f1ad327f83657b5b31ac26358dbf3513676c0295e745f545e864a\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"84250de48f7827ef7cf1c8b5ca611539fbc71572d7fb84ebbe69cd91206c3408\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }

@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"fa0a61d1b726bc369db89f83183f04d06d943f7613700424036d8f1b5c340f12\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"384ba4c2737dd682baf442eb8a3bac1fa600e6f06811ec7c12364c754b913ca9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1be70df5dd9940eb2ba66793f0772b904010d7ee9ef1f3ed7278e17f53b95c92\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"6cfff12f7f2f130b58d45d657dff4b169829fc5647c7c7e02309cc451b50ca77\"}"; }

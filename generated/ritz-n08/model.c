@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -8690,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"2485529042c1dd6c197c013431334f1ea11a910e0fa0be00f02fd7102cee3954\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"5c71d92e9d3075af81c047a61ba46cd187689b58340a6340781b9cfd892b2c60\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7e4a68aacac88806896f9272a0b8bdc0f8dc983b1e36f09c37bb00d7eb985512\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }

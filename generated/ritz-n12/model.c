@@ -61,9 +61,9 @@
   #endif
 #endif
 
-casadi_real casadi_sq(casadi_real x) { return x*x;}
+static casadi_real casadi_sq(casadi_real x) { return x*x;}
 
-casadi_real casadi_fabs(casadi_real x) {
+static casadi_real casadi_fabs(casadi_real x) {
 /* Pre-c99 compatibility */
 #if __STDC_VERSION__ < 199901L
   return x>0 ? x : -x;
@@ -72,7 +72,7 @@ casadi_real casadi_fabs(casadi_real x) {
 #endif
 }
 
-void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+static void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
   casadi_int i;
   if (y) {
     if (x) {
@@ -11686,4 +11686,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"02d3125a9c9af57cf69a2a1ca0dce1c39adae7d3be00fe1c2088a5ef373cf4bb\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"4a97b756ca8fa14e3ca7a9d80407bd8519a41cd00844ecc79056b549b5aa6181\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"28c8a94cadc750faf43857456aacf5a41fc4261a95b50cea22695f789f6e0f7f\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"9bbfa8483050e059df1796c9c89c52b3870906566de38990494ad9a829e0a157\"}"; }

@@ -346,12 +346,18 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         step = _chain_step([x, t1, integ, b1, p, u1], guess, iteration, finish, iters, not spec.newton_iterations, spec)
     elif solver in ("symbolic", "lu"):
         ins = [x, t1, integ, b1, p, u1]
-        qdd1 = guess
-        for _ in range(iters):
-            S, rr = newton(*ins, qdd1)
-            qdd1 = qdd1 - (lu_solve(S, rr) if solver == "lu" else ca.solve(S, rr))
-        x1, y1 = ca.cse(finish(*ins, qdd1))
-        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
+
+        def updates(w, count: int):
+            for _ in range(count):
+                S, rr = newton(*ins, w)
+                w = w - (lu_solve(S, rr) if solver == "lu" else ca.solve(S, rr))
+            return w
+
+        if stateful and not linear and not spec.newton_iterations:
+            step = _checked_step(ins, names_in, guess, updates, finish, iters)
+        else:
+            x1, y1 = ca.cse(finish(*ins, updates(guess, iters)))
+            step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
     else:
         ins = [ca.MX.sym(nm, *v.shape) for nm, v in zip(names_in, [x, t1, integ, b1, p, u1])]
         qdd1 = ca.Function("guess", [x], [guess])(ins[0]) if stateful else ins[0][2 * nf : 3 * nf]
@@ -517,6 +523,9 @@ def _jacobians(ins: list, names: list[str], expr, wrt: list[tuple[str, int, str]
 CHAIN_ITERATIONS = 3
 CHAIN_REFRESH = 5
 CHAIN_TOL = 1e-8
+#: the relative residual above which the step of nonlinear loads with states or memory makes
+#: its further Newton updates (:func:`_checked_step`)
+GENERAL_TOL = 1e-10
 #: the largest chain (elastic coordinates) whose eliminations are unrolled into straight-line code;
 #: larger ones use CasADi's generated factorisation loops (the unrolled code grows as nf^3)
 CHAIN_UNROLLED = 24
@@ -579,6 +588,28 @@ def _chain_step(ins: list, guess, iteration: ca.Function, finish: ca.Function, i
         keep = ca.Function("chain_keep", [*ma, xa, ya, qq], [xa, ya])
         branch = ca.Function.conditional("chain_branch", [keep], again)
         X1, Y1 = branch(Y1[9] > CHAIN_TOL, *mx, X1, Y1, Q1)
+    return ca.Function("step", mx, [X1, Y1], names_in, ["x1", "y1"])
+
+
+def _checked_step(ins: list, names_in: list[str], guess, updates, finish: ca.Function, iters: int) -> ca.Function:
+    r"""The step of loads with states or memory whose equations are not linear: one Newton update
+    with the exact Jacobian, then, only where the relative residual at the new state is above
+    :data:`GENERAL_TOL`, ``iters - 1`` more (a run-time switch in the generated code, CasADi's
+    ``Function.conditional``, as the chain's refresh). Piecewise-linear loads (tissue contact,
+    cutting, a membrane) are solved exactly by the first update wherever no kink is crossed
+    during the step, so the usual step pays for one update; a fixed ``newton_iterations`` gives
+    the fixed count without the check."""
+    w = ca.SX.sym("w", guess.size1())
+    w1 = updates(guess, 1)
+    x1, y1 = finish(*ins, w1)
+    first = _cse(ca.Function("general_first", ins, [x1, y1, w1]))
+    xs, ys = ca.SX.sym("x1", x1.sparsity()), ca.SX.sym("y1", y1.sparsity())
+    more = _cse(ca.Function("general_more", [*ins, xs, ys, w], list(finish(*ins, updates(w, iters - 1)))))
+    keep = ca.Function("general_keep", [*ins, xs, ys, w], [xs, ys])
+    branch = ca.Function.conditional("general_branch", [keep], more)
+    mx = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names_in, ins)]
+    X1, Y1, W1 = first(*mx)
+    X1, Y1 = branch(Y1[9] > GENERAL_TOL, *mx, X1, Y1, W1)
     return ca.Function("step", mx, [X1, Y1], names_in, ["x1", "y1"])
 
 
@@ -743,13 +774,10 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
     zn, zdn, wn = x[o : o + nzs], x[o + nzs : o + 2 * nzs], x[o + 2 * nzs : o + 3 * nzs]
     mn = x[o + 3 * nzs + nm : o + 3 * nzs + 2 * nm]  # the memory after the previous step
     sym = [t, q, qd, qdd, b, pp, u, zs, ms]
-    fun = ca.Function("general", sym, [out["r"], out["zr"], out["mm"], out["F"], out["M"], out["tip"]])
-    # the linear parts of the elastic and state equations, which size their residuals
-    parts = ca.Function(
-        "general_parts",
-        sym,
-        [ca.jacobian(out[e], v) for e in ("r", "zr") for v in (q, qd, qdd, zs)],
-    )
+    fun = ca.Function("general", sym, [out["r"], out["zr"], out["mm"], out["F"], out["M"], out["tip"], out["Q"][6:]])
+    # the linear parts of the state equations, which size their residuals
+    parts = ca.Function("general_parts", sym, [ca.jacobian(out["zr"], v) for v in (q, qd, qdd, zs)])
+    K_inf = ca.norm_inf(ca.reshape(out["K"], nf, nf))  # of the parameters only
     fun_y = ca.Function("general_y", sym, [out["yx"]])
 
     def complete(wv):
@@ -757,23 +785,23 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
         q1, v1, a1 = kin(qs)
         w1 = (af * zdn - am * wn + (1 - af) * zds) / (1 - am)
         z1 = zn + h * (1 - gam) * wn + h * gam * w1
-        r1, g1, m1, F1, M1, tip1 = fun(t1, q1, v1, qs, b1, p, u1, z1, mn)
+        r1, g1, m1, F1, M1, tip1, Q1 = fun(t1, q1, v1, qs, b1, p, u1, z1, mn)
         y1 = fun_y(t1, q1, v1, qs, b1, p, u1, z1, m1)  # the loads' outputs see the updated memory
         R = ca.vertcat(r1, zds - g1)
         x1 = ca.vertcat(q1, v1, qs, a1, z1, zds, w1, mn, m1)
-        return x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1)
+        return x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1, Q1)
 
     wv = SX.sym("w1", nf + nzs)
-    x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1) = complete(wv)
+    x1, R, (r1, zds, g1, z1, F1, M1, tip1, y1, q1, v1, Q1) = complete(wv)
     S = ca.jacobian(R, wv)
     newton = ca.Function("newton", [x, t1, integ, b1, p, u1, wv], [S, R])
-    # relative residuals, each against the sizes of its equations' linear parts (as for the shaft
-    # alone), so that round-off of a settled state is not taken for a failed solve
+    # relative residuals, so that round-off of a settled state is not taken for a failed solve: the
+    # elastic rows against the sizes of their two sides, the shaft's inertia, damping and springs
+    # (r + Q) and the loads Q; the state equations against their linear parts
     J = parts(t1, q1, v1, wv[:nf], b1, p, u1, z1, mn)
     L = p[list(s.p).index("L")]
-    sizes_r = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J[:4], (q1, v1, wv[:nf], z1))]
-    sizes_z = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J[4:], (q1, v1, wv[:nf], z1))]
-    scale_r = sum(sizes_r) + 1e-12 * ca.norm_inf(J[0]) * L + 1e-300
+    sizes_z = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J, (q1, v1, wv[:nf], z1))]
+    scale_r = ca.norm_1(r1 + Q1) + ca.norm_1(Q1) + 1e-12 * K_inf * L + 1e-300
     scale_z = ca.norm_1(zds) + sum(sizes_z) + 1e-300
     rel = 0 if linear else ca.norm_1(r1) / scale_r + ca.norm_1(R[nf:]) / scale_z
     health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1, y1)))

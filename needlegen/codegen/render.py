@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -85,6 +86,17 @@ def signatures(functions: list[ca.Function]) -> dict:
     return out
 
 
+#: CasADi's helper definitions (casadi_fmax, casadi_fabs, casadi_copy, ...): global functions in its C
+_HELPER = re.compile(r"^(casadi_real|casadi_int|void|int) (casadi_[a-z0-9_]+)\(", re.MULTILINE)
+
+
+def _file_local(text: str) -> str:
+    """The C with CasADi's helper functions made ``static``: each file has its own copy, and global
+    functions in a shared library are called through the procedure linkage table and never
+    inlined (about a fifth of a tissue model's step went to calls of casadi_fmax and casadi_fabs)."""
+    return _HELPER.sub(r"static \1 \2(", text)
+
+
 def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> RenderedModel:
     """C sources (model.c: :data:`HOT_FUNCTIONS`; model_aux.c: the others) and metadata for ``spec``."""
     names = [f.name() for f in functions]
@@ -95,7 +107,7 @@ def render(spec: ModelSpec, functions: list[ca.Function], extra: dict) -> Render
     gens = {nm: ca.CodeGenerator(nm, {"with_header": False, "verbose": False}) for nm in C_FILES}
     for f in functions:
         gens[main if f.name() in HOT_FUNCTIONS else aux].add(f)
-    sources = {nm: g.dump() for nm, g in gens.items()}
+    sources = {nm: _file_local(g.dump()) for nm, g in gens.items()}
     sources[main] += driver_text(names)
     by_name = {f.name(): f for f in functions}
     serialized = {nm: by_name[nm].serialize() for nm in SERIALIZED_FUNCTIONS if nm in by_name}

@@ -85,7 +85,7 @@ __all__ = ["Layer", "Tissue", "tissue_from_case", "DEFAULT_TRACK_NODES", "DEFAUL
 #: nodes of the tissue track over the cut length [0, L]
 DEFAULT_TRACK_NODES = 33
 #: Gauss-Legendre points per layer for the distributed tissue forces
-DEFAULT_POINTS_PER_LAYER = 4
+DEFAULT_POINTS_PER_LAYER = 3
 #: a depth beyond any tissue [m] (an opened or absent membrane)
 _FAR = 1.0e3
 #: the smallest cosine of the insertion angle (a needle parallel to the surface does not enter)
@@ -344,7 +344,8 @@ class Tissue(Load):
         out = sp.zeros(3, 1)
         u = ell / h
         for j in range(J):
-            hat = sp.Max(0, 1 - sp.Abs(u - j))
+            off = sp.Abs(u - j)
+            hat = sp.Piecewise((1 - off, off < 1), (0, True))  # a select, not a call of fmax
             for c, nm in enumerate("xyz"):
                 out[c] += hat * mem[f"track{j}_{nm}"]
         return out
@@ -362,12 +363,16 @@ class Tissue(Load):
         g = self._geometry(ctx)
         Q = sp.zeros(ctx.nz, 1)
         AT = s.A.T
+        # the offsets in f, as r_f - R_f = u: the track's and the tissue's motion relative to the
+        # clamp (time and memory only), less the point's own (linear in q, qd)
+        base_v = AT * (g["dd"] - s.Rd)
         for ly, (_lam, pts) in zip(self.layers, g["spans"]):
             k, cd = p[f"{ly.name}_stiffness"], p[f"{ly.name}_damping"]
             f_ax = self._friction_per_length(ctx, ly) if ly.friction else 0
             for ell, pt in pts:
-                rel = AT * (self._track(ctx, ell) + g["d"] - pt.r)
-                relv = AT * (g["dd"] - pt.v)
+                target = AT * (self._track(ctx, ell) + g["d"] - s.R)
+                rel = target - pt.u
+                relv = base_v - (s.w.cross(pt.u) + pt.du)
                 F_f = sp.Matrix([-f_ax, k * rel[1] + cd * relv[1], k * rel[2] + cd * relv[2]])
                 Q += pt.weight * ctx.force(pt, F_f)
         Q += ctx.force(g["tip"], -(g["F_mem"] + g["F_cut"]) * g["t_B"])

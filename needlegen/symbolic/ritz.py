@@ -22,6 +22,7 @@ are set to exact zeros so that the generated code keeps the structural sparsity.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -150,17 +151,17 @@ class RitzBasis:
         """Phi at a symbolic arc coordinate x in [0, L] (3 x nf): the modes in the stable form of
         :meth:`needlegen.shafts.cantilever.CantileverModes.eval_exact` (exponentials of non-positive
         arguments only), psi_k(x) = (c_k e^{b_k (xi - 1)} + (1 + s_k) e^{-b_k xi}) / 2 - cos b_k xi
-        + s_k sin b_k xi, xi = x / L."""
+        + s_k sin b_k xi, xi = x / L, with one exponential per mode: e^{b (xi - 1)} = e^{-b} / e^{-b xi}
+        (both factors at most 1 in size and each correct to rounding, so the quotient is too)."""
         n = self.n
         xi = x / self._L
         P = sp.zeros(3, self.nf)
-        for k, (b, s, cp) in enumerate(
-            zip(self.modes.b.tolist(), self.modes.sigma.tolist(), self.modes._c_plus.tolist())
-        ):
-            b, s, cp = sp.Float(b), sp.Float(s), sp.Float(cp)
-            bx = b * xi
-            val = (cp * sp.exp(bx - b) + (1 + s) * sp.exp(-bx)) / 2 - sp.cos(bx) + s * sp.sin(bx)
-            P[1, k] = P[2, n + k] = val
+        modes = self.modes
+        for k, (b, s, cp) in enumerate(zip(modes.b.tolist(), modes.sigma.tolist(), modes._c_plus.tolist())):
+            bx = sp.Float(b) * xi
+            en = sp.exp(-bx)
+            grow = sp.Float(cp * math.exp(-b)) / en
+            P[1, k] = P[2, n + k] = (grow + sp.Float(1 + s) * en) / 2 - sp.cos(bx) + sp.Float(s) * sp.sin(bx)
         return P
 
     def stiffness(self) -> sp.Matrix:
