@@ -297,3 +297,33 @@ def test_bad_tissue_tables(old, new, message):
     assert old in text
     with pytest.raises(CaseError, match=re.escape(message)):
         parse_case_text(text.replace(old, new, 1), "x")
+
+
+@pytest.mark.slow
+def test_tissue_sensitivities_equal_central_differences(model, example):
+    """Forward sensitivities through the tissue's states and memory (the bristles, the cut front,
+    the track) against central differences, on an insertion with a sideways wobble that starts in
+    the fat (no puncture during the run, so no event moves with the parameters). The cutting force
+    reaches the handle less what its lag of the front, F_c / k_c, takes off the rubbed length: a
+    memory that depends on a parameter directly."""
+    case = lateral_case(
+        example, "0.0005*sin(2*pi*2*t)", x="0.02 + 0.01*t", t_end=0.6, skin_stiffness=2e4, fat_stiffness=5e3
+    )
+    wrt = ["fat_kinetic", "fat_stiffness", "fat_cutting", "E"]
+    res = model.simulate(case, sensitivities=wrt)
+    p = model.params.as_dict(model.parameters(case.params))
+    for name in wrt:
+        h = 1e-5 * p[name]
+        hi = model.simulate(case.with_params(**{name: p[name] + h}))
+        lo = model.simulate(case.with_params(**{name: p[name] - h}))
+        for col, get in (
+            ("Fx", lambda r: r.F[:, 0]),
+            ("Fy", lambda r: r.F[:, 1]),
+            ("friction", lambda r: r.outputs["friction"]),
+        ):
+            fd = (get(hi) - get(lo)) / (2 * h)
+            scale = np.abs(fd).max()
+            if scale == 0:
+                assert np.abs(res.sens[col][name]).max() == 0, (name, col)
+                continue
+            assert np.abs(res.sens[col][name] - fd).max() < 1e-5 * scale, (name, col)

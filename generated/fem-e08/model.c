@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"819c4510755ac4be9415ea5da053c21cfbb5e7b79136096efb7a263663f90f65\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"c9656aa678d4f356e21a2d97219f69cb466c6c4eceb0b057f0869d12004c552d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8b458fd5e6da2a8bc36ece2bad52e3b3b73991646721bb2d002847b2111c3250\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"c9656aa678d4f356e21a2d97219f69cb466c6c4eceb0b057f0869d12004c552d\"}"; }

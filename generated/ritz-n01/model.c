@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dce7ca276b3abb4d8010d4e686f3003daff89787cd989335464e89e2ef796dc7\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"af971bb8ebe6fdfe30ec14c99bc4dc986fb2a9f9b51a4995e976e113dd8c272a\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }

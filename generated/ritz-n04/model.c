@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"84250de48f7827ef7cf1c8b5ca611539fbc71572d7fb84ebbe69cd91206c3408\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1d632baa8134709efc5fa0049bde2c15a3832be207a503b9629a602368f5f26f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }

@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1be70df5dd9940eb2ba66793f0772b904010d7ee9ef1f3ed7278e17f53b95c92\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"6cfff12f7f2f130b58d45d657dff4b169829fc5647c7c7e02309cc451b50ca77\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"800e1abccebd9bf841248318c0e0148a463bd6f53f60a4d468c1f17ba2998c33\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"6cfff12f7f2f130b58d45d657dff4b169829fc5647c7c7e02309cc451b50ca77\"}"; }

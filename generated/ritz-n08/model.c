@@ -8690,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7e4a68aacac88806896f9272a0b8bdc0f8dc983b1e36f09c37bb00d7eb985512\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"ab851e82ccc15d712b0b13cecdfd4fd4b3736dec18137966d384b713bd2bec11\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }

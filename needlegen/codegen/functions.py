@@ -730,7 +730,8 @@ def _sensitivity_step(K, newton, iters, linear, ins, a_s, Ra, xa, guess, jqv=Non
             dR = dR_x + ca.jacobian(Ra, p) @ DP
         else:
             dR = dR_x + ca.jtimes(Ra, p, DP)
-        dX1 = ca.jtimes(xa, ca.vertcat(x, a_s), ca.vertcat(DX, DA))  # xa is affine: cheap either way
+        # the new state: affine in (x, a) for the shaft; the loads' memory update may depend on p as well
+        dX1 = ca.jtimes(xa, ca.vertcat(x, a_s, p), ca.vertcat(DX, DA, DP))
         da = -lu_back(fac, ca.substitute(dR, a_s, a))
         X1, dX1 = ca.substitute([xa, dX1], [a_s, DA], [a, da])
         return ca.cse([ca.densify(X1), ca.densify(dX1)])  # accumulated outputs (mapaccum)
