@@ -119,7 +119,7 @@ def test_no_import_cycles():
 #: The stages in pipeline order; a module may import its own stage and earlier ones.
 STAGES = (
     ("needlegen.errors", "needlegen._compat"),
-    ("needlegen.spec.parameters", "needlegen.spec.expressions", "needlegen.spec.needles"),
+    ("needlegen.spec.parameters", "needlegen.spec.expressions", "needlegen.spec.needles", "needlegen.spec.tables"),
     ("needlegen.shafts", "needlegen.loads"),
     ("needlegen.spec",),  # the model spec: a shaft plugin and load plugins
     ("needlegen.symbolic",),

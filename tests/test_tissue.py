@@ -124,7 +124,8 @@ def test_axial_insertion_is_cutting_plus_friction(model, example):
     d_held = depth[held]
     static = p["skin_static"] * skin + p["fat_static"] * (d_held - skin)
     kinetic = p["skin_kinetic"] * skin + p["fat_kinetic"] * (d_held - skin)
-    assert np.all(o["friction"][held] > 0.5 * kinetic) and np.all(o["friction"][held] <= static)
+    # the bristles keep the deflection of steady sliding: the kinetic friction, below the static bound
+    assert np.allclose(o["friction"][held], kinetic, rtol=1e-3) and np.all(o["friction"][held] <= static)
     assert np.all(np.abs(np.diff(o["friction"][held])) < 1e-9)  # a stuck needle: the friction stays
     # retracting: no cutting, friction reversed to the kinetic value (after the bristles turn over)
     back = t > 1.3
@@ -151,7 +152,11 @@ def test_puncture_peak_and_drop(model, example):
     pressing = (t > 1.02) & (t < t[k_skin] - 1e-3)
     assert np.allclose(Fx[pressing], p["skin_puncture_stiffness"] * 0.01 * (t[pressing] - 1.0), rtol=1e-9)
     assert Fx[k_skin + 1] < 0.5 * p["skin_puncture_force"]  # the drop
-    assert Fx[k_skin + 1] == pytest.approx(p["skin_cutting"] + o["friction"][k_skin + 1], rel=1e-9)
+    # the next step cuts (the front had not moved yet, so nothing rubs): the skin's cutting force
+    assert Fx[k_skin + 1] == pytest.approx(p["skin_cutting"], rel=1e-9)
+    # every step of the run converged (the punctures and layer changes are kinks the checked Newton
+    # step crosses with its further updates)
+    assert res.info["max_residual"] < 1e-10
     k_cap = np.argmax(o["ruptured_prostate"] > 0)
     peak = Fx[k_cap]
     assert peak == pytest.approx(p["prostate_puncture_force"] + o["friction"][k_cap], rel=1e-9)
@@ -232,7 +237,7 @@ def _power_of_the_base(case, res) -> np.ndarray:
 
 def test_tissue_only_removes_energy(model, example):
     """Over a closed cycle of the hand (in, sideways and back, out: the needle ends at rest where
-    it started) the hand's work is what the tissue dissipated: positive. Without dissipation (no
+    it started) the hand's work is what the tissue dissipated: at least the cutting work. Without dissipation (no
     damping, friction or cutting; an undamped shaft, the trapezoidal rule) and without new
     cutting, a lateral cycle of the inserted needle gives back the work it took, to what the
     quadrature of the 1 ms samples and the vibration left in the undamped needle hold (3e-4 of
@@ -242,7 +247,9 @@ def test_tissue_only_removes_energy(model, example):
     cycle = lateral_case(example, y, x=x, t_end=2.5)
     res = model.simulate(cycle)
     work = np.trapezoid(_power_of_the_base(cycle, res), res.t)
-    assert work > 0
+    # at least what cutting took (its force times the cut length) and far from nothing
+    cut = example.params["fat_cutting"] * (np.max(res.outputs["front"]) - res.outputs["front"][0])
+    assert work > cut > 0
     lossy = ("_damping", "_kinetic", "_viscous", "_cutting", "_static")
     values = {k: (1e-9 if k.endswith(("_kinetic", "_static")) else 0.0) for k in cycle.params if k.endswith(lossy)}
     lossless = lateral_case(example, "0.002*sin(pi*t)**2", x="0.04", t_end=1.0)
@@ -253,6 +260,14 @@ def test_tissue_only_removes_energy(model, example):
     net = np.trapezoid(P, res.t)
     print(f"work of the cycle {work:.3e} J; lossless: stored {stored:.3e} J, returned to {net:.3e} J")
     assert abs(net) < 1e-3 * stored
+
+
+def test_params_override_the_tissue_table():
+    """[params] gives any tissue coefficient, one the table sets or one it leaves at its default."""
+    extra = "[params]\nF_B = 0.0\nfat_cutting = 0.25\ntissue_tip_stiffness = 1e5"
+    case = parse_case_text(EXAMPLE.read_text().replace("[params]\nF_B = 0.0", extra), "x")
+    assert case.params["fat_cutting"] == 0.25 and case.params["tissue_tip_stiffness"] == 1e5
+    assert case.params["skin_cutting"] == 0.4
 
 
 def test_case_round_trip(example):
@@ -289,7 +304,7 @@ def test_bevel_is_refused_until_built(change, message):
         ('name = "fat"', 'name = "fat layer"', "letters and digits"),
         ("thickness = 0.02", "thickness = -0.02", "must be > 0"),
         ("cutting = 0.1", "cutting = 0.1\ncolour = 2", "unknown key"),
-        ("[params]\nF_B = 0.0", "[params]\nF_B = 0.0\nfat_cutting = 0.2", "both in [tissue] and in [params]"),
+        ("kinetic = 20.0, static = 30.0", "static = 30.0", "missing value: 'kinetic'"),
     ],
 )
 def test_bad_tissue_tables(old, new, message):
@@ -327,3 +342,14 @@ def test_tissue_sensitivities_equal_central_differences(model, example):
                 assert np.abs(res.sens[col][name]).max() == 0, (name, col)
                 continue
             assert np.abs(res.sens[col][name] - fd).max() < 1e-5 * scale, (name, col)
+
+
+def test_a_needle_vibrating_outside_the_tissue_converges(model, example):
+    """The paper's tip step on a needle that never reaches the skin: the tissue's forces are zero,
+    the shaft vibrates, and every step converges (the relative residual sized by the shaft's own
+    terms, not only by the loads, so round-off is not taken for a failed step)."""
+    case = replace(example, t_end=1.0, position=("0", "0", "0"), params={**example.params, "F_B": 0.5, "t_B": 0.1})
+    res = model.simulate(case)
+    assert np.max(np.abs(res.outputs["depth"])) == 0
+    assert np.max(np.abs(res.tip[:, 2])) > 0.05
+    assert res.info["max_residual"] < 1e-10

@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8b458fd5e6da2a8bc36ece2bad52e3b3b73991646721bb2d002847b2111c3250\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"c9656aa678d4f356e21a2d97219f69cb466c6c4eceb0b057f0869d12004c552d\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"0eccf0f8fc76bdfb676a8cffd43c3430fd9a463da81e544884936874a521fe0b\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"c9656aa678d4f356e21a2d97219f69cb466c6c4eceb0b057f0869d12004c552d\"}"; }

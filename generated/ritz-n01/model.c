@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"af971bb8ebe6fdfe30ec14c99bc4dc986fb2a9f9b51a4995e976e113dd8c272a\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e6282db0a550d40ba16d3db4224fcd90ac5370493ef60960b9b9c91974289947\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }

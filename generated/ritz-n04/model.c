@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"1d632baa8134709efc5fa0049bde2c15a3832be207a503b9629a602368f5f26f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d2958a95dadca2eb64b43894a12f2666d5dd6ddfe336d8285f0a9e7fff601e9f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }

@@ -342,6 +342,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
         guess = qddn
 
     names_in = ["x", "t1", "integ", "b1", "p", "u1"]
+    fixed_step = None  # a step of fixed Newton count beside a checked one, for the adjoint
     if chain and not stateful:
         step = _chain_step([x, t1, integ, b1, p, u1], guess, iteration, finish, iters, not spec.newton_iterations, spec)
     elif solver in ("symbolic", "lu"):
@@ -353,11 +354,13 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
                 w = w - (lu_solve(S, rr) if solver == "lu" else ca.solve(S, rr))
             return w
 
+        x1, y1 = ca.cse(finish(*ins, updates(guess, iters)))
+        step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
         if stateful and not linear and not spec.newton_iterations:
+            # the adjoint differentiates the fixed count of updates (the derivative of the converged
+            # step), not the branch the checked step took
+            fixed_step = _cse(_dense(step))
             step = _checked_step(ins, names_in, guess, updates, finish, iters)
-        else:
-            x1, y1 = ca.cse(finish(*ins, updates(guess, iters)))
-            step = ca.Function("step", ins, [x1, y1], names_in, ["x1", "y1"])
     else:
         ins = [ca.MX.sym(nm, *v.shape) for nm, v in zip(names_in, [x, t1, integ, b1, p, u1])]
         qdd1 = ca.Function("guess", [x], [guess])(ins[0]) if stateful else ins[0][2 * nf : 3 * nf]
@@ -422,7 +425,7 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
                 ["x1bar", "pbar"],
             )
         )
-        adj_one = _adjoint_step(step)
+        adj_one = _adjoint_step(fixed_step if fixed_step is not None else step)
         fns.append(adj_one)
         fns.append(_adjoint_batch(adj_one, step, spec.batch_steps))
 
@@ -778,7 +781,7 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
     fun = ca.Function("general", sym, [out["r"], out["zr"], out["mm"], out["F"], out["M"], out["tip"], out["Q"][6:]])
     # the linear parts of the state equations, which size their residuals
     parts = ca.Function("general_parts", sym, [ca.jacobian(out["zr"], v) for v in (q, qd, qdd, zs)])
-    K_inf = ca.norm_inf(ca.reshape(out["K"], nf, nf))  # of the parameters only
+    Kff = ca.sparsify(ca.reshape(out["K"], nf, nf))  # of the parameters only
     fun_y = ca.Function("general_y", sym, [out["yx"]])
 
     def complete(wv):
@@ -797,12 +800,13 @@ def _general_step(x, t1, integ, b1, p, u1, elastic_in, out, kin, linear, nf, nzs
     S = ca.jacobian(R, wv)
     newton = ca.Function("newton", [x, t1, integ, b1, p, u1, wv], [S, R])
     # relative residuals, so that round-off of a settled state is not taken for a failed solve: the
-    # elastic rows against the sizes of their two sides, the shaft's inertia, damping and springs
-    # (r + Q) and the loads Q; the state equations against their linear parts
+    # elastic rows against the sizes of their terms, the springs K q, the shaft's inertia and damping
+    # (r + Q - K q) and the loads Q; the state equations against their linear parts
     J = parts(t1, q1, v1, wv[:nf], b1, p, u1, z1, mn)
     L = p[list(s.p).index("L")]
     sizes_z = [ca.norm_1(Jk @ vk) for Jk, vk in zip(J, (q1, v1, wv[:nf], z1))]
-    scale_r = ca.norm_1(r1 + Q1) + ca.norm_1(Q1) + 1e-12 * K_inf * L + 1e-300
+    Kq = Kff @ q1
+    scale_r = ca.norm_1(Kq) + ca.norm_1(r1 + Q1 - Kq) + ca.norm_1(Q1) + 1e-12 * ca.norm_inf(Kff) * L + 1e-300
     scale_z = ca.norm_1(zds) + sum(sizes_z) + 1e-300
     rel = 0 if linear else ca.norm_1(r1) / scale_r + ca.norm_1(R[nf:]) / scale_z
     health = rel + 1e-300 * (ca.norm_1(x1) + ca.norm_1(ca.vertcat(F1, M1, tip1, y1)))

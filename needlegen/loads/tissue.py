@@ -11,10 +11,12 @@ The undeformed shaft carried by the handle, R + x a with a = A e_1, crosses the 
 arc coordinate x_e = (p_s - R) . e_in / c, c = a . e_in (the cosine of the insertion angle), so the
 inserted length is l_in = L - x_e (clamped to [0, L]; the handle stays outside the tissue). A
 shaft point at arc x lies at l = x - x_e along the cut path; depths along the path are l c. This
-is exact for the undeformed shaft; with the shaft bent, the crossing moves by the elastic
-displacement along n over c, which is zero for a needle inserted along its axis and of first
-order in the slope of the outer part otherwise (the entry uses the prescribed base only: it does
-not depend on q, so the Newton matrix of the step keeps the shaft's structure).
+is exact for the undeformed shaft (the handle, the clamp A, must stay outside the tissue: x_e >= 0;
+a deeper handle is not modelled and its inserted length is clamped to L); with the shaft bent,
+the crossing moves by the elastic displacement along n over c, which is zero for a needle
+inserted along its axis and of first order in the slope of the outer part otherwise (the entry
+uses the prescribed base only: it does not depend on q, so the Newton matrix of the step keeps
+the shaft's structure).
 
 **Tissue track** (Glozman and Shoham, IEEE T-RO 23(3), 2007; Roesthuis, Abayazid and Misra,
 BioRob 2012: virtual springs along the inserted part). The path the tip has cut is memory: J
@@ -60,7 +62,9 @@ or, where the front has reached a layer's top that carries an intact membrane, t
 
     F = min(k_p max(p, 0), F_r)        (ruptured after the step where k_p p >= F_r: it does not heal),
 
-acting on the tip along -t_B (its tangent). Retracting (p < 0) removes both. The cut front never
+acting on the tip along -t_B, its tangent e_1 + Phi'(L) q_f unnormalised (so that its axial
+component is F exactly and its lateral one F times the tip's slope: consistent to first order in
+the slope, as the linear shafts are). Retracting (p < 0) removes both. The cut front never
 passes an intact membrane, and the tissue below it is neither supported nor rubbed.
 
 Sources of the defaults: the lateral modulus 20 kN/m^2 is the biopsy-tissue preset of the ViSP
@@ -78,6 +82,7 @@ from typing import Any
 from ..errors import CaseError, SpecError
 from ..spec.expressions import parse, three_formulas
 from ..spec.parameters import Parameter
+from ..spec.tables import check_keys, finite_number
 from .base import Load
 
 __all__ = ["Layer", "Tissue", "tissue_from_case", "DEFAULT_TRACK_NODES", "DEFAULT_POINTS_PER_LAYER"]
@@ -199,7 +204,7 @@ class Tissue(Load):
         names = [ly.name for ly in self.layers]
         for nm in names:
             if not _NAME.fullmatch(nm):
-                raise SpecError(f"tissue layer name {nm!r} must be letters and digits, starting with a letter")
+                raise SpecError(f"tissue layer name {nm!r} must be 1 to 32 letters and digits, starting with a letter")
         if len(set(names)) != len(names):
             raise SpecError(f"tissue layer names must differ, got {names}")
         if any(not ly.finite for ly in self.layers[:-1]):
@@ -473,28 +478,10 @@ def _three(v) -> tuple[float, float, float]:
     return (x[0], x[1], x[2])
 
 
-def _number(v, where: str, low: float | None = None, strict: bool = False) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(float(v)):
-        raise CaseError(f"{where} must be a finite number, got {v!r}")
-    x = float(v)
-    if low is not None and (x <= low if strict else x < low):
-        raise CaseError(f"{where} must be {'>' if strict else '>='} {low:g}, got {x:g}")
-    return x
-
-
-def _keys(d: Any, allowed: set[str], where: str) -> dict:
-    if not isinstance(d, dict):
-        raise CaseError(f"{where} must be a table")
-    extra = sorted(set(d) - allowed)
-    if extra:
-        raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(allowed))}")
-    return d
-
-
 def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]:
     """The :class:`Tissue` load and its parameter values from a case file's ``[tissue]`` table."""
     where = f"{source} [tissue]"
-    t = _keys(table, _TISSUE_KEYS, where)
+    t = check_keys(table, _TISSUE_KEYS, where)
     for k in ("surface_point", "surface_normal"):
         if k not in t:
             raise CaseError(f"{where}: missing value: {k!r} (three numbers, in F)")
@@ -502,7 +489,7 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
         if not isinstance(v, list) or len(v) != 3:
             raise CaseError(f"{where} {k} must be a list of three numbers, got {v!r}")
         for c in v:
-            _number(c, f"{where} {k}")
+            finite_number(c, f"{where} {k}")
     n = [float(c) for c in t["surface_normal"]]
     norm = math.sqrt(sum(c * c for c in n))
     if not (abs(norm - 1.0) < 1e-6):
@@ -510,8 +497,8 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
     n = [c / norm for c in n]
     motion = three_formulas(t.get("motion", ["0", "0", "0"]), f"{where} motion")
     if t.get("bevel") is not None:
-        bevel = _keys(t["bevel"], {"angle_deg", "roll_deg"}, f"{where} [tissue.bevel]")
-        if _number(bevel.get("angle_deg", 0.0), f"{where} bevel angle_deg") != 0.0:
+        bevel = check_keys(t["bevel"], {"angle_deg", "roll_deg"}, f"{where} [tissue.bevel]")
+        if finite_number(bevel.get("angle_deg", 0.0), f"{where} bevel angle_deg") != 0.0:
             raise CaseError(
                 f"{where} [tissue.bevel]: bevelled tips are not implemented yet (issue 12, in progress); "
                 "remove the table or set angle_deg = 0 for a symmetric tip"
@@ -523,48 +510,52 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
     layers = []
     for i, raw in enumerate(layers_in):
         lw = f"{source} [[tissue.layers]] #{i + 1}"
-        ly = _keys(raw, _LAYER_KEYS, lw)
+        ly = check_keys(raw, _LAYER_KEYS, lw)
         name = ly.get("name", f"layer{i + 1}")
         if not isinstance(name, str) or not _NAME.fullmatch(name):
-            raise CaseError(f"{lw}: name must be letters and digits starting with a letter, got {name!r}")
+            raise CaseError(f"{lw}: name must be 1 to 32 letters and digits starting with a letter, got {name!r}")
         last = i == len(layers_in) - 1
         finite = "thickness" in ly
         if not finite and not last:
             raise CaseError(f"{lw} ({name}): thickness is missing; only the last layer may run on without one")
         if finite:
-            values[f"{name}_thickness"] = _number(ly["thickness"], f"{lw} thickness (m)", 0.0, strict=True)
-        values[f"{name}_stiffness"] = _number(ly.get("stiffness", 2.0e4), f"{lw} stiffness (N/m^2)", 0.0)
-        values[f"{name}_damping"] = _number(ly.get("damping", 0.0), f"{lw} damping (N s/m^2)", 0.0)
-        values[f"{name}_cutting"] = _number(ly.get("cutting", 0.0), f"{lw} cutting (N)", 0.0)
+            values[f"{name}_thickness"] = finite_number(ly["thickness"], f"{lw} thickness (m)", 0.0, strict=True)
+        values[f"{name}_stiffness"] = finite_number(ly.get("stiffness", 2.0e4), f"{lw} stiffness (N/m^2)", 0.0)
+        values[f"{name}_damping"] = finite_number(ly.get("damping", 0.0), f"{lw} damping (N s/m^2)", 0.0)
+        values[f"{name}_cutting"] = finite_number(ly.get("cutting", 0.0), f"{lw} cutting (N)", 0.0)
         friction = ly.get("friction") is not None
         if friction:
-            fr = _keys(ly["friction"], _FRICTION_KEYS, f"{lw} friction")
-            kin = _number(fr.get("kinetic", 0.0), f"{lw} friction kinetic (N/m)", 0.0, strict=True)
-            sta = _number(fr.get("static", kin), f"{lw} friction static (N/m)", 0.0, strict=True)
+            fr = check_keys(ly["friction"], _FRICTION_KEYS, f"{lw} friction")
+            if "kinetic" not in fr:
+                raise CaseError(f"{lw} friction: missing value: 'kinetic' (N/m; static defaults to it)")
+            kin = finite_number(fr["kinetic"], f"{lw} friction kinetic (N/m)", 0.0, strict=True)
+            sta = finite_number(fr.get("static", kin), f"{lw} friction static (N/m)", 0.0, strict=True)
             if sta < kin:
                 raise CaseError(f"{lw} friction: static = {sta:g} N/m must be >= kinetic = {kin:g} N/m")
             values[f"{name}_kinetic"] = kin
             values[f"{name}_static"] = sta
-            values[f"{name}_viscous"] = _number(fr.get("viscous", 0.0), f"{lw} friction viscous (N s/m^2)", 0.0)
-            values[f"{name}_stick_velocity"] = _number(
+            values[f"{name}_viscous"] = finite_number(fr.get("viscous", 0.0), f"{lw} friction viscous (N s/m^2)", 0.0)
+            values[f"{name}_stick_velocity"] = finite_number(
                 fr.get("stick_velocity", 1e-4), f"{lw} friction stick_velocity (m/s)", 0.0, strict=True
             )
-            values[f"{name}_presliding"] = _number(
+            values[f"{name}_presliding"] = finite_number(
                 fr.get("presliding", 1e-4), f"{lw} friction presliding (m)", 0.0, strict=True
             )
         membrane = ly.get("puncture") is not None
         if membrane:
-            pu = _keys(ly["puncture"], _PUNCTURE_KEYS, f"{lw} puncture")
+            pu = check_keys(ly["puncture"], _PUNCTURE_KEYS, f"{lw} puncture")
             for k, unit in (("stiffness", "N/m"), ("force", "N")):
                 if k not in pu:
                     raise CaseError(f"{lw} puncture: missing value: {k!r} ({unit})")
-                values[f"{name}_puncture_{k}"] = _number(pu[k], f"{lw} puncture {k} ({unit})", 0.0, strict=True)
+                values[f"{name}_puncture_{k}"] = finite_number(pu[k], f"{lw} puncture {k} ({unit})", 0.0, strict=True)
         layers.append(Layer(name, finite=finite, friction=friction, membrane=membrane))
     names = [ly.name for ly in layers]
     if len(set(names)) != len(names):
         raise CaseError(f"{where}: layer names must differ, got {names}")
     if "tip_stiffness" in t:
-        values["tissue_tip_stiffness"] = _number(t["tip_stiffness"], f"{where} tip_stiffness (N/m)", 0.0, strict=True)
+        values["tissue_tip_stiffness"] = finite_number(
+            t["tip_stiffness"], f"{where} tip_stiffness (N/m)", 0.0, strict=True
+        )
     opts = {}
     for k in ("track_nodes", "points_per_layer"):
         if k in t:

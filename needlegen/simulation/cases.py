@@ -39,6 +39,7 @@ from ..shafts.base import Shaft
 from ..spec.expressions import three_formulas
 from ..spec.model import BASE_PARAMETERS, ModelSpec
 from ..spec.parameters import Parameter
+from ..spec.tables import check_keys, finite_number
 from .trajectory import Trajectory
 
 #: the largest case file read (a case is a few hundred bytes; this bounds what a parser is fed)
@@ -186,36 +187,9 @@ _BASE = {"position", "euler_zyx"}
 _LPARAM = {"value", "unit", "doc"}
 
 
-def _unknown(d: dict, allowed: set[str], where: str) -> None:
-    extra = sorted(set(d) - allowed)
-    if extra:
-        raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(allowed))}")
-
-
-def _num(v, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise CaseError(f"{where} must be a number, got {_short(v)}")
-    try:
-        x = float(v)
-    except OverflowError:
-        raise CaseError(f"{where} = {_short(v)} is too large") from None
-    if not math.isfinite(x):
-        raise CaseError(f"{where} must be a finite number, got {x}")
-    return x
-
-
-def _short(v) -> str:
-    """repr of a value, cut to a readable length for a message."""
-    try:
-        r = repr(v)
-    except ValueError:  # an integer of more digits than Python converts to text
-        return "a number of thousands of digits"
-    return r if len(r) <= 60 else r[:57] + "..."
-
-
 def parse_case(d: dict, source: str = "case") -> Case:
     """Build a :class:`Case` from a TOML table, checking every key and value."""
-    _unknown(d, _TOP, source)
+    check_keys(d, _TOP, source)
     if not isinstance(d, dict):
         raise CaseError(f"{source}: a case is a table of keys and values")
     if "name" not in d or not isinstance(d["name"], str) or not d["name"]:
@@ -226,10 +200,10 @@ def parse_case(d: dict, source: str = "case") -> Case:
     time = d.get("time", {})
     if not isinstance(time, dict):
         raise CaseError(f"{source}: [time] must be a table")
-    _unknown(time, _TIME, f"{source} [time]")
+    check_keys(time, _TIME, f"{source} [time]")
     for k in ("t_end", "dt", "output_dt", "rho_inf"):
         if k in time:
-            kw[k] = _num(time[k], f"{source} [time] {k}")
+            kw[k] = finite_number(time[k], f"{source} [time] {k}")
     if "integrator" in time:
         if not isinstance(time["integrator"], str):
             raise CaseError(f"{source} [time] integrator must be text ('auto', 'generalised-alpha', 'exponential')")
@@ -237,11 +211,11 @@ def parse_case(d: dict, source: str = "case") -> Case:
     if "breakpoints" in time:
         if not isinstance(time["breakpoints"], list):
             raise CaseError(f"{source} [time] breakpoints must be a list of times")
-        kw["breakpoints"] = tuple(_num(v, f"{source} [time] breakpoints") for v in time["breakpoints"])
+        kw["breakpoints"] = tuple(finite_number(v, f"{source} [time] breakpoints") for v in time["breakpoints"])
     model = d.get("model", {})
     if not isinstance(model, dict):
         raise CaseError(f"{source}: [model] must be a table")
-    _unknown(model, {"stiffening"}, f"{source} [model]")
+    check_keys(model, {"stiffening"}, f"{source} [model]")
     if "stiffening" in model:
         if not isinstance(model["stiffening"], bool):
             raise CaseError(f"{source} [model] stiffening must be true or false")
@@ -257,16 +231,16 @@ def parse_case(d: dict, source: str = "case") -> Case:
         where = f"{source} [loads.params.{name}]"
         if not isinstance(spec, dict):
             raise CaseError(f"{where} must be a table with value, unit, doc")
-        _unknown(spec, _LPARAM, where)
+        check_keys(spec, _LPARAM, where)
         if "value" not in spec:
             raise CaseError(f"{where}: missing value: 'value'")
         unit, doc = spec.get("unit", "-"), spec.get("doc", "")
         if not isinstance(unit, str) or not isinstance(doc, str):
             raise CaseError(f"{where}: unit and doc must be text")
-        extra.append(Parameter(name, unit, _num(spec["value"], f"{where} value"), doc))
+        extra.append(Parameter(name, unit, finite_number(spec["value"], f"{where} value"), doc))
     kw["extra_params"] = tuple(extra)
     tables = {cls.table: cls for cls in LOADS.values() if cls.table}
-    _unknown(loads, set(tables) | {"params"}, f"{source} [loads]")
+    check_keys(loads, set(tables) | {"params"}, f"{source} [loads]")
     by_kind: dict[str, list[Load]] = {"tip": [], "distributed": [], "other": []}
     for key, items in loads.items():
         if key == "params":
@@ -290,7 +264,7 @@ def parse_case(d: dict, source: str = "case") -> Case:
     base = d.get("base", {})
     if not isinstance(base, dict):
         raise CaseError(f"{source}: [base] must be a table")
-    _unknown(base, _BASE, f"{source} [base]")
+    check_keys(base, _BASE, f"{source} [base]")
     for k in _BASE:
         if k in base:
             kw[k] = three_formulas(base[k], f"{source} [base] {k}")
@@ -299,11 +273,9 @@ def parse_case(d: dict, source: str = "case") -> Case:
         raise CaseError(f"{source}: [params] must be a table")
     known = {p.name for p in BASE_PARAMETERS} | {p.name for p in extra}
     known |= {q.name for ld in kw["loads"] for q in ld.parameters()}
-    _unknown(params, known, f"{source} [params]")
-    both = sorted(set(params) & set(tissue_values))
-    if both:
-        raise CaseError(f"{source}: {', '.join(both)} given both in [tissue] and in [params]; give each once")
-    kw["params"] = {**tissue_values, **{k: _num(v, f"{source} [params] {k}") for k, v in params.items()}}
+    check_keys(params, known, f"{source} [params]")
+    # [params] overrides the [tissue] table's values (and gives those it leaves at their defaults)
+    kw["params"] = {**tissue_values, **{k: finite_number(v, f"{source} [params] {k}") for k, v in params.items()}}
     try:
         case = Case(**kw)
         # check every formula now (whitelist), before anything is generated

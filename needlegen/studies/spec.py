@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import CaseError
+from ..spec.tables import check_keys, finite_number
 from .outputs import check_summary
 
 __all__ = ["DISTRIBUTIONS", "METHODS", "Varied", "Study", "load_study", "parse_study"]
@@ -137,20 +138,6 @@ class Study:
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,127}")
 
 
-def _keys(d: Any, allowed: set[str], where: str) -> None:
-    if not isinstance(d, dict):
-        raise CaseError(f"{where} must be a table ({', '.join(sorted(allowed))})")
-    extra = sorted(set(d) - allowed)
-    if extra:
-        raise CaseError(f"{where}: unknown key(s) {', '.join(extra)}; allowed: {', '.join(sorted(allowed))}")
-
-
-def _number(v: Any, where: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise CaseError(f"{where} must be a finite number, got {v!r}")
-    return float(v)
-
-
 def _whole(v: Any, where: str, low: int, high: int) -> int:
     if isinstance(v, bool) or not isinstance(v, int) or not low <= v <= high:
         raise CaseError(f"{where} must be a whole number in {low} .. {high}, got {v!r}")
@@ -170,7 +157,7 @@ def _varied(name: str, d: Any, method: str, source: str) -> Varied:
         vals = d["values"]
         if not isinstance(vals, list) or not vals or len(vals) > 100_000:
             raise CaseError(f"{where}: values must be a non-empty list of numbers")
-        return Varied(name, values=tuple(_number(x, f"{where} values") for x in vals))
+        return Varied(name, values=tuple(finite_number(x, f"{where} values") for x in vals))
     if method == "grid":
         raise CaseError(f"{where}: a grid study gives each parameter its values = [...], not a distribution")
     dist = d.get("distribution")
@@ -185,7 +172,7 @@ def _varied(name: str, d: Any, method: str, source: str) -> Varied:
             + (f"; missing {', '.join(missing)}" if missing else "")
             + (f"; unknown {', '.join(unknown)}" if unknown else "")
         )
-    args = tuple(_number(d[k], f"{where} {k}") for k in keys)
+    args = tuple(finite_number(d[k], f"{where} {k}") for k in keys)
     if dist in ("uniform",) and not args[0] < args[1]:
         raise CaseError(f"{where}: uniform needs low < high, got {args}")
     if dist in ("normal", "truncnormal") and not args[1] > 0:
@@ -222,7 +209,7 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
     if not isinstance(model, dict):
         raise CaseError(f"{source}: [model] must be a table (basis, and the shaft's options: modes or elements, ...)")
     samp = data.get("sampling", {})
-    _keys(samp, {"method", "samples", "seed"}, f"{source}: [sampling]")
+    check_keys(samp, {"method", "samples", "seed"}, f"{source}: [sampling]")
     method = samp.get("method", "lhs")
     if method not in METHODS:
         raise CaseError(f"{source}: [sampling] method must be one of {', '.join(METHODS)}, got {method!r}")
@@ -239,7 +226,7 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
         raise CaseError(f"{source}: [parameters.NAME] tables are needed: at least one parameter to vary")
     varied = tuple(_varied(str(k), v, method, source) for k, v in params.items())
     outs = data.get("outputs", {})
-    _keys(outs, {"summaries", "histories"}, f"{source}: [outputs]")
+    check_keys(outs, {"summaries", "histories"}, f"{source}: [outputs]")
     summaries = outs.get("summaries", ["peak_force", "final_deflection"])
     histories = outs.get("histories", [])
     if not isinstance(summaries, list) or not all(isinstance(s, str) for s in summaries) or not summaries:
@@ -253,7 +240,7 @@ def parse_study(data: dict, source: str = "study", base: Path | None = None) -> 
         if twice:
             raise CaseError(f"{source}: [outputs] {what} names {', '.join(twice)} more than once")
     run = data.get("run", {})
-    _keys(run, {"chunk"}, f"{source}: [run]")
+    check_keys(run, {"chunk"}, f"{source}: [run]")
     chunk = _whole(run.get("chunk", 32), f"{source}: [run] chunk", 1, 100_000)
     study = Study(
         name=name,
