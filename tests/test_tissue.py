@@ -1,8 +1,8 @@
 """Needle insertion into layered tissue (needlegen/loads/tissue.py) against closed forms.
 
-The fast tests run the committed model of examples/insertion.toml (skin with a membrane, fat, the
-prostate with its capsule; 4 + 4 modes); the slow ones the same tissue on more modes and on the
-element shaft.
+The fast tests run the model of examples/insertion.toml (skin with a membrane, fat, the prostate
+with its capsule; 4 + 4 modes; generated once per session); the slow ones one layer of gel on
+more modes, on the element shaft and for sensitivities (smaller models).
 """
 
 import re
@@ -165,6 +165,10 @@ def test_puncture_peak_and_drop(model, example):
     assert np.all(o["layer"][t > t[k_cap] + 0.01] == 2)
 
 
+#: the handle's sideways ramp of the lateral checks: 1 mm over 0.5 s, then held
+LATERAL = "0.001*(1 - cos(pi*min(t, 0.5)/0.5))/2"
+
+
 def lateral_case(example, y: str, x: str = "0.06", t_end: float = 1.0, **params):
     """The example with the same lateral modulus in every layer, the needle started 50 mm deep
     (x = 0.06), then the handle moved sideways by the formula ``y``."""
@@ -174,7 +178,7 @@ def lateral_case(example, y: str, x: str = "0.06", t_end: float = 1.0, **params)
 
 
 def _lateral_check(model, example, rtol: float):
-    case = lateral_case(example, "0.001*(1 - cos(pi*min(t, 0.5)/0.5))/2")
+    case = example if len(example.loads[0].layers) == 1 else lateral_case(example, LATERAL)
     res = model.simulate(case)
     pd = model.params.as_dict(model.parameters(case.params))
     _, EI = section_props(pd)
@@ -192,10 +196,28 @@ def test_lateral_reaction_is_the_beam_on_elastic_foundation(model, example):
     _lateral_check(model, example, 5e-3)
 
 
+def one_layer(example, x: str, y: str, t_end: float, points: int = 3, **params):
+    """The example's surface with one layer of gel that runs on (friction and cutting, no membrane):
+    a smaller model for the slow tests on more modes, on elements and for sensitivities."""
+    from needlegen.loads import Layer, Tissue
+
+    gel = Tissue(
+        surface_point=(SURFACE, 0.0, 0.0),
+        surface_normal=(-1.0, 0.0, 0.0),
+        layers=(Layer("gel", finite=False, friction=True),),
+        points_per_layer=points,
+    )
+    values = {"F_B": 0.0, "gel_stiffness": 2e4, "gel_damping": 20.0, "gel_kinetic": 5.0, "gel_static": 8.0}
+    values.update(gel_viscous=10.0, gel_cutting=0.1, **params)
+    return replace(example, loads=(gel,), extra_params=(), params=values, position=(x, y, "0"), t_end=t_end)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("basis,options,rtol", [("ritz", {"modes": 8}, 2e-4), ("fem", {"elements": 8}, 3e-4)])
 def test_lateral_reaction_converges(example, basis, options, rtol):
-    _lateral_check(ng.load_for_case(example, basis=basis, **options), example, rtol)
+    """The lateral check on one layer (6 points: the single interval spans the whole 50 mm)."""
+    case = one_layer(example, "0.06", "0.001*(1 - cos(pi*min(t, 0.5)/0.5))/2", 1.0, points=6)
+    _lateral_check(ng.load_for_case(case, basis=basis, **options), case, rtol)
 
 
 def test_track_is_where_the_tip_cut(model, example):
@@ -315,16 +337,15 @@ def test_bad_tissue_tables(old, new, message):
 
 
 @pytest.mark.slow
-def test_tissue_sensitivities_equal_central_differences(model, example):
+def test_tissue_sensitivities_equal_central_differences(example):
     """Forward sensitivities through the tissue's states and memory (the bristles, the cut front,
-    the track) against central differences, on an insertion with a sideways wobble that starts in
-    the fat (no puncture during the run, so no event moves with the parameters). The cutting force
+    the track) against central differences, on an insertion with a sideways wobble that starts 10 mm
+    deep in one layer (no puncture, so no event moves with the parameters). The cutting force
     reaches the handle less what its lag of the front, F_c / k_c, takes off the rubbed length: a
     memory that depends on a parameter directly."""
-    case = lateral_case(
-        example, "0.0005*sin(2*pi*2*t)", x="0.02 + 0.01*t", t_end=0.6, skin_stiffness=2e4, fat_stiffness=5e3
-    )
-    wrt = ["fat_kinetic", "fat_stiffness", "fat_cutting", "E"]
+    case = one_layer(example, "0.02 + 0.01*t", "0.0005*sin(2*pi*2*t)", 0.6, gel_stiffness=5e3)
+    wrt = ["gel_kinetic", "gel_stiffness", "gel_cutting", "E"]
+    model = ng.load_for_case(case)
     res = model.simulate(case, sensitivities=wrt)
     p = model.params.as_dict(model.parameters(case.params))
     for name in wrt:
