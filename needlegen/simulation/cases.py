@@ -189,9 +189,9 @@ _LPARAM = {"value", "unit", "doc"}
 
 def parse_case(d: dict, source: str = "case") -> Case:
     """Build a :class:`Case` from a TOML table, checking every key and value."""
-    check_keys(d, _TOP, source)
     if not isinstance(d, dict):
         raise CaseError(f"{source}: a case is a table of keys and values")
+    check_keys(d, _TOP, source)
     if "name" not in d or not isinstance(d["name"], str) or not d["name"]:
         raise CaseError(f"{source}: missing value: 'name' (a non-empty string)")
     if not isinstance(d.get("description", ""), str):
