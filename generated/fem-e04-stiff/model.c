@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"8742a31918cace1ffa6f7f65586bd820c98c7776f7bd9f45d55abd1dfbe0ea3e\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"cb2260ad600e60946a2777c115ab71ef2a6e480ca150f4a0e0115275647b5b1c\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c498ad7b503af28b60176ff72b7ccb31cbaf2217a2803bd7327d93476778bf58\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"cb2260ad600e60946a2777c115ab71ef2a6e480ca150f4a0e0115275647b5b1c\"}"; }

@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e6282db0a550d40ba16d3db4224fcd90ac5370493ef60960b9b9c91974289947\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"6d94f9c9f9b9930458778262c4f34f9eb9b5d63b533143b5be5579255bd4251c\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }

@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"e5c4ba9fdbb41814930bef6b83a1e87fbdd7858a35fbf08525d6ce7cff8eb9de\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"c34941b811ca72aa47c65988d36c31c9bb0c902327066c940d3a4a3d57929f23\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"6db963edaba0f206cea9b17174bb2803c069a9b28718c73cbd6ff3e7421ef284\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"c34941b811ca72aa47c65988d36c31c9bb0c902327066c940d3a4a3d57929f23\"}"; }

@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d2958a95dadca2eb64b43894a12f2666d5dd6ddfe336d8285f0a9e7fff601e9f\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3ccc7968caf47d3300a3ac4e4aea8237ba8c7bfd358b46d610d0cd17c66d2f3d\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }

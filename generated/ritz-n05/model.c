@@ -6446,4 +6446,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3612c0315d7c9035a6c839ff0713dca28dfce7f1e9d00a4b33b8d6bdfe8de81f\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"6cfff12f7f2f130b58d45d657dff4b169829fc5647c7c7e02309cc451b50ca77\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"f01d3be953e112da7217850c13ac6cb9795f06cb472cc08a65248c050cfdda72\",\"model_id\":\"ritz-n05\",\"sources_sha256\":\"6cfff12f7f2f130b58d45d657dff4b169829fc5647c7c7e02309cc451b50ca77\"}"; }

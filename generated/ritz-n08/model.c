@@ -8690,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"b9a054e738f1aa6ab9809e5e4482edba0611d9a89554c0804888ffc19cc12f26\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5a7f081dd94b8fbe382d405da9b35120c5a6748da64aab83c90130105f207edc\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }

@@ -11686,4 +11686,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"532742cabe59a1c8ff08abed490c6b9d47b1d36bcbc5dd367648dae958e3455c\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"9bbfa8483050e059df1796c9c89c52b3870906566de38990494ad9a829e0a157\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"84bc9f229d198b280ad7c1b8e269f91802bb2aa9d081d1914a9046bb431f474b\",\"model_id\":\"ritz-n12\",\"sources_sha256\":\"9bbfa8483050e059df1796c9c89c52b3870906566de38990494ad9a829e0a157\"}"; }

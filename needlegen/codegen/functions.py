@@ -588,9 +588,7 @@ def _chain_step(ins: list, guess, iteration: ca.Function, finish: ca.Function, i
         ma = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names_in, ins)]
         xa, ya, qq = ca.MX.sym("x1", X1.sparsity()), ca.MX.sym("y1", Y1.sparsity()), ca.MX.sym("qdd", n)
         again = ca.Function("chain_refresh", [*ma, xa, ya, qq], list(solve(ma, qq, CHAIN_REFRESH)[:2]))
-        keep = ca.Function("chain_keep", [*ma, xa, ya, qq], [xa, ya])
-        branch = ca.Function.conditional("chain_branch", [keep], again)
-        X1, Y1 = branch(Y1[9] > CHAIN_TOL, *mx, X1, Y1, Q1)
+        X1, Y1 = _where_unconverged("chain", again, CHAIN_TOL, mx, X1, Y1, Q1)
     return ca.Function("step", mx, [X1, Y1], names_in, ["x1", "y1"])
 
 
@@ -608,12 +606,21 @@ def _checked_step(ins: list, names_in: list[str], guess, updates, finish: ca.Fun
     first = _cse(ca.Function("general_first", ins, [x1, y1, w1]))
     xs, ys = ca.SX.sym("x1", x1.sparsity()), ca.SX.sym("y1", y1.sparsity())
     more = _cse(ca.Function("general_more", [*ins, xs, ys, w], list(finish(*ins, updates(w, iters - 1)))))
-    keep = ca.Function("general_keep", [*ins, xs, ys, w], [xs, ys])
-    branch = ca.Function.conditional("general_branch", [keep], more)
     mx = [ca.MX.sym(nm, v.sparsity()) for nm, v in zip(names_in, ins)]
     X1, Y1, W1 = first(*mx)
-    X1, Y1 = branch(Y1[9] > GENERAL_TOL, *mx, X1, Y1, W1)
+    X1, Y1 = _where_unconverged("general", more, GENERAL_TOL, mx, X1, Y1, W1)
     return ca.Function("step", mx, [X1, Y1], names_in, ["x1", "y1"])
+
+
+def _where_unconverged(prefix: str, again: ca.Function, tol: float, mx: list, X1, Y1, W1) -> tuple:
+    """(x1, y1) of a step, replaced by ``again(step inputs, x1, y1, w1)`` where its relative residual
+    y1[9] is above ``tol``: a run-time switch in the generated code (``Function.conditional``), so
+    the usual step does not pay for ``again``."""
+    ins = [again.sx_in(i) if again.is_a("SXFunction") else again.mx_in(i) for i in range(again.n_in())]
+    keep = ca.Function(f"{prefix}_keep", ins, ins[-3:-1])
+    branch = ca.Function.conditional(f"{prefix}_branch", [keep], again)
+    X1, Y1 = branch(Y1[9] > tol, *mx, X1, Y1, W1)
+    return X1, Y1
 
 
 def _chain_iteration_parts(out: dict, q, qd, nf: int) -> list:

@@ -260,7 +260,7 @@ class Tissue(Load):
         c = sp.Max((a.T * e_in)[0, 0], sp.Float(_MIN_COSINE))
         xe = ((ps - s.R).T * e_in)[0, 0] / c
         l_in = sp.Min(sp.Max(L - xe, 0), L)
-        mem, st = ctx.memory, ctx.state
+        mem = ctx.memory
         # layer tops (depth) and the open depth: the top of the first intact membrane
         D = [sp.S.Zero]
         for ly in self.layers:
@@ -315,8 +315,6 @@ class Tissue(Load):
         g = {
             "d": d,
             "dd": dd,
-            "e_in": e_in,
-            "ps": ps,
             "a": a,
             "c": c,
             "xe": xe,
@@ -334,21 +332,22 @@ class Tissue(Load):
             "F_mem": F_mem,
             "F_c": F_c,
             "F_cut": F_cut,
-            "state": st,
         }
         ctx.cache[key] = g
         return g
+
+    def _spacing(self, ctx):
+        """The track nodes' spacing in cut length [m]: J nodes over [0, L]."""
+        return ctx.length / (self.track_nodes - 1)
 
     def _track(self, ctx, ell):
         """The track at cut length ``ell`` [m] (tissue coordinates, F), linear between the nodes."""
         import sympy as sp
 
-        J = self.track_nodes
-        h = ctx.length / (J - 1)
         mem = ctx.memory
         out = sp.zeros(3, 1)
-        u = ell / h
-        for j in range(J):
+        u = ell / self._spacing(ctx)
+        for j in range(self.track_nodes):
             off = sp.Abs(u - j)
             hat = sp.Piecewise((1 - off, off < 1), (0, True))  # a select, not a call of fmax
             for c, nm in enumerate("xyz"):
@@ -359,7 +358,7 @@ class Tissue(Load):
         p, g = ctx.s.p, self._geometry(ctx)
         n = ly.name
         sigma0 = p[f"{n}_static"] / p[f"{n}_presliding"]
-        return sigma0 * g["state"][f"{n}_bristle"] + p[f"{n}_viscous"] * g["v_ax"]
+        return sigma0 * ctx.state[f"{n}_bristle"] + p[f"{n}_viscous"] * g["v_ax"]
 
     def generalized_force(self, ctx):
         import sympy as sp
@@ -395,7 +394,7 @@ class Tissue(Load):
             n = ly.name
             r = p[f"{n}_kinetic"] / p[f"{n}_static"]
             z_ss = p[f"{n}_presliding"] * (r + (1 - r) * sp.exp(-((v / p[f"{n}_stick_velocity"]) ** 2)))
-            out.append(v - sp.Abs(v) * g["state"][f"{n}_bristle"] / z_ss)
+            out.append(v - sp.Abs(v) * ctx.state[f"{n}_bristle"] / z_ss)
         return out
 
     def memory_update(self, ctx) -> list:
@@ -420,11 +419,11 @@ class Tissue(Load):
         tF = tF / sp.sqrt((tF.T * tF)[0, 0])
         l_B = g["delta_B"] / c
         l_front = front / c
-        h = ctx.length / (self.track_nodes - 1)
+        h = self._spacing(ctx)
         for j in range(self.track_nodes):
             ext = tip.r - g["d"] + (j * h - l_B) * tF
+            keep = sp.Or(j * h < l_front, front_next <= front)
             for k, nm in enumerate("xyz"):
-                keep = sp.Or(j * h < l_front, front_next <= front)
                 out.append(sp.Piecewise((mem[f"track{j}_{nm}"], keep), (ext[k], True)))
         return out
 
@@ -446,7 +445,7 @@ class Tissue(Load):
         )
         start.update({z: sp.S.Zero for z in ctx.state.values()})
         out += [sp.sympify(f).xreplace(start) for f in (self._friction(ctx), g["F_cut"], g["F_mem"])]
-        h = ctx.length / (self.track_nodes - 1)
+        h = self._spacing(ctx)
         for j in range(self.track_nodes):
             node = s.R + g["a"] * (g["xe"] + j * h) - g["d"]
             out += list(node)
