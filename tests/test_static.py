@@ -83,3 +83,25 @@ def test_gravity_deflection_and_weight(models, n):
     np.testing.assert_allclose(Fr, [0, 0, (rhoA * pd["L"] + pd["m_h"]) * g], rtol=1e-12)
     # moment about A: the weight of the shaft acts at L/2
     np.testing.assert_allclose(Mr[1], -rhoA * pd["L"] * g * pd["L"] / 2, rtol=1e-12)
+
+
+@pytest.mark.parametrize("basis,n", [("ritz", 8), ("fem", 4), ("rfe", 8)])
+def test_centreline_is_the_deflection_curve(models, fem_models, rfe, basis, n):
+    """The drawn shaft (Model.centreline) under a static tip load is the cantilever's deflection
+    curve w(x) = F x^2 (3 L - x) / (6 E I); it starts at the clamp and ends at the tip."""
+    m = {"ritz": models, "fem": fem_models, "rfe": rfe}[basis](n)
+    m, p, q = _tip_step_static(m)
+    pd = m.params.as_dict(p)
+    _, EI = section_props(pd)
+    L = pd["L"]
+    u = m.centreline(q, p)
+    assert u.shape[1] == 3 and u.shape[0] >= n + 2
+    np.testing.assert_allclose(u[0], 0.0, atol=1e-15)
+    np.testing.assert_allclose(u[-1] - [L, 0.0, 0.0], m.tip(q), rtol=1e-12, atol=1e-15)
+    x = u[:, 0]
+    w = F * x**2 * (3 * L - x) / (6 * EI)
+    # at 8 modes the modal series is within 1e-4 of the curve; on elements the nodes are exact and the
+    # cubic between them close; the rigid chain's joints sit on the curve to its midpoint-rule error
+    tol = {"ritz": 2e-4, "fem": 2e-3, "rfe": 2e-2}[basis]
+    np.testing.assert_allclose(u[:, 2], w, atol=tol * w[-1])
+    assert np.all(np.abs(u[:, 1]) < 1e-15)

@@ -302,17 +302,33 @@ def test_case_round_trip(example):
 @pytest.mark.parametrize(
     "change,message",
     [
-        ("[tissue.bevel]\nangle_deg = 30.0\n", "bevelled tips are not implemented yet"),
-        ("", None),
+        ("[tissue.bevel]\nangle_deg = 120.0\n", "must lie in (0, 90]"),
+        ("[tissue.bevel]\nangle_deg = 30.0\nside = 1\n", "unknown key"),
+        ("[tissue.bevel]\nangle_deg = -5.0\n", "must be >= 0"),
     ],
 )
-def test_bevel_is_refused_until_built(change, message):
-    text = EXAMPLE.read_text() + change
-    if message is None:
-        parse_case_text(text, "x")
-        return
+def test_bad_bevel_tables(change, message):
     with pytest.raises(CaseError, match=re.escape(message)):
-        parse_case_text(text, "x")
+        parse_case_text(EXAMPLE.read_text() + change, "x")
+
+
+def test_bevel_table_round_trip_and_parameters():
+    """A bevel is structure (the model id) with its angle and roll as parameters in radians; angle 0
+    is a symmetric tip; [params] may override them; a non-physical angle is refused when run."""
+    plain = parse_case_text(EXAMPLE.read_text() + "[tissue.bevel]\nangle_deg = 0.0\n", "x")
+    assert plain.model_spec().model_id == ng.load_case(EXAMPLE).model_spec().model_id
+    case = parse_case_text(EXAMPLE.read_text() + "[tissue.bevel]\nangle_deg = 30.0\nroll_deg = 90.0\n", "x")
+    assert case.model_spec().model_id != plain.model_spec().model_id
+    assert case.params["bevel_angle"] == pytest.approx(np.pi / 6) and case.params["bevel_roll"] == pytest.approx(
+        np.pi / 2
+    )
+    again = parse_case_text(case_to_toml(case), "round trip")
+    assert again.model_spec().model_id == case.model_spec().model_id and again.params == pytest.approx(case.params)
+    from needlegen.errors import ParameterError
+    from needlegen.spec.parameters import validate_physical
+
+    with pytest.raises(ParameterError, match=re.escape("bevel_angle must lie in (0, pi/2]")):
+        validate_physical({"bevel_angle": 0.0})
 
 
 @pytest.mark.parametrize(
@@ -374,3 +390,130 @@ def test_a_needle_vibrating_outside_the_tissue_converges(model, example):
     assert np.max(np.abs(res.outputs["depth"])) == 0
     assert np.max(np.abs(res.tip[:, 2])) > 0.05
     assert res.info["max_residual"] < 1e-10
+
+
+def test_animation_shows_the_needle_the_layers_and_the_track(model, tmp_path, capsys, monkeypatch):
+    """`simulate --animate` writes a GIF beside the CSV and the plot: one frame per drawn time, the
+    needle's last frame the run's centreline at its last q; an MP4 without ffmpeg is refused in
+    one line before the run, writing nothing."""
+    from PIL import Image
+
+    from needlegen.cli import main
+    from needlegen.results.animation import _scene
+
+    args = ["simulate", str(EXAMPLE), "--t-end", "2.5", "--output-dt", "0.1", "--out", str(tmp_path)]
+    assert main([*args, "--animate"]) == 0
+    assert "insertion.gif" in capsys.readouterr().out
+    with Image.open(tmp_path / "insertion.gif") as gif:
+        assert gif.format == "GIF" and gif.n_frames == 26
+    assert {f.name for f in tmp_path.iterdir()} == {"insertion.csv", "insertion.png", "insertion.gif"}
+    # what is drawn is the run: the needle through the clamp and the tip, the track where the tip cut
+    case = ng.load_case(EXAMPLE)
+    res = model.simulate(replace(case, t_end=2.5, output_dt=0.1))
+    scene = _scene(res, model, case, np.arange(res.t.size))
+    R = 0.01 * res.t[-1]
+    np.testing.assert_allclose(scene["needle"][-1][0], [R * 1e3, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(scene["needle"][-1][-1], (np.array([R + 0.2, 0, 0]) + res.tip[-1]) * 1e3, atol=1e-9)
+    assert scene["track"][-1].shape[0] > 0 and np.all(scene["track"][-1][:, 0] >= SURFACE * 1e3 - 1e-6)
+    assert scene["depths"] == pytest.approx([0.0, 3.0, 23.0])
+    monkeypatch.setattr("shutil.which", lambda name: None)
+    out = tmp_path / "mp4"
+    assert main([*args[:-1], str(out), "--animate", "mp4"]) == 2
+    assert "needs ffmpeg" in capsys.readouterr().err and not out.exists()
+
+
+def bevelled(example, roll_deg: float = 0.0, euler=("0", "0", "0"), angle_deg: float = 30.0, **kw):
+    """One layer of gel with a bevelled tip, the needle inserted 50 mm at the start (straight), then
+    advanced 10 mm at 10 mm/s, cutting."""
+    from needlegen.loads import Layer, Tissue
+
+    gel = Tissue(
+        surface_point=(0.15, 0.0, 0.0),
+        surface_normal=(-1.0, 0.0, 0.0),
+        layers=(Layer("gel", finite=False),),
+        bevel=True,
+        **kw,
+    )
+    values = {"F_B": 0.0, "gel_stiffness": 2e4, "gel_damping": 20.0, "gel_cutting": 0.2}
+    values.update(bevel_angle=np.radians(angle_deg), bevel_roll=np.radians(roll_deg))
+    return replace(
+        example, loads=(gel,), extra_params=(), params=values, position=("0.01*t", "0", "0"), euler_zyx=euler, t_end=1.0
+    )
+
+
+@pytest.fixture(scope="module")
+def bevel_model(example):
+    return ng.load_for_case(bevelled(example), modes=4)
+
+
+def test_bevel_pushes_the_tip_to_its_side_and_turns_with_the_roll(bevel_model, example):
+    """Cutting, the bevel pushes the tip to the side the roll names: +y_f at roll 0, +z_f at 90 deg (the
+    same deflection: the planes are alike), -y_f at 180 deg; a handle rolled by 90 deg about its axis
+    carries the bevel with it; a 90 deg bevel (a blunt face) pushes nothing."""
+    tip = {r: bevel_model.simulate(bevelled(example, r)).tip[-1] for r in (0.0, 90.0, 180.0)}
+    y = tip[0.0][1]
+    assert y > 1e-4 and abs(tip[0.0][2]) < 1e-12
+    np.testing.assert_allclose(tip[90.0], [tip[0.0][0], 0.0, y], rtol=1e-9, atol=1e-12 * y)
+    np.testing.assert_allclose(tip[180.0], [tip[0.0][0], -y, 0.0], rtol=1e-9, atol=1e-12 * y)
+    rolled = bevel_model.simulate(bevelled(example, 0.0, euler=("0", "0", "pi/2"))).tip[-1]
+    np.testing.assert_allclose(rolled, tip[90.0], rtol=1e-9, atol=1e-12 * y)
+    blunt = bevel_model.simulate(bevelled(example, 0.0, angle_deg=90.0))
+    assert np.max(np.abs(blunt.tip[:, 1:])) < 1e-12 * y
+    assert blunt.outputs["cutting"][-1] == pytest.approx(0.2, rel=1e-6)
+
+
+def steering_case(example):
+    """A 300 mm needle (L is a parameter) started 100 mm deep in gel of 100 kN/m^2 and advanced 150 mm
+    at 10 mm/s, cutting with 5 mN through a 30 deg bevel: deep enough for the steady curvature (the
+    tip region decays over 1/beta = 30 mm); a small force, so that the slopes stay small (below 3e-3):
+    the linear shaft turns the tip's axial force with the tip's slope without the compression's
+    geometric stiffness, an error of the lateral force of slope x tan(alpha) (1 % at 50 mN; with
+    stiffening=True it is gone)."""
+    from needlegen.loads import Layer, Tissue
+
+    gel = Tissue(
+        surface_point=(0.2, 0.0, 0.0),
+        surface_normal=(-1.0, 0.0, 0.0),
+        layers=(Layer("gel", finite=False),),
+        points_per_layer=16,
+        track_nodes=65,
+        bevel=True,
+    )
+    values = {"F_B": 0.0, "L": 0.3, "gel_stiffness": 1e5, "gel_damping": 20.0, "gel_cutting": 0.005}
+    values.update(bevel_angle=np.radians(30.0), bevel_roll=0.0)
+    return replace(
+        example,
+        loads=(gel,),
+        extra_params=(),
+        params=values,
+        position=("0.01*t", "0", "0"),
+        t_end=15.0,
+        output_dt=1e-2,
+    )
+
+
+def _path_curvature(res, L: float, surface: float, depths=(0.14, 0.24)) -> float:
+    """The curvature [1/m] of the tip's path (the track) fitted by a parabola over the depths."""
+    x = 0.01 * res.t + L + res.tip[:, 0]
+    y = res.tip[:, 1]
+    sel = (x - surface > depths[0]) & (x - surface < depths[1])
+    c = np.polyfit(x[sel], y[sel], 2)
+    slope = np.polyval(np.polyder(c), x[sel].mean())
+    return 2 * c[0] / (1 + slope**2) ** 1.5
+
+
+@pytest.mark.slow
+def test_bevel_cuts_the_steady_curvature(example):
+    """Deep in tissue a bevelled needle cuts a circle of curvature F cot(alpha) / (E I beta), beta =
+    (k / (4 E I))^(1/4) (derived in needlegen/loads/tissue.py); the cut path's curvature, towards the
+    bevel's side, matches it within 2 % on 12 + 12 modes, 16 points and 65 track nodes (README, "Needle
+    insertion", gives the other resolutions measured) and does not change with the step."""
+    case = steering_case(example)
+    m = ng.load_for_case(case, modes=12)
+    pd = m.params.as_dict(m.parameters(case.params))
+    _, EI = section_props(pd)
+    beta = (1e5 / (4 * EI)) ** 0.25
+    kappa = 0.005 / np.tan(np.radians(30.0)) / (EI * beta)
+    found = {dt: _path_curvature(m.simulate(replace(case, dt=dt)), 0.3, 0.2) for dt in (2e-3, 1e-3)}
+    assert found[1e-3] == pytest.approx(kappa, rel=2e-2)
+    assert abs(found[2e-3] - found[1e-3]) < 1e-3 * kappa

@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c498ad7b503af28b60176ff72b7ccb31cbaf2217a2803bd7327d93476778bf58\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"cb2260ad600e60946a2777c115ab71ef2a6e480ca150f4a0e0115275647b5b1c\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5239c7b9d10b4d0eeddace8606ccb3ef2b7ed198fc84daa019814356c2b52380\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2c51c319bd8ba6997512349bad843de47f14117e6f0dcf9364f278709d7b659c\"}"; }

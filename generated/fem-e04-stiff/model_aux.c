@@ -35,6 +35,7 @@
 #define casadi_f18 CASADI_PREFIX(f18)
 #define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f20 CASADI_PREFIX(f20)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
@@ -68,6 +69,7 @@
 #define casadi_s22 CASADI_PREFIX(s22)
 #define casadi_s23 CASADI_PREFIX(s23)
 #define casadi_s24 CASADI_PREFIX(s24)
+#define casadi_s25 CASADI_PREFIX(s25)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
@@ -447,9 +449,10 @@ static const casadi_int casadi_s7[253] =
   23, 0, 1, 2, 4, 5, 6, 7,
   8, 10, 11, 12, 13, 14, 16, 17,
   18, 19, 20, 22, 23};
-static const casadi_int casadi_s8[3] = {24, 24, 1};
-static const casadi_int casadi_s9[3] = {30, 30, 1};
-static const casadi_int casadi_s10[511] = 
+static const casadi_int casadi_s8[3] = {3, 17, 1};
+static const casadi_int casadi_s9[3] = {24, 24, 1};
+static const casadi_int casadi_s10[3] = {30, 30, 1};
+static const casadi_int casadi_s11[511] = 
   {24, 48, 0, 8, 17, 26, 28, 36,
   44, 57, 71, 85, 88, 101, 114, 127,
   141, 155, 158, 171, 184, 194, 204, 214,
@@ -514,15 +517,15 @@ static const casadi_int casadi_s10[511] =
   23, 15, 21, 12, 13, 14, 16, 17,
   18, 19, 20, 22, 23, 12, 13, 14,
   16, 17, 18, 19, 20, 22, 23};
-static const casadi_int casadi_s11[24] = 
+static const casadi_int casadi_s12[24] = 
   {1, 10, 18, 5, 13, 21, 2, 11,
   19, 6, 12, 20, 0, 8, 16, 4,
   9, 17, 3, 14, 22, 7, 15, 23};
-static const casadi_int casadi_s12[24] = 
+static const casadi_int casadi_s13[24] = 
   {18, 0, 6, 12, 21, 3, 9, 15,
   19, 22, 1, 4, 7, 10, 13, 16,
   20, 23, 2, 5, 8, 11, 14, 17};
-static const casadi_int casadi_s13[87] = 
+static const casadi_int casadi_s14[87] = 
   {24, 24, 0, 2, 4, 6, 7, 9,
   11, 13, 14, 18, 21, 24, 27, 31,
   34, 36, 37, 41, 44, 47, 50, 54,
@@ -534,7 +537,7 @@ static const casadi_int casadi_s13[87] =
   16, 17, 22, 23, 17, 22, 23, 18,
   19, 20, 19, 20, 21, 20, 21, 22,
   23, 21, 22, 23, 22, 23, 23};
-static const casadi_int casadi_s14[109] = 
+static const casadi_int casadi_s15[109] = 
   {24, 24, 0, 1, 2, 5, 9, 10,
   11, 14, 18, 19, 21, 22, 24, 29,
   35, 42, 50, 51, 53, 54, 56, 61,
@@ -549,8 +552,8 @@ static const casadi_int casadi_s14[109] =
   16, 17, 18, 19, 20, 21, 16, 17,
   18, 19, 20, 21, 22, 16, 17, 18,
   19, 20, 21, 22, 23};
-static const casadi_int casadi_s15[3] = {31, 1, 1};
-static const casadi_int casadi_s16[1746] = 
+static const casadi_int casadi_s16[3] = {31, 1, 1};
+static const casadi_int casadi_s17[1746] = 
   {900, 31, 0, 0, 0, 0, 127, 254,
   401, 548, 578, 637, 696, 696, 747, 798,
   836, 913, 990, 990, 1059, 1128, 1166, 1243,
@@ -770,7 +773,7 @@ static const casadi_int casadi_s16[1746] =
   544, 573, 600, 601, 602, 663, 690, 691,
   692, 724, 753, 780, 781, 782, 843, 870,
   871, 872};
-static const casadi_int casadi_s17[1359] = 
+static const casadi_int casadi_s18[1359] = 
   {900, 16, 0, 332, 664, 996, 996, 996,
   1328, 1328, 1328, 1328, 1328, 1328, 1328, 1328,
   1337, 1338, 1340, 0, 1, 2, 3, 4,
@@ -941,8 +944,8 @@ static const casadi_int casadi_s17[1359] =
   865, 868, 870, 871, 872, 873, 874, 890,
   893, 896, 899, 0, 1, 2, 30, 31,
   32, 60, 61, 62, 93, 124, 155};
-static const casadi_int casadi_s18[3] = {30, 1, 1};
-static const casadi_int casadi_s19[494] = 
+static const casadi_int casadi_s19[3] = {30, 1, 1};
+static const casadi_int casadi_s20[494] = 
   {30, 31, 0, 0, 0, 0, 26, 52,
   78, 104, 118, 133, 148, 150, 164, 178,
   197, 217, 237, 240, 259, 278, 297, 317,
@@ -1005,7 +1008,7 @@ static const casadi_int casadi_s19[494] =
   23, 24, 25, 26, 28, 29, 0, 1,
   2, 3, 4, 5, 18, 19, 20, 22,
   23, 24, 25, 26, 28, 29};
-static const casadi_int casadi_s20[463] = 
+static const casadi_int casadi_s21[463] = 
   {30, 30, 0, 0, 0, 0, 26, 52,
   78, 92, 106, 120, 124, 137, 150, 169,
   188, 207, 212, 230, 248, 267, 286, 305,
@@ -1064,7 +1067,7 @@ static const casadi_int casadi_s20[463] =
   22, 23, 24, 25, 26, 28, 29, 0,
   1, 2, 3, 4, 5, 18, 19, 20,
   22, 23, 24, 25, 26, 28, 29};
-static const casadi_int casadi_s21[312] = 
+static const casadi_int casadi_s22[312] = 
   {30, 16, 0, 30, 60, 90, 114, 118,
   148, 172, 196, 202, 208, 234, 260, 286,
   289, 291, 293, 0, 1, 2, 3, 4,
@@ -1104,9 +1107,9 @@ static const casadi_int casadi_s21[312] =
   10, 11, 12, 13, 14, 16, 17, 18,
   19, 20, 22, 23, 24, 25, 26, 28,
   29, 0, 1, 2, 4, 5, 4, 5};
-static const casadi_int casadi_s22[3] = {24, 3, 1};
-static const casadi_int casadi_s23[3] = {9, 24, 1};
-static const casadi_int casadi_s24[3] = {9, 16, 1};
+static const casadi_int casadi_s23[3] = {24, 3, 1};
+static const casadi_int casadi_s24[3] = {9, 24, 1};
+static const casadi_int casadi_s25[3] = {9, 16, 1};
 
 static const casadi_real casadi_zeros[24] = 
   {0.};
@@ -21840,8 +21843,369 @@ CASADI_SYMBOL_EXPORT int reaction_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* energy:(q[24],qd[24],b[24],p[16])->(T,V) */
+/* centreline:(q[24],p[16])->(u[3x17]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  if (res[0]!=0) res[0][1]=a00;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=6.2500000000000000e-02;
+  a01=arg[1]? arg[1][0] : 0;
+  a00=(a00*a01);
+  a02=2.5000000000000000e-01;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02*a03);
+  a00=(a00+a04);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=1.5625000000000000e-01;
+  a05=arg[0]? arg[0][1] : 0;
+  a06=(a00*a05);
+  a07=-1.1718750000000000e-02;
+  a07=(a07*a01);
+  a08=arg[0]? arg[0][4] : 0;
+  a09=(a07*a08);
+  a09=(a06+a09);
+  if (res[0]!=0) res[0][4]=a09;
+  a09=arg[0]? arg[0][2] : 0;
+  a10=(a00*a09);
+  a11=arg[0]? arg[0][5] : 0;
+  a12=(a07*a11);
+  a12=(a10+a12);
+  if (res[0]!=0) res[0][5]=a12;
+  a12=1.2500000000000000e-01;
+  a12=(a12*a01);
+  a13=5.0000000000000000e-01;
+  a14=(a13*a03);
+  a12=(a12+a14);
+  if (res[0]!=0) res[0][6]=a12;
+  a12=(a13*a05);
+  a15=-3.1250000000000000e-02;
+  a15=(a15*a01);
+  a16=(a15*a08);
+  a16=(a12+a16);
+  if (res[0]!=0) res[0][7]=a16;
+  a16=(a13*a09);
+  a17=(a15*a11);
+  a17=(a16+a17);
+  if (res[0]!=0) res[0][8]=a17;
+  a17=1.8750000000000000e-01;
+  a17=(a17*a01);
+  a18=7.5000000000000000e-01;
+  a19=(a18*a03);
+  a17=(a17+a19);
+  if (res[0]!=0) res[0][9]=a17;
+  a17=8.4375000000000000e-01;
+  a20=(a17*a05);
+  a21=-3.5156250000000000e-02;
+  a21=(a21*a01);
+  a22=(a21*a08);
+  a22=(a20+a22);
+  if (res[0]!=0) res[0][10]=a22;
+  a22=(a17*a09);
+  a23=(a21*a11);
+  a23=(a22+a23);
+  if (res[0]!=0) res[0][11]=a23;
+  a23=(a02*a01);
+  a23=(a23+a03);
+  if (res[0]!=0) res[0][12]=a23;
+  if (res[0]!=0) res[0][13]=a05;
+  if (res[0]!=0) res[0][14]=a09;
+  a09=arg[0]? arg[0][6] : 0;
+  a05=(a02*a09);
+  a19=(a05+a19);
+  a23=3.1250000000000000e-01;
+  a23=(a23*a01);
+  a19=(a19+a23);
+  if (res[0]!=0) res[0][15]=a19;
+  a19=arg[0]? arg[0][7] : 0;
+  a23=(a00*a19);
+  a20=(a23+a20);
+  a03=3.5156250000000000e-02;
+  a03=(a03*a01);
+  a24=(a03*a08);
+  a20=(a20+a24);
+  a24=arg[0]? arg[0][10] : 0;
+  a25=(a07*a24);
+  a20=(a20+a25);
+  if (res[0]!=0) res[0][16]=a20;
+  a20=arg[0]? arg[0][8] : 0;
+  a25=(a00*a20);
+  a22=(a25+a22);
+  a26=(a03*a11);
+  a22=(a22+a26);
+  a26=arg[0]? arg[0][11] : 0;
+  a27=(a07*a26);
+  a22=(a22+a27);
+  if (res[0]!=0) res[0][17]=a22;
+  a22=(a13*a09);
+  a14=(a14+a22);
+  a27=3.7500000000000000e-01;
+  a27=(a27*a01);
+  a14=(a14+a27);
+  if (res[0]!=0) res[0][18]=a14;
+  a14=(a13*a19);
+  a12=(a12+a14);
+  a27=3.1250000000000000e-02;
+  a27=(a27*a01);
+  a28=(a27*a08);
+  a12=(a12+a28);
+  a28=(a15*a24);
+  a12=(a12+a28);
+  if (res[0]!=0) res[0][19]=a12;
+  a12=(a13*a20);
+  a16=(a16+a12);
+  a28=(a27*a11);
+  a16=(a16+a28);
+  a28=(a15*a26);
+  a16=(a16+a28);
+  if (res[0]!=0) res[0][20]=a16;
+  a16=(a18*a09);
+  a04=(a04+a16);
+  a28=4.3750000000000000e-01;
+  a28=(a28*a01);
+  a04=(a04+a28);
+  if (res[0]!=0) res[0][21]=a04;
+  a04=(a17*a19);
+  a06=(a06+a04);
+  a28=1.1718750000000000e-02;
+  a28=(a28*a01);
+  a08=(a28*a08);
+  a06=(a06+a08);
+  a08=(a21*a24);
+  a06=(a06+a08);
+  if (res[0]!=0) res[0][22]=a06;
+  a06=(a17*a20);
+  a10=(a10+a06);
+  a11=(a28*a11);
+  a10=(a10+a11);
+  a11=(a21*a26);
+  a10=(a10+a11);
+  if (res[0]!=0) res[0][23]=a10;
+  a10=(a13*a01);
+  a10=(a10+a09);
+  if (res[0]!=0) res[0][24]=a10;
+  if (res[0]!=0) res[0][25]=a19;
+  if (res[0]!=0) res[0][26]=a20;
+  a20=arg[0]? arg[0][12] : 0;
+  a19=(a02*a20);
+  a16=(a19+a16);
+  a10=5.6250000000000000e-01;
+  a10=(a10*a01);
+  a16=(a16+a10);
+  if (res[0]!=0) res[0][27]=a16;
+  a16=arg[0]? arg[0][13] : 0;
+  a10=(a00*a16);
+  a04=(a10+a04);
+  a09=(a03*a24);
+  a04=(a04+a09);
+  a09=arg[0]? arg[0][16] : 0;
+  a11=(a07*a09);
+  a04=(a04+a11);
+  if (res[0]!=0) res[0][28]=a04;
+  a04=arg[0]? arg[0][14] : 0;
+  a11=(a00*a04);
+  a06=(a11+a06);
+  a08=(a03*a26);
+  a06=(a06+a08);
+  a08=arg[0]? arg[0][17] : 0;
+  a29=(a07*a08);
+  a06=(a06+a29);
+  if (res[0]!=0) res[0][29]=a06;
+  a06=(a13*a20);
+  a22=(a06+a22);
+  a29=6.2500000000000000e-01;
+  a29=(a29*a01);
+  a22=(a22+a29);
+  if (res[0]!=0) res[0][30]=a22;
+  a22=(a13*a16);
+  a14=(a22+a14);
+  a29=(a27*a24);
+  a14=(a14+a29);
+  a29=(a15*a09);
+  a14=(a14+a29);
+  if (res[0]!=0) res[0][31]=a14;
+  a14=(a13*a04);
+  a12=(a14+a12);
+  a29=(a27*a26);
+  a12=(a12+a29);
+  a29=(a15*a08);
+  a12=(a12+a29);
+  if (res[0]!=0) res[0][32]=a12;
+  a12=(a18*a20);
+  a05=(a05+a12);
+  a29=6.8750000000000000e-01;
+  a29=(a29*a01);
+  a05=(a05+a29);
+  if (res[0]!=0) res[0][33]=a05;
+  a05=(a17*a16);
+  a23=(a23+a05);
+  a24=(a28*a24);
+  a23=(a23+a24);
+  a24=(a21*a09);
+  a23=(a23+a24);
+  if (res[0]!=0) res[0][34]=a23;
+  a23=(a17*a04);
+  a25=(a25+a23);
+  a26=(a28*a26);
+  a25=(a25+a26);
+  a26=(a21*a08);
+  a25=(a25+a26);
+  if (res[0]!=0) res[0][35]=a25;
+  a25=(a18*a01);
+  a25=(a25+a20);
+  if (res[0]!=0) res[0][36]=a25;
+  if (res[0]!=0) res[0][37]=a16;
+  if (res[0]!=0) res[0][38]=a04;
+  a04=arg[0]? arg[0][18] : 0;
+  a02=(a02*a04);
+  a02=(a02+a12);
+  a12=8.1250000000000000e-01;
+  a12=(a12*a01);
+  a02=(a02+a12);
+  if (res[0]!=0) res[0][39]=a02;
+  a02=arg[0]? arg[0][19] : 0;
+  a12=(a00*a02);
+  a12=(a12+a05);
+  a05=(a03*a09);
+  a12=(a12+a05);
+  a05=arg[0]? arg[0][22] : 0;
+  a16=(a07*a05);
+  a12=(a12+a16);
+  if (res[0]!=0) res[0][40]=a12;
+  a12=arg[0]? arg[0][20] : 0;
+  a00=(a00*a12);
+  a00=(a00+a23);
+  a03=(a03*a08);
+  a00=(a00+a03);
+  a03=arg[0]? arg[0][23] : 0;
+  a07=(a07*a03);
+  a00=(a00+a07);
+  if (res[0]!=0) res[0][41]=a00;
+  a00=(a13*a04);
+  a06=(a06+a00);
+  a00=8.7500000000000000e-01;
+  a00=(a00*a01);
+  a06=(a06+a00);
+  if (res[0]!=0) res[0][42]=a06;
+  a06=(a13*a02);
+  a22=(a22+a06);
+  a06=(a27*a09);
+  a22=(a22+a06);
+  a06=(a15*a05);
+  a22=(a22+a06);
+  if (res[0]!=0) res[0][43]=a22;
+  a13=(a13*a12);
+  a14=(a14+a13);
+  a27=(a27*a08);
+  a14=(a14+a27);
+  a15=(a15*a03);
+  a14=(a14+a15);
+  if (res[0]!=0) res[0][44]=a14;
+  a18=(a18*a04);
+  a19=(a19+a18);
+  a18=9.3750000000000000e-01;
+  a18=(a18*a01);
+  a19=(a19+a18);
+  if (res[0]!=0) res[0][45]=a19;
+  a19=(a17*a02);
+  a10=(a10+a19);
+  a09=(a28*a09);
+  a10=(a10+a09);
+  a05=(a21*a05);
+  a10=(a10+a05);
+  if (res[0]!=0) res[0][46]=a10;
+  a17=(a17*a12);
+  a11=(a11+a17);
+  a28=(a28*a08);
+  a11=(a11+a28);
+  a21=(a21*a03);
+  a11=(a11+a21);
+  if (res[0]!=0) res[0][47]=a11;
+  a01=(a01+a04);
+  if (res[0]!=0) res[0][48]=a01;
+  if (res[0]!=0) res[0][49]=a02;
+  if (res[0]!=0) res[0][50]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int centreline_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void centreline_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real centreline_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    case 1: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s8;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* energy:(q[24],qd[24],b[24],p[16])->(T,V) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -25648,7 +26012,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int energy_checkout(void) {
@@ -25727,7 +26091,7 @@ CASADI_SYMBOL_EXPORT int energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* elastic_matrices:(q[24],p[16])->(Mff[24x24],Cff[24x24],Kff[24x24]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -27704,7 +28068,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices_checkout(void) {
@@ -27757,9 +28121,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* elastic_matrices_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* elastic_matrices_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s8;
-    case 2: return casadi_s8;
+    case 0: return casadi_s9;
+    case 1: return casadi_s9;
+    case 2: return casadi_s9;
     default: return 0;
   }
 }
@@ -27781,7 +28145,7 @@ CASADI_SYMBOL_EXPORT int elastic_matrices_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* mass_f:(q[24],p[16])->(M[30x30]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -31336,7 +31700,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mass_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_f_checkout(void) {
@@ -31387,7 +31751,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -31409,7 +31773,7 @@ CASADI_SYMBOL_EXPORT int mass_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* ode_parts:(i0,i1[24],i2[24],i3[24],i4[16],i5[3])->(o0[24x24,88nz],o1[24x24,236nz],o2[24x24,224nz]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -35748,7 +36112,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* ode_jac:(t,q[24],qd[24],b[24],p[16],u[3])->(dqdd_dq[24x24],dqdd_dqd[24x24]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real *qr_beta, *qr_r, *qr_v, *qr_w, **res1=res+2, *rr, w00, *w05=w+300, *w06=w+303, *w07=w+391, *w08=w+627, *w09=w+851;
   casadi_real *w10=w+1311, *w11=w+2463;
@@ -35768,19 +36132,19 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w06;
   res1[1]=w07;
   res1[2]=w08;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   rr=w09;
   for (i=0, cs=w07; i<236; ++i) *rr++ = *cs++;
   for (i=0, cs=w08; i<224; ++i) *rr++ = *cs++;
-  casadi_densify(w09, casadi_s10, w10, 0);
+  casadi_densify(w09, casadi_s11, w10, 0);
   rr = w10;
   ss = w06;
   qr_v = w;
   qr_r = w+60;
   qr_beta = w+142;
   qr_w = w+166;
-  casadi_qr(casadi_s6, ss, qr_w, casadi_s13, qr_v, casadi_s14, qr_r, qr_beta, casadi_s11, casadi_s12);
-  casadi_qr_solve(rr, 48, 0, casadi_s13, qr_v, casadi_s14, qr_r, qr_beta, casadi_s11, casadi_s12, qr_w);
+  casadi_qr(casadi_s6, ss, qr_w, casadi_s14, qr_v, casadi_s15, qr_r, qr_beta, casadi_s12, casadi_s13);
+  casadi_qr_solve(rr, 48, 0, casadi_s14, qr_v, casadi_s15, qr_r, qr_beta, casadi_s12, casadi_s13, qr_w);
   for (i=0, rr=w10, cs=w10; i<1152; ++i) *rr++ = (- *cs++ );
   for (rr=w11, cs=w10+0; cs!=w10+576; cs+=1) *rr++ = *cs;
   casadi_copy(w11, 576, res[0]);
@@ -35790,7 +36154,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac_checkout(void) {
@@ -35850,8 +36214,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* ode_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
-    case 1: return casadi_s8;
+    case 0: return casadi_s9;
+    case 1: return casadi_s9;
     default: return 0;
   }
 }
@@ -35873,7 +36237,7 @@ CASADI_SYMBOL_EXPORT int ode_jac_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* mass:(q[31],p[16])->(M[30x30]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -39775,7 +40139,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_checkout(void) {
@@ -39818,7 +40182,7 @@ CASADI_SYMBOL_EXPORT const char* mass_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s16;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -39826,7 +40190,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -39848,7 +40212,7 @@ CASADI_SYMBOL_EXPORT int mass_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* mass_jac_q:(q[31],p[16])->(dM_dq[900x31,1712nz]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -45312,7 +45676,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q_checkout(void) {
@@ -45355,7 +45719,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_q_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s16;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -45363,7 +45727,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
+    case 0: return casadi_s17;
     default: return 0;
   }
 }
@@ -45385,7 +45749,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* mass_jac_p:(q[31],p[16])->(dM_dp[900x16,1340nz]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0000, a0001, a0002, a0003, a0004, a0005, a0006, a0007, a0008, a0009, a0010, a0011;
   casadi_real a0012, a0013, a0014, a0015, a0016, a0017, a0018, a0019, a0020, a0021, a0022, a0023;
   casadi_real a0024, a0025, a0026, a0027, a0028, a0029, a0030, a0031, a0032, a0033, a0034, a0035;
@@ -54517,7 +54881,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p_checkout(void) {
@@ -54560,7 +54924,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_p_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s16;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -54568,7 +54932,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
+    case 0: return casadi_s18;
     default: return 0;
   }
 }
@@ -54590,7 +54954,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* force:(t,q[31],v[30],p[16],u[3])->(f[30]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -61094,7 +61458,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_checkout(void) {
@@ -61141,8 +61505,8 @@ CASADI_SYMBOL_EXPORT const char* force_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -61151,7 +61515,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s19;
     default: return 0;
   }
 }
@@ -61173,7 +61537,7 @@ CASADI_SYMBOL_EXPORT int force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* force_jac_q:(t,q[31],v[30],p[16],u[3])->(df_dq[30x31,460nz]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -71950,7 +72314,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q_checkout(void) {
@@ -71997,8 +72361,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_q_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -72007,7 +72371,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     default: return 0;
   }
 }
@@ -72029,7 +72393,7 @@ CASADI_SYMBOL_EXPORT int force_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_v:(t,q[31],v[30],p[16],u[3])->(df_dv[30x30,430nz]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -79122,7 +79486,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v_checkout(void) {
@@ -79169,8 +79533,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_v_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -79179,7 +79543,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s20;
+    case 0: return casadi_s21;
     default: return 0;
   }
 }
@@ -79201,7 +79565,7 @@ CASADI_SYMBOL_EXPORT int force_jac_v_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_p:(t,q[31],v[30],p[16],u[3])->(df_dp[30x16,293nz]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0000, a0001, a0002, a0003, a0004, a0005, a0006, a0007, a0008, a0009, a0010, a0011;
   casadi_real a0012, a0013, a0014, a0015, a0016, a0017, a0018, a0019, a0020, a0021, a0022, a0023;
   casadi_real a0024, a0025, a0026, a0027, a0028, a0029, a0030, a0031, a0032, a0033, a0034, a0035;
@@ -95185,7 +95549,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p_checkout(void) {
@@ -95232,8 +95596,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_p_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s15;
-    case 2: return casadi_s18;
+    case 1: return casadi_s16;
+    case 2: return casadi_s19;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -95242,7 +95606,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s21;
+    case 0: return casadi_s22;
     default: return 0;
   }
 }
@@ -95264,7 +95628,7 @@ CASADI_SYMBOL_EXPORT int force_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_forcing:(t,b[24],p[16],u[3])->(f[24],df_db[24x24],df_du[24x3]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -96446,7 +96810,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing_checkout(void) {
@@ -96504,8 +96868,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_in(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
-    case 1: return casadi_s8;
-    case 2: return casadi_s22;
+    case 1: return casadi_s9;
+    case 2: return casadi_s23;
     default: return 0;
   }
 }
@@ -96527,7 +96891,7 @@ CASADI_SYMBOL_EXPORT int exp_forcing_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_out_jac:(t,q[24],qd[24],qdd[24],b[24],p[16],u[3])->(dy_dq[9x24],dy_dqd[9x24],dy_dqdd[9x24],dy_dp[9x16]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0000, a0001, a0002, a0003, a0004, a0005, a0006, a0007, a0008, a0009, a0010, a0011;
   casadi_real a0012, a0013, a0014, a0015, a0016, a0017, a0018, a0019, a0020, a0021, a0022, a0023;
   casadi_real a0024, a0025, a0026, a0027, a0028, a0029, a0030, a0031, a0032, a0033, a0034, a0035;
@@ -125395,7 +125759,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac_checkout(void) {
@@ -125459,10 +125823,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s23;
-    case 1: return casadi_s23;
-    case 2: return casadi_s23;
-    case 3: return casadi_s24;
+    case 0: return casadi_s24;
+    case 1: return casadi_s24;
+    case 2: return casadi_s24;
+    case 3: return casadi_s25;
     default: return 0;
   }
 }

@@ -17737,4 +17737,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"dc6925cf7b545738d76d16c619d47698996723e1e790aafdb9393ed43103d96d\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"92f54191961f0191bebae05bbed17ea228a092616b4a35af0302308f0b9006ca\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"9802df353fb04c8577e9031a24cb34892f241723a803a4c79873a25d52aa19e3\",\"model_id\":\"fem-e04\",\"sources_sha256\":\"1c3dbcac90c01a986c933462a4955aaee919f9fa6ca03f6c1bb847ffba9d9674\"}"; }

@@ -35,6 +35,7 @@
 #define casadi_f18 CASADI_PREFIX(f18)
 #define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f20 CASADI_PREFIX(f20)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_f5 CASADI_PREFIX(f5)
@@ -67,6 +68,7 @@
 #define casadi_s21 CASADI_PREFIX(s21)
 #define casadi_s22 CASADI_PREFIX(s22)
 #define casadi_s23 CASADI_PREFIX(s23)
+#define casadi_s24 CASADI_PREFIX(s24)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
 #define casadi_s5 CASADI_PREFIX(s5)
@@ -410,9 +412,10 @@ static const casadi_int casadi_s6[235] =
   18, 19, 20, 22, 23, 0, 1, 2,
   6, 7, 8, 12, 13, 14, 18, 19,
   20, 22, 23};
-static const casadi_int casadi_s7[3] = {24, 24, 1};
-static const casadi_int casadi_s8[3] = {30, 30, 1};
-static const casadi_int casadi_s9[499] = 
+static const casadi_int casadi_s7[3] = {3, 17, 1};
+static const casadi_int casadi_s8[3] = {24, 24, 1};
+static const casadi_int casadi_s9[3] = {30, 30, 1};
+static const casadi_int casadi_s10[499] = 
   {24, 48, 0, 8, 16, 24, 26, 33,
   40, 53, 66, 79, 82, 94, 106, 119,
   132, 145, 148, 160, 172, 182, 192, 202,
@@ -476,15 +479,15 @@ static const casadi_int casadi_s9[499] =
   13, 14, 16, 17, 18, 19, 20, 22,
   23, 12, 13, 14, 16, 17, 18, 19,
   20, 22, 23};
-static const casadi_int casadi_s10[24] = 
+static const casadi_int casadi_s11[24] = 
   {1, 10, 18, 5, 13, 21, 2, 11,
   19, 6, 12, 20, 0, 8, 16, 4,
   9, 17, 3, 14, 22, 7, 15, 23};
-static const casadi_int casadi_s11[24] = 
+static const casadi_int casadi_s12[24] = 
   {18, 0, 6, 12, 21, 3, 9, 15,
   19, 22, 1, 4, 7, 10, 13, 16,
   20, 23, 2, 5, 8, 11, 14, 17};
-static const casadi_int casadi_s12[87] = 
+static const casadi_int casadi_s13[87] = 
   {24, 24, 0, 2, 4, 6, 7, 9,
   11, 13, 14, 18, 21, 24, 27, 31,
   34, 36, 37, 41, 44, 47, 50, 54,
@@ -496,7 +499,7 @@ static const casadi_int casadi_s12[87] =
   16, 17, 22, 23, 17, 22, 23, 18,
   19, 20, 19, 20, 21, 20, 21, 22,
   23, 21, 22, 23, 22, 23, 23};
-static const casadi_int casadi_s13[109] = 
+static const casadi_int casadi_s14[109] = 
   {24, 24, 0, 1, 2, 5, 9, 10,
   11, 14, 18, 19, 21, 22, 24, 29,
   35, 42, 50, 51, 53, 54, 56, 61,
@@ -511,8 +514,8 @@ static const casadi_int casadi_s13[109] =
   16, 17, 18, 19, 20, 21, 16, 17,
   18, 19, 20, 21, 22, 16, 17, 18,
   19, 20, 21, 22, 23};
-static const casadi_int casadi_s14[3] = {31, 1, 1};
-static const casadi_int casadi_s15[982] = 
+static const casadi_int casadi_s15[3] = {31, 1, 1};
+static const casadi_int casadi_s16[982] = 
   {900, 31, 0, 0, 0, 0, 83, 186,
   287, 388, 418, 446, 474, 474, 488, 502,
   540, 574, 608, 608, 628, 648, 686, 720,
@@ -636,7 +639,7 @@ static const casadi_int casadi_s15[982] =
   92, 93, 95, 109, 112, 115, 118, 120,
   121, 122, 124, 125, 138, 144, 153, 154,
   544, 573, 663, 724, 753, 843};
-static const casadi_int casadi_s16[1215] = 
+static const casadi_int casadi_s17[1215] = 
   {900, 16, 0, 296, 592, 888, 888, 888,
   1184, 1184, 1184, 1184, 1184, 1184, 1184, 1184,
   1193, 1194, 1196, 0, 1, 2, 3, 4,
@@ -789,8 +792,8 @@ static const casadi_int casadi_s16[1215] =
   865, 868, 870, 871, 872, 873, 874, 890,
   893, 896, 899, 0, 1, 2, 30, 31,
   32, 60, 61, 62, 93, 124, 155};
-static const casadi_int casadi_s17[3] = {30, 1, 1};
-static const casadi_int casadi_s18[440] = 
+static const casadi_int casadi_s18[3] = {30, 1, 1};
+static const casadi_int casadi_s19[440] = 
   {30, 31, 0, 0, 0, 0, 20, 40,
   60, 80, 94, 108, 122, 124, 134, 144,
   163, 182, 201, 204, 219, 234, 253, 272,
@@ -846,7 +849,7 @@ static const casadi_int casadi_s18[440] =
   20, 22, 23, 24, 25, 26, 28, 29,
   0, 1, 2, 3, 4, 5, 18, 19,
   20, 22, 23, 24, 25, 26, 28, 29};
-static const casadi_int casadi_s19[445] = 
+static const casadi_int casadi_s20[445] = 
   {30, 30, 0, 0, 0, 0, 26, 52,
   78, 92, 106, 120, 124, 134, 144, 163,
   182, 201, 206, 221, 236, 255, 274, 293,
@@ -903,7 +906,7 @@ static const casadi_int casadi_s19[445] =
   24, 25, 26, 28, 29, 0, 1, 2,
   3, 4, 5, 18, 19, 20, 22, 23,
   24, 25, 26, 28, 29};
-static const casadi_int casadi_s20[294] = 
+static const casadi_int casadi_s21[294] = 
   {30, 16, 0, 30, 60, 90, 114, 118,
   148, 172, 196, 202, 208, 228, 248, 268,
   271, 273, 275, 0, 1, 2, 3, 4,
@@ -941,9 +944,9 @@ static const casadi_int casadi_s20[294] =
   5, 6, 7, 8, 12, 13, 14, 18,
   19, 20, 24, 25, 26, 28, 29, 0,
   1, 2, 4, 5, 4, 5};
-static const casadi_int casadi_s21[3] = {24, 3, 1};
-static const casadi_int casadi_s22[3] = {9, 24, 1};
-static const casadi_int casadi_s23[3] = {9, 16, 1};
+static const casadi_int casadi_s22[3] = {24, 3, 1};
+static const casadi_int casadi_s23[3] = {9, 24, 1};
+static const casadi_int casadi_s24[3] = {9, 16, 1};
 
 static const casadi_real casadi_zeros[24] = 
   {0.};
@@ -14442,8 +14445,369 @@ CASADI_SYMBOL_EXPORT int reaction_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* energy:(q[24],qd[24],b[24],p[16])->(T,V) */
+/* centreline:(q[24],p[16])->(u[3x17]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
+  casadi_real a24, a25, a26, a27, a28, a29;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  if (res[0]!=0) res[0][1]=a00;
+  if (res[0]!=0) res[0][2]=a00;
+  a00=6.2500000000000000e-02;
+  a01=arg[1]? arg[1][0] : 0;
+  a00=(a00*a01);
+  a02=2.5000000000000000e-01;
+  a03=arg[0]? arg[0][0] : 0;
+  a04=(a02*a03);
+  a00=(a00+a04);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=1.5625000000000000e-01;
+  a05=arg[0]? arg[0][1] : 0;
+  a06=(a00*a05);
+  a07=-1.1718750000000000e-02;
+  a07=(a07*a01);
+  a08=arg[0]? arg[0][4] : 0;
+  a09=(a07*a08);
+  a09=(a06+a09);
+  if (res[0]!=0) res[0][4]=a09;
+  a09=arg[0]? arg[0][2] : 0;
+  a10=(a00*a09);
+  a11=arg[0]? arg[0][5] : 0;
+  a12=(a07*a11);
+  a12=(a10+a12);
+  if (res[0]!=0) res[0][5]=a12;
+  a12=1.2500000000000000e-01;
+  a12=(a12*a01);
+  a13=5.0000000000000000e-01;
+  a14=(a13*a03);
+  a12=(a12+a14);
+  if (res[0]!=0) res[0][6]=a12;
+  a12=(a13*a05);
+  a15=-3.1250000000000000e-02;
+  a15=(a15*a01);
+  a16=(a15*a08);
+  a16=(a12+a16);
+  if (res[0]!=0) res[0][7]=a16;
+  a16=(a13*a09);
+  a17=(a15*a11);
+  a17=(a16+a17);
+  if (res[0]!=0) res[0][8]=a17;
+  a17=1.8750000000000000e-01;
+  a17=(a17*a01);
+  a18=7.5000000000000000e-01;
+  a19=(a18*a03);
+  a17=(a17+a19);
+  if (res[0]!=0) res[0][9]=a17;
+  a17=8.4375000000000000e-01;
+  a20=(a17*a05);
+  a21=-3.5156250000000000e-02;
+  a21=(a21*a01);
+  a22=(a21*a08);
+  a22=(a20+a22);
+  if (res[0]!=0) res[0][10]=a22;
+  a22=(a17*a09);
+  a23=(a21*a11);
+  a23=(a22+a23);
+  if (res[0]!=0) res[0][11]=a23;
+  a23=(a02*a01);
+  a23=(a23+a03);
+  if (res[0]!=0) res[0][12]=a23;
+  if (res[0]!=0) res[0][13]=a05;
+  if (res[0]!=0) res[0][14]=a09;
+  a09=arg[0]? arg[0][6] : 0;
+  a05=(a02*a09);
+  a19=(a05+a19);
+  a23=3.1250000000000000e-01;
+  a23=(a23*a01);
+  a19=(a19+a23);
+  if (res[0]!=0) res[0][15]=a19;
+  a19=arg[0]? arg[0][7] : 0;
+  a23=(a00*a19);
+  a20=(a23+a20);
+  a03=3.5156250000000000e-02;
+  a03=(a03*a01);
+  a24=(a03*a08);
+  a20=(a20+a24);
+  a24=arg[0]? arg[0][10] : 0;
+  a25=(a07*a24);
+  a20=(a20+a25);
+  if (res[0]!=0) res[0][16]=a20;
+  a20=arg[0]? arg[0][8] : 0;
+  a25=(a00*a20);
+  a22=(a25+a22);
+  a26=(a03*a11);
+  a22=(a22+a26);
+  a26=arg[0]? arg[0][11] : 0;
+  a27=(a07*a26);
+  a22=(a22+a27);
+  if (res[0]!=0) res[0][17]=a22;
+  a22=(a13*a09);
+  a14=(a14+a22);
+  a27=3.7500000000000000e-01;
+  a27=(a27*a01);
+  a14=(a14+a27);
+  if (res[0]!=0) res[0][18]=a14;
+  a14=(a13*a19);
+  a12=(a12+a14);
+  a27=3.1250000000000000e-02;
+  a27=(a27*a01);
+  a28=(a27*a08);
+  a12=(a12+a28);
+  a28=(a15*a24);
+  a12=(a12+a28);
+  if (res[0]!=0) res[0][19]=a12;
+  a12=(a13*a20);
+  a16=(a16+a12);
+  a28=(a27*a11);
+  a16=(a16+a28);
+  a28=(a15*a26);
+  a16=(a16+a28);
+  if (res[0]!=0) res[0][20]=a16;
+  a16=(a18*a09);
+  a04=(a04+a16);
+  a28=4.3750000000000000e-01;
+  a28=(a28*a01);
+  a04=(a04+a28);
+  if (res[0]!=0) res[0][21]=a04;
+  a04=(a17*a19);
+  a06=(a06+a04);
+  a28=1.1718750000000000e-02;
+  a28=(a28*a01);
+  a08=(a28*a08);
+  a06=(a06+a08);
+  a08=(a21*a24);
+  a06=(a06+a08);
+  if (res[0]!=0) res[0][22]=a06;
+  a06=(a17*a20);
+  a10=(a10+a06);
+  a11=(a28*a11);
+  a10=(a10+a11);
+  a11=(a21*a26);
+  a10=(a10+a11);
+  if (res[0]!=0) res[0][23]=a10;
+  a10=(a13*a01);
+  a10=(a10+a09);
+  if (res[0]!=0) res[0][24]=a10;
+  if (res[0]!=0) res[0][25]=a19;
+  if (res[0]!=0) res[0][26]=a20;
+  a20=arg[0]? arg[0][12] : 0;
+  a19=(a02*a20);
+  a16=(a19+a16);
+  a10=5.6250000000000000e-01;
+  a10=(a10*a01);
+  a16=(a16+a10);
+  if (res[0]!=0) res[0][27]=a16;
+  a16=arg[0]? arg[0][13] : 0;
+  a10=(a00*a16);
+  a04=(a10+a04);
+  a09=(a03*a24);
+  a04=(a04+a09);
+  a09=arg[0]? arg[0][16] : 0;
+  a11=(a07*a09);
+  a04=(a04+a11);
+  if (res[0]!=0) res[0][28]=a04;
+  a04=arg[0]? arg[0][14] : 0;
+  a11=(a00*a04);
+  a06=(a11+a06);
+  a08=(a03*a26);
+  a06=(a06+a08);
+  a08=arg[0]? arg[0][17] : 0;
+  a29=(a07*a08);
+  a06=(a06+a29);
+  if (res[0]!=0) res[0][29]=a06;
+  a06=(a13*a20);
+  a22=(a06+a22);
+  a29=6.2500000000000000e-01;
+  a29=(a29*a01);
+  a22=(a22+a29);
+  if (res[0]!=0) res[0][30]=a22;
+  a22=(a13*a16);
+  a14=(a22+a14);
+  a29=(a27*a24);
+  a14=(a14+a29);
+  a29=(a15*a09);
+  a14=(a14+a29);
+  if (res[0]!=0) res[0][31]=a14;
+  a14=(a13*a04);
+  a12=(a14+a12);
+  a29=(a27*a26);
+  a12=(a12+a29);
+  a29=(a15*a08);
+  a12=(a12+a29);
+  if (res[0]!=0) res[0][32]=a12;
+  a12=(a18*a20);
+  a05=(a05+a12);
+  a29=6.8750000000000000e-01;
+  a29=(a29*a01);
+  a05=(a05+a29);
+  if (res[0]!=0) res[0][33]=a05;
+  a05=(a17*a16);
+  a23=(a23+a05);
+  a24=(a28*a24);
+  a23=(a23+a24);
+  a24=(a21*a09);
+  a23=(a23+a24);
+  if (res[0]!=0) res[0][34]=a23;
+  a23=(a17*a04);
+  a25=(a25+a23);
+  a26=(a28*a26);
+  a25=(a25+a26);
+  a26=(a21*a08);
+  a25=(a25+a26);
+  if (res[0]!=0) res[0][35]=a25;
+  a25=(a18*a01);
+  a25=(a25+a20);
+  if (res[0]!=0) res[0][36]=a25;
+  if (res[0]!=0) res[0][37]=a16;
+  if (res[0]!=0) res[0][38]=a04;
+  a04=arg[0]? arg[0][18] : 0;
+  a02=(a02*a04);
+  a02=(a02+a12);
+  a12=8.1250000000000000e-01;
+  a12=(a12*a01);
+  a02=(a02+a12);
+  if (res[0]!=0) res[0][39]=a02;
+  a02=arg[0]? arg[0][19] : 0;
+  a12=(a00*a02);
+  a12=(a12+a05);
+  a05=(a03*a09);
+  a12=(a12+a05);
+  a05=arg[0]? arg[0][22] : 0;
+  a16=(a07*a05);
+  a12=(a12+a16);
+  if (res[0]!=0) res[0][40]=a12;
+  a12=arg[0]? arg[0][20] : 0;
+  a00=(a00*a12);
+  a00=(a00+a23);
+  a03=(a03*a08);
+  a00=(a00+a03);
+  a03=arg[0]? arg[0][23] : 0;
+  a07=(a07*a03);
+  a00=(a00+a07);
+  if (res[0]!=0) res[0][41]=a00;
+  a00=(a13*a04);
+  a06=(a06+a00);
+  a00=8.7500000000000000e-01;
+  a00=(a00*a01);
+  a06=(a06+a00);
+  if (res[0]!=0) res[0][42]=a06;
+  a06=(a13*a02);
+  a22=(a22+a06);
+  a06=(a27*a09);
+  a22=(a22+a06);
+  a06=(a15*a05);
+  a22=(a22+a06);
+  if (res[0]!=0) res[0][43]=a22;
+  a13=(a13*a12);
+  a14=(a14+a13);
+  a27=(a27*a08);
+  a14=(a14+a27);
+  a15=(a15*a03);
+  a14=(a14+a15);
+  if (res[0]!=0) res[0][44]=a14;
+  a18=(a18*a04);
+  a19=(a19+a18);
+  a18=9.3750000000000000e-01;
+  a18=(a18*a01);
+  a19=(a19+a18);
+  if (res[0]!=0) res[0][45]=a19;
+  a19=(a17*a02);
+  a10=(a10+a19);
+  a09=(a28*a09);
+  a10=(a10+a09);
+  a05=(a21*a05);
+  a10=(a10+a05);
+  if (res[0]!=0) res[0][46]=a10;
+  a17=(a17*a12);
+  a11=(a11+a17);
+  a28=(a28*a08);
+  a11=(a11+a28);
+  a21=(a21*a03);
+  a11=(a11+a21);
+  if (res[0]!=0) res[0][47]=a11;
+  a01=(a01+a04);
+  if (res[0]!=0) res[0][48]=a01;
+  if (res[0]!=0) res[0][49]=a02;
+  if (res[0]!=0) res[0][50]=a12;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int centreline_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void centreline_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real centreline_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    case 1: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* energy:(q[24],qd[24],b[24],p[16])->(T,V) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -16989,7 +17353,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int energy_checkout(void) {
@@ -17068,7 +17432,7 @@ CASADI_SYMBOL_EXPORT int energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* elastic_matrices:(q[24],p[16])->(Mff[24x24],Cff[24x24],Kff[24x24]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -19045,7 +19409,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices_checkout(void) {
@@ -19098,9 +19462,9 @@ CASADI_SYMBOL_EXPORT const casadi_int* elastic_matrices_sparsity_in(casadi_int i
 
 CASADI_SYMBOL_EXPORT const casadi_int* elastic_matrices_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s7;
-    case 2: return casadi_s7;
+    case 0: return casadi_s8;
+    case 1: return casadi_s8;
+    case 2: return casadi_s8;
     default: return 0;
   }
 }
@@ -19122,7 +19486,7 @@ CASADI_SYMBOL_EXPORT int elastic_matrices_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* mass_f:(q[24],p[16])->(M[30x30]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -21607,7 +21971,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mass_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_f_checkout(void) {
@@ -21658,7 +22022,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     default: return 0;
   }
 }
@@ -21680,7 +22044,7 @@ CASADI_SYMBOL_EXPORT int mass_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* ode_parts:(i0,i1[24],i2[24],i3[24],i4[16],i5[3])->(o0[24x24,88nz],o1[24x24,224nz],o2[24x24,224nz]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -24615,7 +24979,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 /* ode_jac:(t,q[24],qd[24],b[24],p[16],u[3])->(dqdd_dq[24x24],dqdd_dqd[24x24]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real *qr_beta, *qr_r, *qr_v, *qr_w, **res1=res+2, *rr, w00, *w05=w+278, *w06=w+281, *w07=w+369, *w08=w+593, *w09=w+817;
   casadi_real *w10=w+1265, *w11=w+2417;
@@ -24635,19 +24999,19 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w06;
   res1[1]=w07;
   res1[2]=w08;
-  if (casadi_f10(arg1, res1, iw, w, 0)) return 1;
+  if (casadi_f11(arg1, res1, iw, w, 0)) return 1;
   rr=w09;
   for (i=0, cs=w07; i<224; ++i) *rr++ = *cs++;
   for (i=0, cs=w08; i<224; ++i) *rr++ = *cs++;
-  casadi_densify(w09, casadi_s9, w10, 0);
+  casadi_densify(w09, casadi_s10, w10, 0);
   rr = w10;
   ss = w06;
   qr_v = w;
   qr_r = w+60;
   qr_beta = w+142;
   qr_w = w+166;
-  casadi_qr(casadi_s5, ss, qr_w, casadi_s12, qr_v, casadi_s13, qr_r, qr_beta, casadi_s10, casadi_s11);
-  casadi_qr_solve(rr, 48, 0, casadi_s12, qr_v, casadi_s13, qr_r, qr_beta, casadi_s10, casadi_s11, qr_w);
+  casadi_qr(casadi_s5, ss, qr_w, casadi_s13, qr_v, casadi_s14, qr_r, qr_beta, casadi_s11, casadi_s12);
+  casadi_qr_solve(rr, 48, 0, casadi_s13, qr_v, casadi_s14, qr_r, qr_beta, casadi_s11, casadi_s12, qr_w);
   for (i=0, rr=w10, cs=w10; i<1152; ++i) *rr++ = (- *cs++ );
   for (rr=w11, cs=w10+0; cs!=w10+576; cs+=1) *rr++ = *cs;
   casadi_copy(w11, 576, res[0]);
@@ -24657,7 +25021,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac_checkout(void) {
@@ -24717,8 +25081,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* ode_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* ode_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
-    case 1: return casadi_s7;
+    case 0: return casadi_s8;
+    case 1: return casadi_s8;
     default: return 0;
   }
 }
@@ -24740,7 +25104,7 @@ CASADI_SYMBOL_EXPORT int ode_jac_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* mass:(q[31],p[16])->(M[30x30]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -27417,7 +27781,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_checkout(void) {
@@ -27460,7 +27824,7 @@ CASADI_SYMBOL_EXPORT const char* mass_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -27468,7 +27832,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     default: return 0;
   }
 }
@@ -27490,7 +27854,7 @@ CASADI_SYMBOL_EXPORT int mass_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* mass_jac_q:(q[31],p[16])->(dM_dq[900x31,948nz]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -30096,7 +30460,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q_checkout(void) {
@@ -30139,7 +30503,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_q_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -30147,7 +30511,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s15;
+    case 0: return casadi_s16;
     default: return 0;
   }
 }
@@ -30169,7 +30533,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* mass_jac_p:(q[31],p[16])->(dM_dp[900x16,1196nz]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -36016,7 +36380,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p_checkout(void) {
@@ -36059,7 +36423,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_p_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
+    case 0: return casadi_s15;
     case 1: return casadi_s2;
     default: return 0;
   }
@@ -36067,7 +36431,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
+    case 0: return casadi_s17;
     default: return 0;
   }
 }
@@ -36089,7 +36453,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* force:(t,q[31],v[30],p[16],u[3])->(f[30]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -40084,7 +40448,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_checkout(void) {
@@ -40131,8 +40495,8 @@ CASADI_SYMBOL_EXPORT const char* force_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s14;
-    case 2: return casadi_s17;
+    case 1: return casadi_s15;
+    case 2: return casadi_s18;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -40141,7 +40505,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s17;
+    case 0: return casadi_s18;
     default: return 0;
   }
 }
@@ -40163,7 +40527,7 @@ CASADI_SYMBOL_EXPORT int force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* force_jac_q:(t,q[31],v[30],p[16],u[3])->(df_dq[30x31,406nz]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -43926,7 +44290,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q_checkout(void) {
@@ -43973,8 +44337,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_q_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s14;
-    case 2: return casadi_s17;
+    case 1: return casadi_s15;
+    case 2: return casadi_s18;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -43983,7 +44347,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s18;
+    case 0: return casadi_s19;
     default: return 0;
   }
 }
@@ -44005,7 +44369,7 @@ CASADI_SYMBOL_EXPORT int force_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_v:(t,q[31],v[30],p[16],u[3])->(df_dv[30x30,412nz]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -49367,7 +49731,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v_checkout(void) {
@@ -49414,8 +49778,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_v_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s14;
-    case 2: return casadi_s17;
+    case 1: return casadi_s15;
+    case 2: return casadi_s18;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -49424,7 +49788,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s19;
+    case 0: return casadi_s20;
     default: return 0;
   }
 }
@@ -49446,7 +49810,7 @@ CASADI_SYMBOL_EXPORT int force_jac_v_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_p:(t,q[31],v[30],p[16],u[3])->(df_dp[30x16,275nz]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -58333,7 +58697,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p_checkout(void) {
@@ -58380,8 +58744,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_p_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s14;
-    case 2: return casadi_s17;
+    case 1: return casadi_s15;
+    case 2: return casadi_s18;
     case 3: return casadi_s2;
     case 4: return casadi_s3;
     default: return 0;
@@ -58390,7 +58754,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s20;
+    case 0: return casadi_s21;
     default: return 0;
   }
 }
@@ -58412,7 +58776,7 @@ CASADI_SYMBOL_EXPORT int force_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_forcing:(t,b[24],p[16],u[3])->(f[24],df_db[24x24],df_du[24x3]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -59594,7 +59958,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing_checkout(void) {
@@ -59652,8 +60016,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_in(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
-    case 1: return casadi_s7;
-    case 2: return casadi_s21;
+    case 1: return casadi_s8;
+    case 2: return casadi_s22;
     default: return 0;
   }
 }
@@ -59675,7 +60039,7 @@ CASADI_SYMBOL_EXPORT int exp_forcing_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_out_jac:(t,q[24],qd[24],qdd[24],b[24],p[16],u[3])->(dy_dq[9x24],dy_dqd[9x24],dy_dqdd[9x24],dy_dp[9x16]) */
-static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f20(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -74974,7 +75338,7 @@ static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f19(arg, res, iw, w, mem);
+  return casadi_f20(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac_checkout(void) {
@@ -75038,10 +75402,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s22;
-    case 1: return casadi_s22;
-    case 2: return casadi_s22;
-    case 3: return casadi_s23;
+    case 0: return casadi_s23;
+    case 1: return casadi_s23;
+    case 2: return casadi_s23;
+    case 3: return casadi_s24;
     default: return 0;
   }
 }

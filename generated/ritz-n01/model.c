@@ -3561,4 +3561,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"6d94f9c9f9b9930458778262c4f34f9eb9b5d63b533143b5be5579255bd4251c\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"02f17162e2c749880d2e8e46233afbdab6af8eb5ab31059e84d46af181ad45f5\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"4a29e839c62c44aea558cefb997bbb957b60034d411243bb7fc128f21dabd751\",\"model_id\":\"ritz-n01\",\"sources_sha256\":\"b88fb81e92e0ce7a853bd02d127126185ac9d8c051094ca85327bdc7b55d8e79\"}"; }

@@ -29,6 +29,7 @@
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f18 CASADI_PREFIX(f18)
+#define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -47,6 +48,7 @@
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s17 CASADI_PREFIX(s17)
+#define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -90,9 +92,10 @@ static const casadi_int casadi_s3[3] = {16, 1, 1};
 static const casadi_int casadi_s4[3] = {3, 1, 1};
 static const casadi_int casadi_s5[3] = {2, 2, 1};
 static const casadi_int casadi_s6[3] = {2, 16, 1};
-static const casadi_int casadi_s7[3] = {8, 8, 1};
-static const casadi_int casadi_s8[3] = {9, 1, 1};
-static const casadi_int casadi_s9[200] = 
+static const casadi_int casadi_s7[3] = {3, 5, 1};
+static const casadi_int casadi_s8[3] = {8, 8, 1};
+static const casadi_int casadi_s9[3] = {9, 1, 1};
+static const casadi_int casadi_s10[200] = 
   {64, 9, 0, 0, 0, 0, 35, 74,
   111, 148, 168, 188, 0, 1, 2, 3,
   4, 5, 6, 7, 8, 9, 10, 11,
@@ -118,7 +121,7 @@ static const casadi_int casadi_s9[200] =
   42, 44, 45, 59, 3, 4, 11, 12,
   19, 20, 24, 25, 26, 27, 29, 30,
   32, 33, 34, 36, 37, 43, 44, 51};
-static const casadi_int casadi_s10[263] = 
+static const casadi_int casadi_s11[263] = 
   {64, 16, 0, 58, 116, 174, 174, 174,
   232, 232, 232, 232, 232, 232, 232, 232,
   241, 242, 244, 0, 1, 2, 3, 4,
@@ -152,13 +155,13 @@ static const casadi_int casadi_s10[263] =
   49, 50, 51, 53, 54, 56, 57, 58,
   59, 60, 63, 0, 1, 2, 8, 9,
   10, 16, 17, 18, 27, 36, 45};
-static const casadi_int casadi_s11[3] = {8, 1, 1};
-static const casadi_int casadi_s12[3] = {8, 9, 1};
-static const casadi_int casadi_s13[3] = {8, 16, 1};
-static const casadi_int casadi_s14[3] = {2, 24, 1};
-static const casadi_int casadi_s15[3] = {2, 3, 1};
-static const casadi_int casadi_s16[3] = {9, 2, 1};
-static const casadi_int casadi_s17[3] = {9, 16, 1};
+static const casadi_int casadi_s12[3] = {8, 1, 1};
+static const casadi_int casadi_s13[3] = {8, 9, 1};
+static const casadi_int casadi_s14[3] = {8, 16, 1};
+static const casadi_int casadi_s15[3] = {2, 24, 1};
+static const casadi_int casadi_s16[3] = {2, 3, 1};
+static const casadi_int casadi_s17[3] = {9, 2, 1};
+static const casadi_int casadi_s18[3] = {9, 16, 1};
 
 /* residual:(t,q[2],qd[2],qdd[2],b[24],p[16],u[3])->(r[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -1912,8 +1915,123 @@ CASADI_SYMBOL_EXPORT int reaction_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* energy:(q[2],qd[2],b[24],p[16])->(T,V) */
+/* centreline:(q[2],p[16])->(u[3x5]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4;
+  a0=0.;
+  if (res[0]!=0) res[0][0]=a0;
+  if (res[0]!=0) res[0][1]=a0;
+  if (res[0]!=0) res[0][2]=a0;
+  a0=2.5000000000000000e-01;
+  a1=arg[1]? arg[1][0] : 0;
+  a0=(a0*a1);
+  if (res[0]!=0) res[0][3]=a0;
+  a0=1.9457161670742362e-01;
+  a2=arg[0]? arg[0][0] : 0;
+  a3=(a0*a2);
+  if (res[0]!=0) res[0][4]=a3;
+  a3=arg[0]? arg[0][1] : 0;
+  a0=(a0*a3);
+  if (res[0]!=0) res[0][5]=a0;
+  a0=5.0000000000000000e-01;
+  a0=(a0*a1);
+  if (res[0]!=0) res[0][6]=a0;
+  a0=6.7904622573064777e-01;
+  a4=(a0*a2);
+  if (res[0]!=0) res[0][7]=a4;
+  a0=(a0*a3);
+  if (res[0]!=0) res[0][8]=a0;
+  a0=7.5000000000000000e-01;
+  a0=(a0*a1);
+  if (res[0]!=0) res[0][9]=a0;
+  a0=1.3154946086017087e+00;
+  a4=(a0*a2);
+  if (res[0]!=0) res[0][10]=a4;
+  a0=(a0*a3);
+  if (res[0]!=0) res[0][11]=a0;
+  if (res[0]!=0) res[0][12]=a1;
+  a2=(2.*a2);
+  if (res[0]!=0) res[0][13]=a2;
+  a3=(2.*a3);
+  if (res[0]!=0) res[0][14]=a3;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int centreline_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void centreline_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real centreline_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    case 1: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* energy:(q[2],qd[2],b[24],p[16])->(T,V) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -2276,7 +2394,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int energy_checkout(void) {
@@ -2355,7 +2473,7 @@ CASADI_SYMBOL_EXPORT int energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* elastic_matrices:(q[2],p[16])->(Mff[2x2],Cff[2x2],Kff[2x2]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a0, a1, a2, a3, a4, a5, a6, a7;
   a0=7.8539816339744828e-01;
   a1=arg[1]? arg[1][0] : 0;
@@ -2404,7 +2522,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices_checkout(void) {
@@ -2481,7 +2599,7 @@ CASADI_SYMBOL_EXPORT int elastic_matrices_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* mass_f:(q[2],p[16])->(M[8x8]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22;
   a00=arg[1]? arg[1][13] : 0;
@@ -2655,7 +2773,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mass_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_f_checkout(void) {
@@ -2706,7 +2824,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -2728,7 +2846,7 @@ CASADI_SYMBOL_EXPORT int mass_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* ode_jac:(t,q[2],qd[2],b[24],p[16],u[3])->(dqdd_dq[2x2],dqdd_dqd[2x2]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14;
   a00=arg[4]? arg[4][1] : 0;
@@ -2812,7 +2930,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac_checkout(void) {
@@ -2895,7 +3013,7 @@ CASADI_SYMBOL_EXPORT int ode_jac_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* mass:(q[9],p[16])->(M[8x8]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -3226,7 +3344,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_checkout(void) {
@@ -3269,7 +3387,7 @@ CASADI_SYMBOL_EXPORT const char* mass_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -3277,7 +3395,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -3299,7 +3417,7 @@ CASADI_SYMBOL_EXPORT int mass_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* mass_jac_q:(q[9],p[16])->(dM_dq[64x9,188nz]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4027,7 +4145,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q_checkout(void) {
@@ -4070,7 +4188,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_q_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -4078,7 +4196,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -4100,7 +4218,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* mass_jac_p:(q[9],p[16])->(dM_dp[64x16,244nz]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5036,7 +5154,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p_checkout(void) {
@@ -5079,7 +5197,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_p_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -5087,7 +5205,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     default: return 0;
   }
 }
@@ -5109,7 +5227,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* force:(t,q[9],v[8],p[16],u[3])->(f[8]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5532,7 +5650,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_checkout(void) {
@@ -5579,8 +5697,8 @@ CASADI_SYMBOL_EXPORT const char* force_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -5589,7 +5707,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s12;
     default: return 0;
   }
 }
@@ -5611,7 +5729,7 @@ CASADI_SYMBOL_EXPORT int force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* force_jac_q:(t,q[9],v[8],p[16],u[3])->(df_dq[8x9]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6459,7 +6577,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q_checkout(void) {
@@ -6506,8 +6624,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_q_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -6516,7 +6634,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
+    case 0: return casadi_s13;
     default: return 0;
   }
 }
@@ -6538,7 +6656,7 @@ CASADI_SYMBOL_EXPORT int force_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_v:(t,q[9],v[8],p[16],u[3])->(df_dv[8x8]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7004,7 +7122,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v_checkout(void) {
@@ -7051,8 +7169,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_v_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -7061,7 +7179,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -7083,7 +7201,7 @@ CASADI_SYMBOL_EXPORT int force_jac_v_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_p:(t,q[9],v[8],p[16],u[3])->(df_dp[8x16]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8041,7 +8159,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p_checkout(void) {
@@ -8088,8 +8206,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_p_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -8098,7 +8216,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
+    case 0: return casadi_s14;
     default: return 0;
   }
 }
@@ -8120,7 +8238,7 @@ CASADI_SYMBOL_EXPORT int force_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_forcing:(t,b[24],p[16],u[3])->(f[2],df_db[2x24],df_du[2x3]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -8358,7 +8476,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing_checkout(void) {
@@ -8416,8 +8534,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_in(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
+    case 1: return casadi_s15;
+    case 2: return casadi_s16;
     default: return 0;
   }
 }
@@ -8439,7 +8557,7 @@ CASADI_SYMBOL_EXPORT int exp_forcing_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_out_jac:(t,q[2],qd[2],qdd[2],b[24],p[16],u[3])->(dy_dq[9x2],dy_dqd[9x2],dy_dqdd[9x2],dy_dp[9x16]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10577,7 +10695,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac_checkout(void) {
@@ -10641,10 +10759,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s17;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s18;
     default: return 0;
   }
 }

@@ -4210,4 +4210,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"6db963edaba0f206cea9b17174bb2803c069a9b28718c73cbd6ff3e7421ef284\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"c34941b811ca72aa47c65988d36c31c9bb0c902327066c940d3a4a3d57929f23\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"51ad07912b35160f5d06cf43ae80bdba8c6b6d358fa9aaf5da0f761a25fc9618\",\"model_id\":\"ritz-n02\",\"sources_sha256\":\"19f83e85f6e2138bb4ca7ce27ece68e413af9c86f0dc320b1942ef1323a7b846\"}"; }

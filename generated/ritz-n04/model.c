@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"3ccc7968caf47d3300a3ac4e4aea8237ba8c7bfd358b46d610d0cd17c66d2f3d\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"7a9bf504c28f6a61511392e3f42eb6b3ce625cf1346bec11d23af3cca3d2fd11\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d5ee79edfeee5479c5a6fff4fb6123a6e51a16dbff204c2fb6dbb5c07a618d9b\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"e7e21d1b604d652ad4184cb235682eb3701b0725270aaf5aa994ee6bd5a5fc1b\"}"; }

@@ -29,6 +29,7 @@
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f18 CASADI_PREFIX(f18)
+#define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -47,6 +48,7 @@
 #define casadi_s15 CASADI_PREFIX(s15)
 #define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s17 CASADI_PREFIX(s17)
+#define casadi_s18 CASADI_PREFIX(s18)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -90,9 +92,10 @@ static const casadi_int casadi_s3[3] = {16, 1, 1};
 static const casadi_int casadi_s4[3] = {3, 1, 1};
 static const casadi_int casadi_s5[3] = {8, 8, 1};
 static const casadi_int casadi_s6[3] = {8, 16, 1};
-static const casadi_int casadi_s7[3] = {14, 14, 1};
-static const casadi_int casadi_s8[3] = {15, 1, 1};
-static const casadi_int casadi_s9[446] = 
+static const casadi_int casadi_s7[3] = {3, 17, 1};
+static const casadi_int casadi_s8[3] = {14, 14, 1};
+static const casadi_int casadi_s9[3] = {15, 1, 1};
+static const casadi_int casadi_s10[446] = 
   {196, 15, 0, 0, 0, 0, 59, 134,
   201, 268, 288, 308, 328, 348, 368, 388,
   408, 428, 0, 1, 2, 3, 4, 5,
@@ -149,7 +152,7 @@ static const casadi_int casadi_s9[446] =
   74, 115, 3, 4, 17, 18, 31, 32,
   42, 43, 44, 45, 47, 51, 56, 57,
   58, 60, 61, 73, 74, 129};
-static const casadi_int casadi_s10[527] = 
+static const casadi_int casadi_s11[527] = 
   {196, 16, 0, 124, 248, 372, 372, 372,
   496, 496, 496, 496, 496, 496, 496, 496,
   505, 506, 508, 0, 1, 2, 3, 4,
@@ -216,13 +219,13 @@ static const casadi_int casadi_s10[527] =
   169, 170, 171, 172, 180, 182, 183, 184,
   185, 186, 195, 0, 1, 2, 14, 15,
   16, 28, 29, 30, 45, 60, 75};
-static const casadi_int casadi_s11[3] = {14, 1, 1};
-static const casadi_int casadi_s12[3] = {14, 15, 1};
-static const casadi_int casadi_s13[3] = {14, 16, 1};
-static const casadi_int casadi_s14[3] = {8, 24, 1};
-static const casadi_int casadi_s15[3] = {8, 3, 1};
-static const casadi_int casadi_s16[3] = {9, 8, 1};
-static const casadi_int casadi_s17[3] = {9, 16, 1};
+static const casadi_int casadi_s12[3] = {14, 1, 1};
+static const casadi_int casadi_s13[3] = {14, 15, 1};
+static const casadi_int casadi_s14[3] = {14, 16, 1};
+static const casadi_int casadi_s15[3] = {8, 24, 1};
+static const casadi_int casadi_s16[3] = {8, 3, 1};
+static const casadi_int casadi_s17[3] = {9, 8, 1};
+static const casadi_int casadi_s18[3] = {9, 16, 1};
 
 /* residual:(t,q[8],qd[8],qdd[8],b[24],p[16],u[3])->(r[8]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -3844,8 +3847,468 @@ CASADI_SYMBOL_EXPORT int reaction_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* energy:(q[8],qd[8],b[24],p[16])->(T,V) */
+/* centreline:(q[8],p[16])->(u[3x17]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=-1.1102230246251565e-16;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=(a00*a01);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[0]? arg[0][5] : 0;
+  a00=(a00*a02);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=6.2500000000000000e-02;
+  a03=arg[1]? arg[1][0] : 0;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=1.3340576654638892e-02;
+  a04=arg[0]? arg[0][0] : 0;
+  a05=(a00*a04);
+  a06=7.7501172686809894e-02;
+  a07=(a06*a01);
+  a05=(a05+a07);
+  a07=3.6434798718900352e-01;
+  a08=arg[0]? arg[0][3] : 0;
+  a09=(a07*a08);
+  a05=(a05+a09);
+  a09=2.0163328383429874e-01;
+  a10=arg[0]? arg[0][2] : 0;
+  a11=(a09*a10);
+  a05=(a05+a11);
+  if (res[0]!=0) res[0][4]=a05;
+  a05=arg[0]? arg[0][4] : 0;
+  a00=(a00*a05);
+  a06=(a06*a02);
+  a00=(a00+a06);
+  a06=arg[0]? arg[0][7] : 0;
+  a07=(a07*a06);
+  a00=(a00+a07);
+  a07=arg[0]? arg[0][6] : 0;
+  a09=(a09*a07);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=1.2500000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][6]=a00;
+  a00=5.1787267065178832e-02;
+  a09=(a00*a04);
+  a11=6.5089824158608378e-01;
+  a12=(a11*a10);
+  a09=(a09+a12);
+  a12=2.7581057190964564e-01;
+  a13=(a12*a01);
+  a09=(a09+a13);
+  a13=1.0386414333979921e+00;
+  a14=(a13*a08);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][7]=a09;
+  a00=(a00*a05);
+  a11=(a11*a07);
+  a00=(a00+a11);
+  a12=(a12*a02);
+  a00=(a00+a12);
+  a13=(a13*a06);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][8]=a00;
+  a00=1.8750000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][9]=a00;
+  a00=1.4804573736275479e+00;
+  a13=(a00*a08);
+  a12=1.1298060711813557e-01;
+  a11=(a12*a04);
+  a13=(a13+a11);
+  a11=5.4431173953115297e-01;
+  a09=(a11*a01);
+  a13=(a13+a09);
+  a09=1.1274471622371089e+00;
+  a14=(a09*a10);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][10]=a13;
+  a00=(a00*a06);
+  a12=(a12*a05);
+  a00=(a00+a12);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  a09=(a09*a07);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][11]=a00;
+  a00=2.5000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][12]=a00;
+  a00=1.9457161670742362e-01;
+  a09=(a00*a04);
+  a11=1.4489997268669388e+00;
+  a12=(a11*a10);
+  a09=(a09+a12);
+  a12=1.3703184492837255e+00;
+  a13=(a12*a08);
+  a09=(a09+a13);
+  a13=8.3451818833465896e-01;
+  a14=(a13*a01);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][13]=a09;
+  a00=(a00*a05);
+  a11=(a11*a07);
+  a00=(a00+a11);
+  a12=(a12*a06);
+  a00=(a00+a12);
+  a13=(a13*a02);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][14]=a00;
+  a00=3.1250000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][15]=a00;
+  a00=6.9832813067904631e-01;
+  a13=(a00*a08);
+  a12=1.4972556689293692e+00;
+  a11=(a12*a10);
+  a13=(a13+a11);
+  a11=1.1020026850749469e+00;
+  a09=(a11*a01);
+  a13=(a13+a09);
+  a09=2.9423326906850017e-01;
+  a14=(a09*a04);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][16]=a13;
+  a00=(a00*a06);
+  a12=(a12*a07);
+  a00=(a00+a12);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  a09=(a09*a05);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][17]=a00;
+  a00=3.7500000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][18]=a00;
+  a00=1.2354248463780593e+00;
+  a09=(a00*a10);
+  a11=1.3084923460522555e+00;
+  a12=(a11*a01);
+  a09=(a09+a12);
+  a12=4.0967580850986507e-01;
+  a13=(a12*a04);
+  a09=(a09+a13);
+  a13=-2.6075520651067696e-01;
+  a14=(a13*a08);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][19]=a09;
+  a00=(a00*a07);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  a12=(a12*a05);
+  a00=(a00+a12);
+  a13=(a13*a06);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][20]=a00;
+  a00=4.3750000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][21]=a00;
+  a00=1.4238029994883696e+00;
+  a13=(a00*a01);
+  a12=7.1067371823077652e-01;
+  a11=(a12*a10);
+  a13=(a13+a11);
+  a11=5.3866547806562515e-01;
+  a09=(a11*a04);
+  a13=(a13+a09);
+  a09=-1.0871387183247674e+00;
+  a14=(a09*a08);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][22]=a13;
+  a00=(a00*a02);
+  a12=(a12*a07);
+  a00=(a00+a12);
+  a11=(a11*a05);
+  a00=(a00+a11);
+  a09=(a09*a06);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][23]=a00;
+  a00=5.0000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][24]=a00;
+  a00=3.9375189643885311e-02;
+  a09=(a00*a10);
+  a11=6.7904622573064777e-01;
+  a12=(a11*a04);
+  a09=(a09+a12);
+  a12=1.4273316641133529e+00;
+  a13=(a12*a01);
+  a09=(a09+a13);
+  a13=-1.4142372883039280e+00;
+  a14=(a13*a08);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][25]=a09;
+  a00=(a00*a07);
+  a11=(a11*a05);
+  a00=(a00+a11);
+  a12=(a12*a02);
+  a00=(a00+a12);
+  a13=(a13*a06);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][26]=a00;
+  a00=5.6250000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][27]=a00;
+  a00=1.3088853717915683e+00;
+  a13=(a00*a01);
+  a12=8.2876396859677925e-01;
+  a11=(a12*a04);
+  a13=(a13+a11);
+  a11=-6.2224160706527032e-01;
+  a09=(a11*a10);
+  a13=(a13+a09);
+  a09=-1.0993054593202720e+00;
+  a14=(a09*a08);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][28]=a13;
+  a00=(a00*a02);
+  a12=(a12*a05);
+  a00=(a00+a12);
+  a11=(a11*a07);
+  a00=(a00+a11);
+  a09=(a09*a06);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][29]=a00;
+  a00=6.2500000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][30]=a00;
+  a00=1.0686947234121762e+00;
+  a09=(a00*a01);
+  a11=9.8589300894686216e-01;
+  a12=(a11*a04);
+  a09=(a09+a12);
+  a12=-1.1155669559427941e+00;
+  a13=(a12*a10);
+  a09=(a09+a13);
+  a13=-2.9106444437359491e-01;
+  a14=(a13*a08);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][31]=a09;
+  a00=(a00*a02);
+  a11=(a11*a05);
+  a00=(a00+a11);
+  a12=(a12*a07);
+  a00=(a00+a12);
+  a13=(a13*a06);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][32]=a00;
+  a00=6.8750000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][33]=a00;
+  a00=1.1486642156658491e+00;
+  a13=(a00*a04);
+  a12=6.3498986173225436e-01;
+  a11=(a12*a08);
+  a13=(a13+a11);
+  a11=7.1653668167600937e-01;
+  a09=(a11*a01);
+  a13=(a13+a09);
+  a09=-1.3165008533296749e+00;
+  a14=(a09*a10);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][34]=a13;
+  a00=(a00*a05);
+  a12=(a12*a06);
+  a00=(a00+a12);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  a09=(a09*a07);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][35]=a00;
+  a00=7.5000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][36]=a00;
+  a00=1.3154946086017087e+00;
+  a09=(a00*a04);
+  a11=2.6996722602556733e-01;
+  a12=(a11*a01);
+  a09=(a09+a12);
+  a12=1.2428422407363793e+00;
+  a13=(a12*a08);
+  a09=(a09+a13);
+  a13=-1.1629032564120330e+00;
+  a14=(a13*a10);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][37]=a09;
+  a00=(a00*a05);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  a12=(a12*a06);
+  a00=(a00+a12);
+  a13=(a13*a07);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][38]=a00;
+  a00=8.1250000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][39]=a00;
+  a00=1.2262326461933091e+00;
+  a13=(a00*a08);
+  a12=1.4850180130868051e+00;
+  a11=(a12*a04);
+  a13=(a13+a11);
+  a11=-6.6566247242375121e-01;
+  a09=(a11*a10);
+  a13=(a13+a09);
+  a09=-2.4826588130891863e-01;
+  a14=(a09*a01);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][40]=a13;
+  a00=(a00*a06);
+  a12=(a12*a05);
+  a00=(a00+a12);
+  a11=(a11*a07);
+  a00=(a00+a11);
+  a09=(a09*a02);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][41]=a00;
+  a00=8.7500000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][42]=a00;
+  a00=1.0012016647605382e-01;
+  a09=(a00*a10);
+  a11=1.6561164869786045e+00;
+  a12=(a11*a04);
+  a09=(a09+a12);
+  a12=5.3280443693122048e-01;
+  a13=(a12*a08);
+  a09=(a09+a13);
+  a13=-8.1350335182493083e-01;
+  a14=(a13*a01);
+  a09=(a09+a14);
+  if (res[0]!=0) res[0][43]=a09;
+  a00=(a00*a07);
+  a11=(a11*a05);
+  a00=(a00+a11);
+  a12=(a12*a06);
+  a00=(a00+a12);
+  a13=(a13*a02);
+  a00=(a00+a13);
+  if (res[0]!=0) res[0][44]=a00;
+  a00=9.3750000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][45]=a00;
+  a00=1.0232823051256323e+00;
+  a13=(a00*a10);
+  a12=1.8279522634998726e+00;
+  a11=(a12*a04);
+  a13=(a13+a11);
+  a11=-6.4154565655271534e-01;
+  a09=(a11*a08);
+  a13=(a13+a09);
+  a09=-1.4029831766477627e+00;
+  a14=(a09*a01);
+  a13=(a13+a14);
+  if (res[0]!=0) res[0][46]=a13;
+  a00=(a00*a07);
+  a12=(a12*a05);
+  a00=(a00+a12);
+  a11=(a11*a06);
+  a00=(a00+a11);
+  a09=(a09*a02);
+  a00=(a00+a09);
+  if (res[0]!=0) res[0][47]=a00;
+  if (res[0]!=0) res[0][48]=a03;
+  a04=(2.*a04);
+  a10=(2.*a10);
+  a04=(a04+a10);
+  a10=-2.0000000000000009e+00;
+  a01=(a10*a01);
+  a04=(a04+a01);
+  a01=-2.0000000000000004e+00;
+  a08=(a01*a08);
+  a04=(a04+a08);
+  if (res[0]!=0) res[0][49]=a04;
+  a05=(2.*a05);
+  a07=(2.*a07);
+  a05=(a05+a07);
+  a10=(a10*a02);
+  a05=(a05+a10);
+  a01=(a01*a06);
+  a05=(a05+a01);
+  if (res[0]!=0) res[0][50]=a05;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int centreline_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void centreline_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real centreline_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    case 1: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* energy:(q[8],qd[8],b[24],p[16])->(T,V) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -4602,7 +5065,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int energy_checkout(void) {
@@ -4681,7 +5144,7 @@ CASADI_SYMBOL_EXPORT int energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* elastic_matrices:(q[8],p[16])->(Mff[8x8],Cff[8x8],Kff[8x8]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15;
   a00=7.8539816339744828e-01;
@@ -4949,7 +5412,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices_checkout(void) {
@@ -5026,7 +5489,7 @@ CASADI_SYMBOL_EXPORT int elastic_matrices_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* mass_f:(q[8],p[16])->(M[14x14]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5539,7 +6002,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mass_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_f_checkout(void) {
@@ -5590,7 +6053,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -5612,7 +6075,7 @@ CASADI_SYMBOL_EXPORT int mass_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* ode_jac:(t,q[8],qd[8],b[24],p[16],u[3])->(dqdd_dq[8x8],dqdd_dqd[8x8]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30;
@@ -5911,7 +6374,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac_checkout(void) {
@@ -5994,7 +6457,7 @@ CASADI_SYMBOL_EXPORT int ode_jac_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* mass:(q[15],p[16])->(M[14x14]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6699,7 +7162,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_checkout(void) {
@@ -6742,7 +7205,7 @@ CASADI_SYMBOL_EXPORT const char* mass_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -6750,7 +7213,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -6772,7 +7235,7 @@ CASADI_SYMBOL_EXPORT int mass_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* mass_jac_q:(q[15],p[16])->(dM_dq[196x15,428nz]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -7975,7 +8438,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q_checkout(void) {
@@ -8018,7 +8481,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_q_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -8026,7 +8489,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -8048,7 +8511,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* mass_jac_p:(q[15],p[16])->(dM_dp[196x16,508nz]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9882,7 +10345,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p_checkout(void) {
@@ -9925,7 +10388,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_p_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -9933,7 +10396,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     default: return 0;
   }
 }
@@ -9955,7 +10418,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* force:(t,q[15],v[14],p[16],u[3])->(f[14]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -10971,7 +11434,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_checkout(void) {
@@ -11018,8 +11481,8 @@ CASADI_SYMBOL_EXPORT const char* force_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -11028,7 +11491,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s12;
     default: return 0;
   }
 }
@@ -11050,7 +11513,7 @@ CASADI_SYMBOL_EXPORT int force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* force_jac_q:(t,q[15],v[14],p[16],u[3])->(df_dq[14x15]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12938,7 +13401,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q_checkout(void) {
@@ -12985,8 +13448,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_q_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -12995,7 +13458,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s12;
+    case 0: return casadi_s13;
     default: return 0;
   }
 }
@@ -13017,7 +13480,7 @@ CASADI_SYMBOL_EXPORT int force_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_v:(t,q[15],v[14],p[16],u[3])->(df_dv[14x14]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -14270,7 +14733,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v_checkout(void) {
@@ -14317,8 +14780,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_v_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -14327,7 +14790,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -14349,7 +14812,7 @@ CASADI_SYMBOL_EXPORT int force_jac_v_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_p:(t,q[15],v[14],p[16],u[3])->(df_dp[14x16]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -16584,7 +17047,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p_checkout(void) {
@@ -16631,8 +17094,8 @@ CASADI_SYMBOL_EXPORT const char* force_jac_p_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
-    case 2: return casadi_s11;
+    case 1: return casadi_s9;
+    case 2: return casadi_s12;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
     default: return 0;
@@ -16641,7 +17104,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s13;
+    case 0: return casadi_s14;
     default: return 0;
   }
 }
@@ -16663,7 +17126,7 @@ CASADI_SYMBOL_EXPORT int force_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_forcing:(t,b[24],p[16],u[3])->(f[8],df_db[8x24],df_du[8x3]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -17388,7 +17851,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing_checkout(void) {
@@ -17446,8 +17909,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_in(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
-    case 1: return casadi_s14;
-    case 2: return casadi_s15;
+    case 1: return casadi_s15;
+    case 2: return casadi_s16;
     default: return 0;
   }
 }
@@ -17469,7 +17932,7 @@ CASADI_SYMBOL_EXPORT int exp_forcing_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_out_jac:(t,q[8],qd[8],qdd[8],b[24],p[16],u[3])->(dy_dq[9x8],dy_dqd[9x8],dy_dqdd[9x8],dy_dp[9x16]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -21598,7 +22061,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac_checkout(void) {
@@ -21662,10 +22125,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s16;
-    case 1: return casadi_s16;
-    case 2: return casadi_s16;
-    case 3: return casadi_s17;
+    case 0: return casadi_s17;
+    case 1: return casadi_s17;
+    case 2: return casadi_s17;
+    case 3: return casadi_s18;
     default: return 0;
   }
 }

@@ -29,6 +29,7 @@
 #define casadi_f16 CASADI_PREFIX(f16)
 #define casadi_f17 CASADI_PREFIX(f17)
 #define casadi_f18 CASADI_PREFIX(f18)
+#define casadi_f19 CASADI_PREFIX(f19)
 #define casadi_f2 CASADI_PREFIX(f2)
 #define casadi_f3 CASADI_PREFIX(f3)
 #define casadi_f4 CASADI_PREFIX(f4)
@@ -45,6 +46,7 @@
 #define casadi_s13 CASADI_PREFIX(s13)
 #define casadi_s14 CASADI_PREFIX(s14)
 #define casadi_s15 CASADI_PREFIX(s15)
+#define casadi_s16 CASADI_PREFIX(s16)
 #define casadi_s2 CASADI_PREFIX(s2)
 #define casadi_s3 CASADI_PREFIX(s3)
 #define casadi_s4 CASADI_PREFIX(s4)
@@ -88,9 +90,10 @@ static const casadi_int casadi_s3[3] = {16, 1, 1};
 static const casadi_int casadi_s4[3] = {3, 1, 1};
 static const casadi_int casadi_s5[3] = {10, 10, 1};
 static const casadi_int casadi_s6[3] = {10, 16, 1};
-static const casadi_int casadi_s7[3] = {16, 16, 1};
-static const casadi_int casadi_s8[3] = {17, 1, 1};
-static const casadi_int casadi_s9[528] = 
+static const casadi_int casadi_s7[3] = {3, 21, 1};
+static const casadi_int casadi_s8[3] = {16, 16, 1};
+static const casadi_int casadi_s9[3] = {17, 1, 1};
+static const casadi_int casadi_s10[528] = 
   {256, 17, 0, 0, 0, 0, 67, 154,
   231, 308, 328, 348, 368, 388, 408, 428,
   448, 468, 488, 508, 0, 1, 2, 3,
@@ -157,7 +160,7 @@ static const casadi_int casadi_s9[528] =
   69, 83, 84, 147, 3, 4, 19, 20,
   35, 36, 48, 49, 50, 51, 53, 58,
   64, 65, 66, 68, 69, 83, 84, 163};
-static const casadi_int casadi_s10[615] = 
+static const casadi_int casadi_s11[615] = 
   {256, 16, 0, 146, 292, 438, 438, 438,
   584, 584, 584, 584, 584, 584, 584, 584,
   593, 594, 596, 0, 1, 2, 3, 4,
@@ -235,11 +238,11 @@ static const casadi_int casadi_s10[615] =
   225, 226, 227, 228, 238, 240, 241, 242,
   243, 244, 255, 0, 1, 2, 16, 17,
   18, 32, 33, 34, 51, 68, 85};
-static const casadi_int casadi_s11[3] = {16, 17, 1};
-static const casadi_int casadi_s12[3] = {10, 24, 1};
-static const casadi_int casadi_s13[3] = {10, 3, 1};
-static const casadi_int casadi_s14[3] = {9, 10, 1};
-static const casadi_int casadi_s15[3] = {9, 16, 1};
+static const casadi_int casadi_s12[3] = {16, 17, 1};
+static const casadi_int casadi_s13[3] = {10, 24, 1};
+static const casadi_int casadi_s14[3] = {10, 3, 1};
+static const casadi_int casadi_s15[3] = {9, 10, 1};
+static const casadi_int casadi_s16[3] = {9, 16, 1};
 
 /* residual:(t,q[10],qd[10],qdd[10],b[24],p[16],u[3])->(r[10]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
@@ -4513,8 +4516,662 @@ CASADI_SYMBOL_EXPORT int reaction_work_bytes(casadi_int *sz_arg, casadi_int* sz_
   return 0;
 }
 
-/* energy:(q[10],qd[10],b[24],p[16])->(T,V) */
+/* centreline:(q[10],p[16])->(u[3x21]) */
 static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17;
+  a00=0.;
+  if (res[0]!=0) res[0][0]=a00;
+  a00=-1.1102230246251565e-16;
+  a01=arg[0]? arg[0][1] : 0;
+  a02=(a00*a01);
+  if (res[0]!=0) res[0][1]=a02;
+  a02=arg[0]? arg[0][6] : 0;
+  a00=(a00*a02);
+  if (res[0]!=0) res[0][2]=a00;
+  a00=5.0000000000000003e-02;
+  a03=arg[1]? arg[1][0] : 0;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][3]=a00;
+  a00=8.5883811100377905e-03;
+  a04=arg[0]? arg[0][0] : 0;
+  a05=(a00*a04);
+  a06=2.4693269796559858e-01;
+  a07=arg[0]? arg[0][3] : 0;
+  a08=(a06*a07);
+  a05=(a05+a08);
+  a08=1.3407595658050842e-01;
+  a09=arg[0]? arg[0][2] : 0;
+  a10=(a08*a09);
+  a05=(a05+a10);
+  a10=5.0697426487670200e-02;
+  a11=(a10*a01);
+  a05=(a05+a11);
+  a11=3.8223352162864421e-01;
+  a12=arg[0]? arg[0][4] : 0;
+  a13=(a11*a12);
+  a05=(a05+a13);
+  if (res[0]!=0) res[0][4]=a05;
+  a05=arg[0]? arg[0][5] : 0;
+  a00=(a00*a05);
+  a13=arg[0]? arg[0][8] : 0;
+  a06=(a06*a13);
+  a00=(a00+a06);
+  a06=arg[0]? arg[0][7] : 0;
+  a08=(a08*a06);
+  a00=(a00+a08);
+  a10=(a10*a02);
+  a00=(a00+a10);
+  a10=arg[0]? arg[0][9] : 0;
+  a11=(a11*a10);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][5]=a00;
+  a00=1.0000000000000001e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][6]=a00;
+  a00=7.7001617021963753e-01;
+  a11=(a00*a07);
+  a08=3.3546999616608730e-02;
+  a14=(a08*a04);
+  a11=(a11+a14);
+  a14=1.8525859626368280e-01;
+  a15=(a14*a01);
+  a11=(a11+a15);
+  a15=1.0744929396385630e+00;
+  a16=(a15*a12);
+  a11=(a11+a16);
+  a16=4.5613780329417536e-01;
+  a17=(a16*a09);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][7]=a11;
+  a00=(a00*a13);
+  a08=(a08*a05);
+  a00=(a00+a08);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a15=(a15*a10);
+  a00=(a00+a15);
+  a16=(a16*a06);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][8]=a00;
+  a00=1.5000000000000002e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][9]=a00;
+  a00=1.2674995955440789e+00;
+  a16=(a00*a07);
+  a15=3.7757012051224281e-01;
+  a14=(a15*a01);
+  a16=(a16+a14);
+  a14=7.3666887186979307e-02;
+  a08=(a14*a04);
+  a16=(a16+a08);
+  a08=1.4951061199009321e+00;
+  a11=(a08*a12);
+  a16=(a16+a11);
+  a11=8.4960005896625279e-01;
+  a17=(a11*a09);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][10]=a16;
+  a00=(a00*a13);
+  a15=(a15*a02);
+  a00=(a00+a15);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a08=(a08*a10);
+  a00=(a00+a08);
+  a11=(a11*a06);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][11]=a00;
+  a00=2.0000000000000001e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][12]=a00;
+  a00=1.2774186272805488e-01;
+  a11=(a00*a04);
+  a08=6.0210998111408331e-01;
+  a14=(a08*a01);
+  a11=(a11+a14);
+  a14=1.3192495807512112e+00;
+  a15=(a14*a12);
+  a11=(a11+a15);
+  a15=1.5075805161706479e+00;
+  a16=(a15*a07);
+  a11=(a11+a16);
+  a16=1.2090119366805248e+00;
+  a17=(a16*a09);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][13]=a11;
+  a00=(a00*a05);
+  a08=(a08*a02);
+  a00=(a00+a08);
+  a14=(a14*a10);
+  a00=(a00+a14);
+  a15=(a15*a13);
+  a00=(a00+a15);
+  a16=(a16*a06);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][14]=a00;
+  a00=2.5000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][15]=a00;
+  a00=1.9457161670742362e-01;
+  a16=(a00*a04);
+  a15=1.4489997268669388e+00;
+  a14=(a15*a09);
+  a16=(a16+a14);
+  a14=5.7040041052413115e-01;
+  a08=(a14*a12);
+  a16=(a16+a08);
+  a08=1.3703184492837255e+00;
+  a11=(a08*a07);
+  a16=(a16+a11);
+  a11=8.3451818833465896e-01;
+  a17=(a11*a01);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][16]=a16;
+  a00=(a00*a05);
+  a15=(a15*a06);
+  a00=(a00+a15);
+  a14=(a14*a10);
+  a00=(a00+a14);
+  a08=(a08*a13);
+  a00=(a00+a08);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][17]=a00;
+  a00=3.0000000000000004e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][18]=a00;
+  a00=1.5124787273354432e+00;
+  a11=(a00*a09);
+  a08=2.7296587378657278e-01;
+  a14=(a08*a04);
+  a11=(a11+a14);
+  a14=1.0522658224443358e+00;
+  a15=(a14*a01);
+  a11=(a11+a15);
+  a15=8.6773905454493938e-01;
+  a16=(a15*a07);
+  a11=(a11+a16);
+  a16=-4.2257392801185800e-01;
+  a17=(a16*a12);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][19]=a11;
+  a00=(a00*a06);
+  a08=(a08*a05);
+  a00=(a00+a08);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a15=(a15*a13);
+  a00=(a00+a15);
+  a16=(a16*a10);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][20]=a00;
+  a00=3.5000000000000003e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][21]=a00;
+  a00=1.3761362307880702e+00;
+  a16=(a00*a09);
+  a15=1.3147885959718886e-01;
+  a14=(a15*a07);
+  a16=(a16+a14);
+  a14=1.2353488777407391e+00;
+  a08=(a14*a01);
+  a16=(a16+a08);
+  a08=3.6174954107824836e-01;
+  a11=(a08*a04);
+  a16=(a16+a11);
+  a11=-1.1986145874428065e+00;
+  a17=(a11*a12);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][22]=a16;
+  a00=(a00*a06);
+  a15=(a15*a13);
+  a00=(a00+a15);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a08=(a08*a05);
+  a00=(a00+a08);
+  a11=(a11*a10);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][23]=a00;
+  a00=4.0000000000000002e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][24]=a00;
+  a00=4.5976875012791574e-01;
+  a11=(a00*a04);
+  a08=1.0518492586231878e+00;
+  a14=(a08*a09);
+  a11=(a11+a14);
+  a14=1.3669388963322191e+00;
+  a15=(a14*a01);
+  a11=(a11+a15);
+  a15=-1.3930937298533719e+00;
+  a16=(a15*a12);
+  a11=(a11+a16);
+  a16=-6.3111909180876080e-01;
+  a17=(a16*a07);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][25]=a11;
+  a00=(a00*a05);
+  a08=(a08*a06);
+  a00=(a00+a08);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a15=(a15*a10);
+  a00=(a00+a15);
+  a16=(a16*a13);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][26]=a00;
+  a00=4.5000000000000001e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][27]=a00;
+  a00=1.4339300189885034e+00;
+  a16=(a00*a01);
+  a15=5.8348805035023288e-01;
+  a14=(a15*a09);
+  a16=(a16+a14);
+  a14=5.6589770190385269e-01;
+  a08=(a14*a04);
+  a16=(a16+a08);
+  a08=-9.1631134533734837e-01;
+  a11=(a08*a12);
+  a16=(a16+a11);
+  a11=-1.2011026889062242e+00;
+  a17=(a11*a07);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][28]=a16;
+  a00=(a00*a02);
+  a15=(a15*a06);
+  a00=(a00+a15);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a08=(a08*a10);
+  a00=(a00+a08);
+  a11=(a11*a13);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][29]=a00;
+  a00=5.0000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][30]=a00;
+  a00=1.7028742166247390e-03;
+  a11=(a00*a12);
+  a08=3.9375189643885311e-02;
+  a14=(a08*a09);
+  a11=(a11+a14);
+  a14=6.7904622573064777e-01;
+  a15=(a14*a04);
+  a11=(a11+a15);
+  a15=1.4273316641133529e+00;
+  a16=(a15*a01);
+  a11=(a11+a16);
+  a16=-1.4142372883039280e+00;
+  a17=(a16*a07);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][31]=a11;
+  a00=(a00*a10);
+  a08=(a08*a06);
+  a00=(a00+a08);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a15=(a15*a02);
+  a00=(a00+a15);
+  a16=(a16*a13);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][32]=a00;
+  a00=5.5000000000000004e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][33]=a00;
+  a00=9.2060395492693958e-01;
+  a16=(a00*a12);
+  a15=7.9816796527884937e-01;
+  a14=(a15*a04);
+  a16=(a16+a14);
+  a14=1.3424672639710338e+00;
+  a08=(a14*a01);
+  a16=(a16+a08);
+  a08=-1.2105708182928401e+00;
+  a11=(a08*a07);
+  a16=(a16+a11);
+  a11=-4.9858585548435203e-01;
+  a17=(a11*a09);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][34]=a16;
+  a00=(a00*a10);
+  a15=(a15*a05);
+  a00=(a00+a15);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a08=(a08*a13);
+  a00=(a00+a08);
+  a11=(a11*a06);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][35]=a00;
+  a00=6.0000000000000009e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][36]=a00;
+  a00=1.1789518769389118e+00;
+  a11=(a00*a01);
+  a08=1.4005088024230772e+00;
+  a14=(a08*a12);
+  a11=(a11+a14);
+  a14=9.2226910748440116e-01;
+  a15=(a14*a04);
+  a11=(a11+a15);
+  a15=-6.5298995063155041e-01;
+  a16=(a15*a07);
+  a11=(a11+a16);
+  a16=-9.4753048298782871e-01;
+  a17=(a16*a09);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][37]=a11;
+  a00=(a00*a02);
+  a08=(a08*a10);
+  a00=(a00+a08);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a15=(a15*a13);
+  a00=(a00+a15);
+  a16=(a16*a06);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][38]=a00;
+  a00=6.5000000000000002e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][39]=a00;
+  a00=9.0426506413868624e-02;
+  a16=(a00*a07);
+  a15=9.4043447351311782e-01;
+  a14=(a15*a01);
+  a16=(a16+a14);
+  a14=1.0504175736637982e+00;
+  a08=(a14*a04);
+  a16=(a16+a08);
+  a08=1.2130139113556873e+00;
+  a11=(a08*a12);
+  a16=(a16+a11);
+  a11=-1.2361025435092214e+00;
+  a17=(a11*a09);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][40]=a16;
+  a00=(a00*a13);
+  a15=(a15*a02);
+  a00=(a00+a15);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a08=(a08*a10);
+  a00=(a00+a08);
+  a11=(a11*a06);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][41]=a00;
+  a00=7.0000000000000007e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][42]=a00;
+  a00=6.3410359763092439e-01;
+  a11=(a00*a01);
+  a08=7.9478123241572662e-01;
+  a14=(a08*a07);
+  a11=(a11+a14);
+  a14=4.5145670722040310e-01;
+  a15=(a14*a12);
+  a11=(a11+a15);
+  a15=1.1817525961565887e+00;
+  a16=(a15*a04);
+  a11=(a11+a16);
+  a16=-1.3148518485456679e+00;
+  a17=(a16*a09);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][43]=a11;
+  a00=(a00*a02);
+  a08=(a08*a13);
+  a00=(a00+a08);
+  a14=(a14*a10);
+  a00=(a00+a14);
+  a15=(a15*a05);
+  a00=(a00+a15);
+  a16=(a16*a06);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][44]=a00;
+  a00=7.5000000000000000e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][45]=a00;
+  a00=1.3154946086017087e+00;
+  a16=(a00*a04);
+  a15=2.6996722602556733e-01;
+  a14=(a15*a01);
+  a16=(a16+a14);
+  a14=1.2428422407363793e+00;
+  a08=(a14*a07);
+  a16=(a16+a08);
+  a08=-5.1199195228010197e-01;
+  a11=(a08*a12);
+  a16=(a16+a11);
+  a11=-1.1629032564120330e+00;
+  a17=(a11*a09);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][46]=a16;
+  a00=(a00*a05);
+  a15=(a15*a02);
+  a00=(a00+a15);
+  a14=(a14*a13);
+  a00=(a00+a14);
+  a08=(a08*a10);
+  a00=(a00+a08);
+  a11=(a11*a06);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][47]=a00;
+  a00=8.0000000000000004e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][48]=a00;
+  a00=1.2860752984997705e+00;
+  a11=(a00*a07);
+  a08=1.4509553834680022e+00;
+  a14=(a08*a04);
+  a11=(a11+a14);
+  a14=-1.4007172510583932e-01;
+  a15=(a14*a01);
+  a11=(a11+a15);
+  a15=-7.8974735400211826e-01;
+  a16=(a15*a09);
+  a11=(a11+a16);
+  a16=-1.2008961721522609e+00;
+  a17=(a16*a12);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][49]=a11;
+  a00=(a00*a13);
+  a08=(a08*a05);
+  a00=(a00+a08);
+  a14=(a14*a02);
+  a00=(a00+a14);
+  a15=(a15*a06);
+  a00=(a00+a15);
+  a16=(a16*a10);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][50]=a00;
+  a00=8.5000000000000009e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][51]=a00;
+  a00=1.5875483567364563e+00;
+  a16=(a00*a04);
+  a15=8.8331091799056405e-01;
+  a14=(a15*a07);
+  a16=(a16+a14);
+  a14=-2.3166321248061950e-01;
+  a08=(a14*a09);
+  a16=(a16+a08);
+  a08=-5.8331434467998644e-01;
+  a11=(a08*a01);
+  a16=(a16+a11);
+  a11=-1.2551690093691552e+00;
+  a17=(a11*a12);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][52]=a16;
+  a00=(a00*a05);
+  a15=(a15*a13);
+  a00=(a00+a15);
+  a14=(a14*a06);
+  a00=(a00+a14);
+  a08=(a08*a02);
+  a00=(a00+a08);
+  a11=(a11*a10);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][53]=a00;
+  a00=9.0000000000000002e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][54]=a00;
+  a00=1.0406664524991277e-01;
+  a11=(a00*a07);
+  a08=1.7247990866913807e+00;
+  a14=(a08*a04);
+  a11=(a11+a14);
+  a14=4.5701518533627372e-01;
+  a15=(a14*a09);
+  a11=(a11+a15);
+  a15=-1.0475035591824620e+00;
+  a16=(a15*a01);
+  a11=(a11+a16);
+  a16=-5.8801227916059584e-01;
+  a17=(a16*a12);
+  a11=(a11+a17);
+  if (res[0]!=0) res[0][55]=a11;
+  a00=(a00*a13);
+  a08=(a08*a05);
+  a00=(a00+a08);
+  a14=(a14*a06);
+  a00=(a00+a14);
+  a15=(a15*a02);
+  a00=(a00+a15);
+  a16=(a16*a10);
+  a00=(a00+a16);
+  if (res[0]!=0) res[0][56]=a00;
+  a00=9.5000000000000007e-01;
+  a00=(a00*a03);
+  if (res[0]!=0) res[0][57]=a00;
+  a00=1.2169603925995660e+00;
+  a16=(a00*a09);
+  a15=6.0415103501305356e-01;
+  a14=(a15*a12);
+  a16=(a16+a14);
+  a14=1.8623558016344772e+00;
+  a08=(a14*a04);
+  a16=(a16+a08);
+  a08=-9.0718544824540870e-01;
+  a11=(a08*a07);
+  a16=(a16+a11);
+  a11=-1.5221629444441167e+00;
+  a17=(a11*a01);
+  a16=(a16+a17);
+  if (res[0]!=0) res[0][58]=a16;
+  a00=(a00*a06);
+  a15=(a15*a10);
+  a00=(a00+a15);
+  a14=(a14*a05);
+  a00=(a00+a14);
+  a08=(a08*a13);
+  a00=(a00+a08);
+  a11=(a11*a02);
+  a00=(a00+a11);
+  if (res[0]!=0) res[0][59]=a00;
+  if (res[0]!=0) res[0][60]=a03;
+  a04=(2.*a04);
+  a09=(2.*a09);
+  a04=(a04+a09);
+  a09=2.0000000000000004e+00;
+  a12=(a09*a12);
+  a04=(a04+a12);
+  a12=-2.0000000000000009e+00;
+  a01=(a12*a01);
+  a04=(a04+a01);
+  a01=-2.0000000000000004e+00;
+  a07=(a01*a07);
+  a04=(a04+a07);
+  if (res[0]!=0) res[0][61]=a04;
+  a05=(2.*a05);
+  a06=(2.*a06);
+  a05=(a05+a06);
+  a09=(a09*a10);
+  a05=(a05+a09);
+  a12=(a12*a02);
+  a05=(a05+a12);
+  a01=(a01*a13);
+  a05=(a05+a01);
+  if (res[0]!=0) res[0][62]=a05;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f6(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int centreline_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void centreline_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void centreline_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_in(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_int centreline_n_out(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_real centreline_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "q";
+    case 1: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* centreline_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "u";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* centreline_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s7;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2;
+  if (sz_res) *sz_res = 1;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int centreline_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 2*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 1*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+/* energy:(q[10],qd[10],b[24],p[16])->(T,V) */
+static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -5400,7 +6057,7 @@ static int casadi_f6(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int energy(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f6(arg, res, iw, w, mem);
+  return casadi_f7(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int energy_checkout(void) {
@@ -5479,7 +6136,7 @@ CASADI_SYMBOL_EXPORT int energy_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* elastic_matrices:(q[10],p[16])->(Mff[10x10],Cff[10x10],Kff[10x10]) */
-static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17;
   a00=7.8539816339744828e-01;
@@ -5863,7 +6520,7 @@ static int casadi_f7(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f7(arg, res, iw, w, mem);
+  return casadi_f8(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int elastic_matrices_checkout(void) {
@@ -5940,7 +6597,7 @@ CASADI_SYMBOL_EXPORT int elastic_matrices_work_bytes(casadi_int *sz_arg, casadi_
 }
 
 /* mass_f:(q[10],p[16])->(M[16x16]) */
-static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -6578,7 +7235,7 @@ static int casadi_f8(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int mass_f(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f8(arg, res, iw, w, mem);
+  return casadi_f9(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_f_checkout(void) {
@@ -6629,7 +7286,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_f_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -6651,7 +7308,7 @@ CASADI_SYMBOL_EXPORT int mass_f_work_bytes(casadi_int *sz_arg, casadi_int* sz_re
 }
 
 /* ode_jac:(t,q[10],qd[10],b[24],p[16],u[3])->(dqdd_dq[10x10],dqdd_dqd[10x10]) */
-static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34;
@@ -7037,7 +7694,7 @@ static int casadi_f9(const casadi_real** arg, casadi_real** res, casadi_int* iw,
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f9(arg, res, iw, w, mem);
+  return casadi_f10(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int ode_jac_checkout(void) {
@@ -7120,7 +7777,7 @@ CASADI_SYMBOL_EXPORT int ode_jac_work_bytes(casadi_int *sz_arg, casadi_int* sz_r
 }
 
 /* mass:(q[17],p[16])->(M[16x16]) */
-static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -7961,7 +8618,7 @@ static int casadi_f10(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f10(arg, res, iw, w, mem);
+  return casadi_f11(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_checkout(void) {
@@ -8004,7 +8661,7 @@ CASADI_SYMBOL_EXPORT const char* mass_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -8012,7 +8669,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -8034,7 +8691,7 @@ CASADI_SYMBOL_EXPORT int mass_work_bytes(casadi_int *sz_arg, casadi_int* sz_res,
 }
 
 /* mass_jac_q:(q[17],p[16])->(dM_dq[256x17,508nz]) */
-static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -9389,7 +10046,7 @@ static int casadi_f11(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f11(arg, res, iw, w, mem);
+  return casadi_f12(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_q_checkout(void) {
@@ -9432,7 +10089,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_q_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -9440,7 +10097,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s9;
+    case 0: return casadi_s10;
     default: return 0;
   }
 }
@@ -9462,7 +10119,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* mass_jac_p:(q[17],p[16])->(dM_dp[256x16,596nz]) */
-static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -11589,7 +12246,7 @@ static int casadi_f12(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f12(arg, res, iw, w, mem);
+  return casadi_f13(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int mass_jac_p_checkout(void) {
@@ -11632,7 +12289,7 @@ CASADI_SYMBOL_EXPORT const char* mass_jac_p_name_out(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s8;
+    case 0: return casadi_s9;
     case 1: return casadi_s3;
     default: return 0;
   }
@@ -11640,7 +12297,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* mass_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s10;
+    case 0: return casadi_s11;
     default: return 0;
   }
 }
@@ -11662,7 +12319,7 @@ CASADI_SYMBOL_EXPORT int mass_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* s
 }
 
 /* force:(t,q[17],v[16],p[16],u[3])->(f[16]) */
-static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -12878,7 +13535,7 @@ static int casadi_f13(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f13(arg, res, iw, w, mem);
+  return casadi_f14(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_checkout(void) {
@@ -12925,7 +13582,7 @@ CASADI_SYMBOL_EXPORT const char* force_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
+    case 1: return casadi_s9;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
@@ -12957,7 +13614,7 @@ CASADI_SYMBOL_EXPORT int force_work_bytes(casadi_int *sz_arg, casadi_int* sz_res
 }
 
 /* force_jac_q:(t,q[17],v[16],p[16],u[3])->(df_dq[16x17]) */
-static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -15214,7 +15871,7 @@ static int casadi_f14(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f14(arg, res, iw, w, mem);
+  return casadi_f15(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_q_checkout(void) {
@@ -15261,7 +15918,7 @@ CASADI_SYMBOL_EXPORT const char* force_jac_q_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
+    case 1: return casadi_s9;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
@@ -15271,7 +15928,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_q_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s11;
+    case 0: return casadi_s12;
     default: return 0;
   }
 }
@@ -15293,7 +15950,7 @@ CASADI_SYMBOL_EXPORT int force_jac_q_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_v:(t,q[17],v[16],p[16],u[3])->(df_dv[16x16]) */
-static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -16816,7 +17473,7 @@ static int casadi_f15(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f15(arg, res, iw, w, mem);
+  return casadi_f16(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_v_checkout(void) {
@@ -16863,7 +17520,7 @@ CASADI_SYMBOL_EXPORT const char* force_jac_v_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
+    case 1: return casadi_s9;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
@@ -16873,7 +17530,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_v_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -16895,7 +17552,7 @@ CASADI_SYMBOL_EXPORT int force_jac_v_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* force_jac_p:(t,q[17],v[16],p[16],u[3])->(df_dp[16x16]) */
-static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -19544,7 +20201,7 @@ static int casadi_f16(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f16(arg, res, iw, w, mem);
+  return casadi_f17(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int force_jac_p_checkout(void) {
@@ -19591,7 +20248,7 @@ CASADI_SYMBOL_EXPORT const char* force_jac_p_name_out(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
   switch (i) {
     case 0: return casadi_s0;
-    case 1: return casadi_s8;
+    case 1: return casadi_s9;
     case 2: return casadi_s3;
     case 3: return casadi_s3;
     case 4: return casadi_s4;
@@ -19601,7 +20258,7 @@ CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* force_jac_p_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s7;
+    case 0: return casadi_s8;
     default: return 0;
   }
 }
@@ -19623,7 +20280,7 @@ CASADI_SYMBOL_EXPORT int force_jac_p_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_forcing:(t,b[24],p[16],u[3])->(f[10],df_db[10x24],df_du[10x3]) */
-static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20, a21, a22, a23;
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
@@ -20519,7 +21176,7 @@ static int casadi_f17(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f17(arg, res, iw, w, mem);
+  return casadi_f18(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_forcing_checkout(void) {
@@ -20577,8 +21234,8 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_in(casadi_int i) {
 CASADI_SYMBOL_EXPORT const casadi_int* exp_forcing_sparsity_out(casadi_int i) {
   switch (i) {
     case 0: return casadi_s1;
-    case 1: return casadi_s12;
-    case 2: return casadi_s13;
+    case 1: return casadi_s13;
+    case 2: return casadi_s14;
     default: return 0;
   }
 }
@@ -20600,7 +21257,7 @@ CASADI_SYMBOL_EXPORT int exp_forcing_work_bytes(casadi_int *sz_arg, casadi_int* 
 }
 
 /* exp_out_jac:(t,q[10],qd[10],qdd[10],b[24],p[16],u[3])->(dy_dq[9x10],dy_dqd[9x10],dy_dqdd[9x10],dy_dp[9x16]) */
-static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+static int casadi_f19(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
   casadi_real a024, a025, a026, a027, a028, a029, a030, a031, a032, a033, a034, a035;
@@ -25462,7 +26119,7 @@ static int casadi_f18(const casadi_real** arg, casadi_real** res, casadi_int* iw
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
-  return casadi_f18(arg, res, iw, w, mem);
+  return casadi_f19(arg, res, iw, w, mem);
 }
 
 CASADI_SYMBOL_EXPORT int exp_out_jac_checkout(void) {
@@ -25526,10 +26183,10 @@ CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_in(casadi_int i) {
 
 CASADI_SYMBOL_EXPORT const casadi_int* exp_out_jac_sparsity_out(casadi_int i) {
   switch (i) {
-    case 0: return casadi_s14;
-    case 1: return casadi_s14;
-    case 2: return casadi_s14;
-    case 3: return casadi_s15;
+    case 0: return casadi_s15;
+    case 1: return casadi_s15;
+    case 2: return casadi_s15;
+    case 3: return casadi_s16;
     default: return 0;
   }
 }

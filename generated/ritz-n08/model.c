@@ -8690,4 +8690,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5a7f081dd94b8fbe382d405da9b35120c5a6748da64aab83c90130105f207edc\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"09e70df0574a262c350f0f9ce9dce8201f3d19223e177cdc27a1eb42f4b9ccd9\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"57f0a0f754f059c7cfdf42d23375b5d388777084b89f0777e47c390543ac4ff9\",\"model_id\":\"ritz-n08\",\"sources_sha256\":\"1298df8c337f64edbeefcb2d216d73dc2d3eeece62594c20e33546b742243082\"}"; }

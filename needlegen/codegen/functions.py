@@ -127,7 +127,10 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
             "K": list(d.K.reshape(nf * nf, 1)),
             "C": list(Cd.reshape(nf * nf, 1)),
         }
-    sym_out.update({"tip": list(d.tip_F()), "T": [d.T], "V": [d.V]})
+    line = d.centreline_f
+    sym_out.update(
+        {"tip": list(d.tip_F()), "T": [d.T], "V": [d.V], "centreline": list(line.T.reshape(line.cols * 3, 1))}
+    )
     # with stiffening the equations' stiffness follows the axial base acceleration and the tip input
     # (-m_0 q a_fx, -F_x G q): the exponential step takes them by its remainder wherever they change
     every_step = bool(spec.loads) or spec.stiffening or _in_time_beyond_the_step(sym_r, s)
@@ -163,6 +166,8 @@ def build_functions(d: DerivedModel) -> ModelFunctions:
     fns += [jq_f, jqd_f, jqdd_f, jp_f]
     fns.append(ca.Function("reaction", elastic_in, [F, M], elastic_names, ["F", "M"]))
     fns.append(ca.Function("tip", [q, b, p], [tip], ["q", "b", "p"], ["tip"]))
+    line = ca.reshape(out["centreline"], 3, d.centreline_f.cols)  # column j: point j (row-major list above)
+    fns.append(ca.Function("centreline", [q, p], [line], ["q", "p"], ["u"]))
     fns.append(ca.Function("energy", [q, qd, b, p], [out["T"], out["V"]], ["q", "qd", "b", "p"], ["T", "V"]))
     Mee_qp = ca.reshape(out["Mcb"], nf, nf) if chain else Mf[6:, 6:]  # a chain's: by composite bodies
     fns.append(ca.Function("elastic_matrices", [q, p], [Mee_qp, Cff, Kff], ["q", "p"], ["Mff", "Cff", "Kff"]))

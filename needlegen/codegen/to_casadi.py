@@ -38,12 +38,28 @@ SUPPORTED_FUNCTIONS = (*_UNARY, sp.atan2, sp.Heaviside, sp.Min, sp.Max, sp.Piece
 def check_free_symbols(exprs: Iterable[sp.Basic], inputs: Iterable[sp.Symbol], what: str = "model") -> None:
     """Raise :class:`SpecError` naming any free symbol of ``exprs`` not in ``inputs``."""
     allowed = set(inputs)
-    bad: set[sp.Symbol] = set()
-    for e in exprs:
-        bad |= set(sp.sympify(e).free_symbols) - allowed
+    bad = {e for e in _symbols(exprs) if e not in allowed}
     if bad:
         names = ", ".join(sorted(str(b) for b in bad))
         raise SpecError(f"{what}: expressions use symbols that are not inputs of the generated functions: {names}")
+
+
+def _symbols(exprs: Iterable[sp.Basic]) -> set[sp.Symbol]:
+    """The free symbols of ``exprs``, visiting each distinct subexpression once (``free_symbols``
+    walks a shared subexpression once for every path to it: exponential in the depth of sharing)."""
+    seen: set[sp.Basic] = set()
+    out: set[sp.Symbol] = set()
+    stack = [sp.sympify(e) for e in exprs]
+    while stack:
+        e = stack.pop()
+        if e in seen:
+            continue
+        seen.add(e)
+        if isinstance(e, sp.Symbol):
+            out.add(e)
+        elif e.args:  # (no expression here binds a variable: no Lambda, Integral or Subs)
+            stack.extend(e.args)
+    return out
 
 
 def to_casadi(

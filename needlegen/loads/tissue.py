@@ -1,5 +1,5 @@
 r"""Needle insertion into layered tissue: a load plugin with a moving entry point, a tissue track,
-stick-slip friction, cutting and puncture (README, "Needle insertion").
+stick-slip friction, cutting, puncture and a bevelled tip (README, "Needle insertion").
 
 Geometry (all in the inertial frame F). The tissue is a half-space below a plane through the
 surface point p_s(t) = p_0 + d(t) with outward unit normal n; it translates rigidly by d(t)
@@ -66,6 +66,34 @@ acting on the tip along -t_B, its tangent e_1 + Phi'(L) q_f unnormalised (so tha
 component is F exactly and its lateral one F times the tip's slope: consistent to first order in
 the slope, as the linear shafts are). Retracting (p < 0) removes both. The cut front never
 passes an intact membrane, and the tissue below it is neither supported nor rubbed.
+
+**Bevel tip.** A bevelled tip is pushed sideways: the tissue's reaction on it is normal to the
+bevel face (a frictionless face; the orientation "orthogonal to a bevel surface" of
+mechanics-based needle models, as van de Berg, de Jong, Dankelman and van den Dobbelsteen,
+Sci. Rep. 7:40477, 2017, put it). With the face at the angle alpha to the shaft axis, a
+reaction N has the axial part N sin(alpha) = F (the cutting or membrane force above) and the
+lateral part N cos(alpha) = F cot(alpha), towards g = (0, cos phi, sin phi) at the bevel's roll phi
+about x_f, turned with the tip's slope to first order, g = (-(t_y cos phi + t_z sin phi), cos phi,
+sin phi):
+
+    F_tip = F (-t_B + cot(alpha) g)      (alpha = bevel_angle, phi = bevel_roll, runtime parameters).
+
+It turns with the handle (the frame f), not with the shaft's elastic twist (the lateral force
+acts on the axis and twists nothing).
+
+*The curvature it cuts* (derived here: the closed form the tests check). Deep in tissue of modulus
+k, far from the handle, the needle cuts a circle of curvature kappa and, near the tip, leaves
+it: w(s) = y - T, with s measured back from the tip, obeys E I w'''' + k w = 0 (a circle has
+T'''' = 0 to first order), decays away from the tip, vanishes at the tip (the track ends where
+the tip is) and meets the free end's conditions: no moment, E I (w'' + kappa) = 0, and the shear
+of the lateral force, E I w''' = P = F cot(alpha). The decaying solution that vanishes at s = 0 is
+w = B e^{-beta s} sin(beta s), beta = (k / (4 E I))^{1/4}, so w''(0) = -2 beta^2 B = -kappa and
+w'''(0) = 2 beta^3 B = kappa beta: the steady curvature is
+
+    kappa = F cot(alpha) / (E I beta)
+
+(the tip points kappa / (2 beta) off the track's direction). The track's nodes, the points and
+the shaft's coordinates resolve it as they are refined; the tests check it and its convergence.
 
 Sources of the defaults: the lateral modulus 20 kN/m^2 is the biopsy-tissue preset of the ViSP
 ustk needle library; the others are zero unless a case gives them.
@@ -161,6 +189,7 @@ class Tissue(Load):
     layers: tuple[Layer, ...] = (Layer("tissue", finite=False),)
     track_nodes: int = DEFAULT_TRACK_NODES
     points_per_layer: int = DEFAULT_POINTS_PER_LAYER
+    bevel: bool = False  #: a bevelled tip (its angle and roll are the parameters bevel_angle, bevel_roll)
 
     # ------------------------------------------------------------------ names
     @property
@@ -184,7 +213,20 @@ class Tissue(Load):
         tip = Parameter(
             "tissue_tip_stiffness", "N/m", 2.0e4, "stiffness of the uncut tissue ahead of the tip (until it is cut)"
         )
-        return (*(p for ly in self.layers for p in ly.parameters()), tip)
+        bevel = (
+            (
+                Parameter("bevel_angle", "rad", math.radians(30.0), "angle between the bevel face and the shaft axis"),
+                Parameter(
+                    "bevel_roll",
+                    "rad",
+                    0.0,
+                    "roll of the bevel about the shaft axis (0: it pushes the tip to +y_f)",
+                ),
+            )
+            if self.bevel
+            else ()
+        )
+        return (*(p for ly in self.layers for p in ly.parameters()), tip, *bevel)
 
     # ------------------------------------------------------------------ checks and JSON
     def validate(self, symbols: set[str]) -> None:
@@ -226,6 +268,7 @@ class Tissue(Load):
             ],
             "track_nodes": self.track_nodes,
             "points_per_layer": self.points_per_layer,
+            "bevel": self.bevel,
         }
 
     @classmethod
@@ -237,6 +280,7 @@ class Tissue(Load):
             layers=tuple(Layer(**ly) for ly in d["layers"]),
             track_nodes=int(d.get("track_nodes", DEFAULT_TRACK_NODES)),
             points_per_layer=int(d.get("points_per_layer", DEFAULT_POINTS_PER_LAYER)),
+            bevel=bool(d.get("bevel", False)),
         )
 
     # ------------------------------------------------------------------ derivation (SymPy)
@@ -348,8 +392,8 @@ class Tissue(Load):
         out = sp.zeros(3, 1)
         u = ell / self._spacing(ctx)
         for j in range(self.track_nodes):
-            off = sp.Abs(u - j)
-            hat = sp.Piecewise((1 - off, off < 1), (0, True))  # a select, not a call of fmax
+            off = u - j  # the hat 1 - |off| on (-1, 1): selects, not calls of fabs and fmax (cheaper to derive too)
+            hat = sp.Piecewise((1 + off, (off > -1) & (off <= 0)), (1 - off, (off > 0) & (off < 1)), (0, True))
             for c, nm in enumerate("xyz"):
                 out[c] += hat * mem[f"track{j}_{nm}"]
         return out
@@ -379,8 +423,24 @@ class Tissue(Load):
                 relv = base_v - (s.w.cross(pt.u) + pt.du)
                 F_f = sp.Matrix([-f_ax, k * rel[1] + cd * relv[1], k * rel[2] + cd * relv[2]])
                 Q += pt.weight * ctx.force(pt, F_f)
-        Q += ctx.force(g["tip"], -(g["F_mem"] + g["F_cut"]) * g["t_B"])
+        Q += ctx.force(g["tip"], (g["F_mem"] + g["F_cut"]) * self._tip_direction(ctx))
         return Q
+
+    def _tip_direction(self, ctx):
+        """The tissue's reaction on the tip per unit of its axial part (in f): -t_B for a symmetric tip;
+        for a bevel, the reaction normal to the face, -t_B + cot(alpha) g, where g is the lateral
+        direction the face is pushed towards, (0, cos phi, sin phi) at roll phi, turned with the tip's
+        slope (to first order, as t_B is)."""
+        import sympy as sp
+
+        t_B = self._geometry(ctx)["t_B"]
+        if not self.bevel:
+            return -t_B
+        p = ctx.s.p
+        alpha, phi = p["bevel_angle"], p["bevel_roll"]
+        c, s = sp.cos(phi), sp.sin(phi)
+        g = sp.Matrix([-(t_B[1] * c + t_B[2] * s), c, s])
+        return -t_B + sp.cos(alpha) / sp.sin(alpha) * g
 
     def state_rates(self, ctx) -> list:
         import sympy as sp
@@ -495,17 +555,22 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
         raise CaseError(f"{where} surface_normal must be a unit vector (its length is {norm:g})")
     n = [c / norm for c in n]
     motion = three_formulas(t.get("motion", ["0", "0", "0"]), f"{where} motion")
+    values: dict[str, float] = {}
+    bevelled = False
     if t.get("bevel") is not None:
-        bevel = check_keys(t["bevel"], {"angle_deg", "roll_deg"}, f"{where} [tissue.bevel]")
-        if finite_number(bevel.get("angle_deg", 0.0), f"{where} bevel angle_deg") != 0.0:
-            raise CaseError(
-                f"{where} [tissue.bevel]: bevelled tips are not implemented yet (issue 12, in progress); "
-                "remove the table or set angle_deg = 0 for a symmetric tip"
-            )
+        bw = f"{where} [tissue.bevel]"
+        bevel = check_keys(t["bevel"], {"angle_deg", "roll_deg"}, bw)
+        angle = finite_number(bevel.get("angle_deg", 0.0), f"{bw} angle_deg", 0.0)
+        if angle > 90.0:
+            raise CaseError(f"{bw}: angle_deg = {angle:g} must lie in (0, 90] (0 or absent: a symmetric tip)")
+        roll = finite_number(bevel.get("roll_deg", 0.0), f"{bw} roll_deg")
+        if angle > 0.0:
+            bevelled = True
+            values["bevel_angle"] = math.radians(angle)
+            values["bevel_roll"] = math.radians(roll)
     layers_in = t.get("layers")
     if not isinstance(layers_in, list) or not layers_in:
         raise CaseError(f"{where}: give the layers as [[tissue.layers]] tables, from the surface inwards")
-    values: dict[str, float] = {}
     layers = []
     for i, raw in enumerate(layers_in):
         lw = f"{source} [[tissue.layers]] #{i + 1}"
@@ -567,6 +632,7 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
         surface_normal=_three(n),
         motion=motion,
         layers=tuple(layers),
+        bevel=bevelled,
         **opts,
     )
     try:
@@ -610,4 +676,6 @@ def tissue_to_case(tissue: Tissue, params: Mapping[str, float]) -> dict[str, Any
     }
     if "tissue_tip_stiffness" in params:
         out["tip_stiffness"] = float(params["tissue_tip_stiffness"])
+    if tissue.bevel:
+        out["bevel"] = {"angle_deg": math.degrees(val("bevel_angle")), "roll_deg": math.degrees(val("bevel_roll"))}
     return out

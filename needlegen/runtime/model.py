@@ -415,6 +415,13 @@ class Model:
         b = _base(b)
         return self._call("tip", q, b, self._p(p))[0].ravel()
 
+    def centreline(self, q, p=None) -> np.ndarray:
+        """Points of the deformed shaft from the clamp A to the tip B, relative to A in f [m] (n, 3):
+        the quarter points of the elements, 4 n + 1 points for n modes per plane, or the joints of the
+        rigid elements (straight between them). For drawing: a point in F is R + A u. It leaves out
+        the second-order axial foreshortening of stiffened models."""
+        return self._call("centreline", q, self._p(p))[0].T.copy()
+
     def static_deflection(
         self, t=0.0, b=None, p=None, u=(0.0, 0.0, 0.0), iterations: int = 20, z=None, m=None
     ) -> np.ndarray:

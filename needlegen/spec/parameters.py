@@ -214,6 +214,11 @@ def validate_physical(values: Mapping[str, float]) -> None:
         need(g("rho") > 0, f"density rho must be > 0 kg/m^3, got {g('rho')}")
     if "nu" in values:
         need(-1.0 < g("nu") < 0.5, f"Poisson's ratio nu must lie in (-1, 0.5), got {g('nu')}")
+    if "bevel_angle" in values:
+        need(
+            0.0 < g("bevel_angle") <= math.pi / 2,
+            f"bevel_angle must lie in (0, pi/2] rad (the face's angle to the shaft axis), got {g('bevel_angle')}",
+        )
     for k in ("mu", "kappa", "m_h", "Jh_x", "Jh_t"):
         if k in values:
             need(g(k) >= 0, f"{k} must be >= 0, got {g(k)}")

@@ -36,6 +36,9 @@ class ShaftBasis(Protocol):
     def integrate(self, expr: sp.Expr, density: str = "rhoA") -> sp.Expr: ...
     def stiffness(self) -> sp.Matrix: ...
 
+    # optional: (x, Phi) from A to B for drawing the shaft (default: A, the load points and B)
+    def centreline_points(self) -> list[tuple[sp.Expr, sp.Matrix]]: ...
+
     # optional, for geometric stiffening (ModelSpec(stiffening=True)); a basis without them refuses it:
     # G(x) = int_0^x (Phi_y'^T Phi_y' + Phi_z'^T Phi_z') ds (nf, nf) [1/m]
     def slope_gram_tip(self) -> sp.Matrix: ...  # G(L)

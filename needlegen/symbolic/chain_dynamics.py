@@ -145,6 +145,7 @@ def derive_chain(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
         T=T,
         V=V,
         tip_f=kin.tip - basis.length * e1,
+        centreline_f=sp.Matrix.hstack(*kin.o, kin.tip),  # A, the joints and B: the chain is straight between them
         wrench_f=lam,
         section=dict(basis.section),
         **load_fields(extra),

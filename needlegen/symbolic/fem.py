@@ -247,6 +247,16 @@ class FemBasis:
                 out.append((x0 + sp.Float(xg) * le, sp.Float(wg) * le, self.element_Phi(e, sp.Float(xg))))
         return out
 
+    def centreline_points(self) -> list[tuple[sp.Expr, sp.Matrix]]:
+        """(x, Phi(x)) at the quarter points of every element and the tip (for drawing the deformed shaft)."""
+        out = []
+        for e, (le, x0, _sec) in enumerate(self.elem):
+            for xi in (0.0, 0.25, 0.5, 0.75):
+                out.append((x0 + sp.Float(xi) * le, self.element_Phi(e, sp.Float(xi))))
+        le, x0, _sec = self.elem[-1]
+        out.append((x0 + le, self.element_Phi(self.N - 1, sp.Float(1.0))))
+        return out
+
     def Phi_of(self, x) -> sp.Matrix:
         """Phi at a symbolic arc coordinate x in [0, L] (3 x nf): each entry piecewise over the elements
         (a Piecewise on x; the element ends are runtime parameters)."""

@@ -147,6 +147,11 @@ class RitzBasis:
             out.append(P)
         return out
 
+    def centreline_points(self) -> list[tuple[sp.Expr, sp.Matrix]]:
+        """(x, Phi(x)) at 4 n + 1 equally spaced points from A to B (for drawing the deformed shaft)."""
+        xi = np.linspace(0.0, 1.0, 4 * self.n + 1)
+        return [(sp.Float(v) * self._L, P) for v, P in zip(xi.tolist(), self.Phi_at(xi))]
+
     def Phi_of(self, x) -> sp.Matrix:
         """Phi at a symbolic arc coordinate x in [0, L] (3 x nf): the modes in the stable form of
         :meth:`needlegen.shafts.cantilever.CantileverModes.eval_exact` (exponentials of non-positive

@@ -148,7 +148,9 @@ class DerivedModel:
     """The derived equations (SymPy), all in f-frame components unless named otherwise.
 
     Shapes: nz = 6 + nf. ``M`` (nz, nz), ``h`` (nz,), ``Q`` (nz,), ``K`` and ``C`` (nf, nf),
-    ``T`` and ``V`` scalars [J], ``tip_f`` (3,) elastic tip displacement in f [m].
+    ``T`` and ``V`` scalars [J], ``tip_f`` (3,) elastic tip displacement in f [m], ``centreline_f``
+    (3, n) positions relative to A, in f, of n points along the shaft from A to B [m] (for drawing the
+    deformed needle: :meth:`needlegen.Model.centreline`).
     """
 
     spec: ModelSpec
@@ -163,6 +165,7 @@ class DerivedModel:
     V: sp.Expr
     tip_f: sp.Matrix
     wrench_f: sp.Matrix
+    centreline_f: sp.Matrix
     section: dict[str, sp.Expr] = field(default_factory=dict)
     #: the loads' internal states: rates dz/dt and initial values, with names
     z_rate: list = field(default_factory=list)
@@ -362,10 +365,21 @@ def derive_field(spec: ModelSpec, symbolic_invariants: bool = False) -> DerivedM
         T=T,
         V=V,
         tip_f=Phi_B * s.q + (fs.tip if fs is not None else sp.zeros(3, 1)),
+        centreline_f=sp.Matrix.hstack(*[sp.Matrix([xc, 0, 0]) + Pc * s.q for xc, Pc in _centreline_points(basis)]),
         wrench_f=_wrench(s, basis, integ, u, Phi, Jrot, JTh if Theta is not None else None, Q, p["m_h"], fs),
         section=dict(basis.section),
         **load_fields(extra),
     )
+
+
+def _centreline_points(basis) -> list:
+    """(x, Phi(x)) from A to B for drawing the shaft: the basis' own ``centreline_points`` or, for a
+    basis without them, A, its load quadrature points and B."""
+    own = getattr(basis, "centreline_points", None)
+    if own is not None:
+        return own()
+    inner = [(x, P) for x, _w, P in basis.load_points()]
+    return [(sp.S.Zero, sp.zeros(3, basis.nf)), *inner, (basis.length, basis.Phi_tip())]
 
 
 def load_fields(extra: dict[str, list]) -> dict[str, list]:
