@@ -84,7 +84,7 @@ def main() -> None:
         case = case_for(pts, nodes, args.cutting, args.dt[0], args.stiffening)
         model = ng.load_for_case(case, modes=n)
         pd = model.params.as_dict(model.parameters(case.params))
-        EI = pd["E"] * math.pi / 64 * (pd["Do"] ** 4 - pd["Di"] ** 4)
+        EI = pd["E"] * ng.section(pd["Do"], pd["Di"]).I
         beta = (K / (4 * EI)) ** 0.25
         kappa = args.cutting / math.tan(ALPHA) / (EI * beta)
         for dt in args.dt:

@@ -10,7 +10,7 @@ import os
 import sys
 from pathlib import Path
 
-from .errors import CaseError, NeedlegenError, ParameterError
+from .errors import NeedlegenError, ParameterError
 
 __all__ = ["main"]
 
@@ -296,11 +296,12 @@ def _run_progress(args, name: str):
 
 
 def cmd_simulate(args) -> int:
-    import shutil
     import time
 
-    if args.animate == "mp4" and shutil.which("ffmpeg") is None:
-        raise CaseError("an MP4 animation needs ffmpeg on the PATH (not found): install it or use --animate gif")
+    if args.animate:
+        from .results.animation import check_writer
+
+        check_writer(args.animate)
     case, model, kw = _case_model(args)
     t0 = time.perf_counter()
     if args.reference:
@@ -319,10 +320,11 @@ def cmd_simulate(args) -> int:
     with written_together():  # the CSV and the plot appear together, or neither does
         csv = res.to_csv(out / f"{case.name}.csv")
         png = None if args.no_plot else res.plot(out / f"{case.name}.png")
-        if args.animate:
-            from .results.animation import animate_result
+    movie = None
+    if args.animate:  # after them: an animation that fails does not lose the run's results
+        from .results.animation import animate_result
 
-            movie = animate_result(res, model, case, out / f"{case.name}.{args.animate}", params=kw["params"])
+        movie = animate_result(res, model, case, out / f"{case.name}.{args.animate}", params=kw["params"])
     import numpy as np
 
     i = int(np.argmax(np.abs(res.F[:, 2])))
@@ -331,7 +333,7 @@ def cmd_simulate(args) -> int:
         "model": model.model_id,
         "csv": str(csv),
         "png": str(png) if png else None,
-        "animation": str(movie) if args.animate else None,
+        "animation": str(movie) if movie else None,
         "wall_s": wall,
         "steps": res.info.get("steps"),
         "peak_abs_Fz_N": float(abs(res.F[i, 2])),
@@ -346,7 +348,7 @@ def cmd_simulate(args) -> int:
         f"  peak |Fz| = {data['peak_abs_Fz_N']:.6g} N at t = {data['t_peak_s']:.4g} s\n"
         f"  final F = {np.array2string(res.F[-1], precision=6)} N, M = {np.array2string(res.M[-1], precision=6)} N m\n"
         f"  final tip displacement = {np.array2string(res.tip[-1], precision=6)} m\n"
-        f"  wrote {csv}" + (f" and {png}" if png else "") + (f" and {movie}" if args.animate else "")
+        f"  wrote {csv}" + (f" and {png}" if png else "") + (f" and {movie}" if movie else "")
     )
     _emit(args, data, text)
     return 0
@@ -591,7 +593,7 @@ def build_parser() -> argparse.ArgumentParser:
         const="gif",
         choices=("gif", "mp4"),
         help="also write an animation of the deformed needle, the tissue layers and the track (gif, the default; "
-        "mp4 needs ffmpeg)",
+        "mp4 needs ffmpeg; give it after the case)",
     )
     common(s)
     s.set_defaults(func=cmd_simulate)

@@ -100,8 +100,8 @@ def test_centreline_is_the_deflection_curve(models, fem_models, rfe, basis, n):
     np.testing.assert_allclose(u[-1] - [L, 0.0, 0.0], m.tip(q), rtol=1e-12, atol=1e-15)
     x = u[:, 0]
     w = F * x**2 * (3 * L - x) / (6 * EI)
-    # at 8 modes the modal series is within 1e-4 of the curve; on elements the nodes are exact and the
-    # cubic between them close; the rigid chain's joints sit on the curve to its midpoint-rule error
-    tol = {"ritz": 2e-4, "fem": 2e-3, "rfe": 2e-2}[basis]
+    # at 8 modes the modal series is within 1e-4 of the curve; the elements' cubics hold the cubic curve
+    # exactly; the rigid chain's joints sit on it to its midpoint-rule error
+    tol = {"ritz": 2e-4, "fem": 1e-9, "rfe": 2e-2}[basis]
     np.testing.assert_allclose(u[:, 2], w, atol=tol * w[-1])
     assert np.all(np.abs(u[:, 1]) < 1e-15)

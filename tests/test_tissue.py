@@ -302,7 +302,7 @@ def test_case_round_trip(example):
 @pytest.mark.parametrize(
     "change,message",
     [
-        ("[tissue.bevel]\nangle_deg = 120.0\n", "must lie in (0, 90]"),
+        ("[tissue.bevel]\nangle_deg = 120.0\n", "must lie in [0, 90]"),
         ("[tissue.bevel]\nangle_deg = 30.0\nside = 1\n", "unknown key"),
         ("[tissue.bevel]\nangle_deg = -5.0\n", "must be >= 0"),
     ],
@@ -314,7 +314,7 @@ def test_bad_bevel_tables(change, message):
 
 def test_bevel_table_round_trip_and_parameters():
     """A bevel is structure (the model id) with its angle and roll as parameters in radians; angle 0
-    is a symmetric tip; [params] may override them; a non-physical angle is refused when run."""
+    is a symmetric tip; a non-physical angle is refused by the parameters' check."""
     plain = parse_case_text(EXAMPLE.read_text() + "[tissue.bevel]\nangle_deg = 0.0\n", "x")
     assert plain.model_spec().model_id == ng.load_case(EXAMPLE).model_spec().model_id
     case = parse_case_text(EXAMPLE.read_text() + "[tissue.bevel]\nangle_deg = 30.0\nroll_deg = 90.0\n", "x")
@@ -414,8 +414,18 @@ def test_animation_shows_the_needle_the_layers_and_the_track(model, tmp_path, ca
     R = 0.01 * res.t[-1]
     np.testing.assert_allclose(scene["needle"][-1][0], [R * 1e3, 0, 0], atol=1e-12)
     np.testing.assert_allclose(scene["needle"][-1][-1], (np.array([R + 0.2, 0, 0]) + res.tip[-1]) * 1e3, atol=1e-9)
-    assert scene["track"][-1].shape[0] > 0 and np.all(scene["track"][-1][:, 0] >= SURFACE * 1e3 - 1e-6)
+    cut = np.flatnonzero(np.diff(res.outputs["front"], prepend=res.outputs["front"][0]) > 0)
+    np.testing.assert_allclose(scene["track"][-1][-1], (np.array([R + 0.2, 0, 0]) + res.tip[cut[-1]]) * 1e3, atol=1e-9)
+    assert np.all(scene["track"][-1][:, 0] >= SURFACE * 1e3 - 1e-6)  # cut inside the tissue
     assert scene["depths"] == pytest.approx([0.0, 3.0, 23.0])
+    # a turned handle: the needle drawn through R and R + A (L e_1) + tip
+    yaw = 0.3
+    turned = replace(case, t_end=0.5, output_dt=0.1, euler_zyx=(str(yaw), "0", "0"))
+    res = model.simulate(turned)
+    scene = _scene(res, model, turned, np.arange(res.t.size))
+    A = np.array([[np.cos(yaw), -np.sin(yaw), 0], [np.sin(yaw), np.cos(yaw), 0], [0, 0, 1]])
+    R = np.array([0.005, 0, 0])
+    np.testing.assert_allclose(scene["needle"][-1][-1], (R + A @ [0.2, 0, 0] + res.tip[-1]) * 1e3, atol=1e-9)
     monkeypatch.setattr("shutil.which", lambda name: None)
     out = tmp_path / "mp4"
     assert main([*args[:-1], str(out), "--animate", "mp4"]) == 2
@@ -462,58 +472,34 @@ def test_bevel_pushes_the_tip_to_its_side_and_turns_with_the_roll(bevel_model, e
     assert blunt.outputs["cutting"][-1] == pytest.approx(0.2, rel=1e-6)
 
 
-def steering_case(example):
-    """A 300 mm needle (L is a parameter) started 100 mm deep in gel of 100 kN/m^2 and advanced 150 mm
-    at 10 mm/s, cutting with 5 mN through a 30 deg bevel: deep enough for the steady curvature (the
-    tip region decays over 1/beta = 30 mm); a small force, so that the slopes stay small (below 3e-3):
-    the linear shaft turns the tip's axial force with the tip's slope without the compression's
-    geometric stiffness, an error of the lateral force of slope x tan(alpha) (1 % at 50 mN; with
-    stiffening=True it is gone)."""
-    from needlegen.loads import Layer, Tissue
+def _bevel_study():
+    """examples/bevel_curvature.py, the script that prints the README's table of the bevel's curvature."""
+    import importlib.util
 
-    gel = Tissue(
-        surface_point=(0.2, 0.0, 0.0),
-        surface_normal=(-1.0, 0.0, 0.0),
-        layers=(Layer("gel", finite=False),),
-        points_per_layer=16,
-        track_nodes=65,
-        bevel=True,
-    )
-    values = {"F_B": 0.0, "L": 0.3, "gel_stiffness": 1e5, "gel_damping": 20.0, "gel_cutting": 0.005}
-    values.update(bevel_angle=np.radians(30.0), bevel_roll=0.0)
-    return replace(
-        example,
-        loads=(gel,),
-        extra_params=(),
-        params=values,
-        position=("0.01*t", "0", "0"),
-        t_end=15.0,
-        output_dt=1e-2,
-    )
-
-
-def _path_curvature(res, L: float, surface: float, depths=(0.14, 0.24)) -> float:
-    """The curvature [1/m] of the tip's path (the track) fitted by a parabola over the depths."""
-    x = 0.01 * res.t + L + res.tip[:, 0]
-    y = res.tip[:, 1]
-    sel = (x - surface > depths[0]) & (x - surface < depths[1])
-    c = np.polyfit(x[sel], y[sel], 2)
-    slope = np.polyval(np.polyder(c), x[sel].mean())
-    return 2 * c[0] / (1 + slope**2) ** 1.5
+    path = EXAMPLE.parent / "bevel_curvature.py"
+    spec = importlib.util.spec_from_file_location("bevel_curvature", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @pytest.mark.slow
-def test_bevel_cuts_the_steady_curvature(example):
+def test_bevel_cuts_the_steady_curvature():
     """Deep in tissue a bevelled needle cuts a circle of curvature F cot(alpha) / (E I beta), beta =
-    (k / (4 E I))^(1/4) (derived in needlegen/loads/tissue.py); the cut path's curvature, towards the
-    bevel's side, matches it within 2 % on 12 + 12 modes, 16 points and 65 track nodes (README, "Needle
+    (k / (4 E I))^(1/4) (derived in needlegen/loads/tissue.py): a 300 mm needle started 100 mm deep
+    in gel of 100 kN/m^2 and advanced 150 mm, cutting with 5 mN (small slopes: see the README on the
+    linear shaft's error of slope x tan(alpha)). The cut path's curvature, towards the bevel's side,
+    matches it within 2 % on 12 + 12 modes, 16 points and 65 track nodes (README, "Needle
     insertion", gives the other resolutions measured) and does not change with the step."""
-    case = steering_case(example)
+    study = _bevel_study()
+    F = 0.005
+    case = study.case_for(points=16, nodes=65, cutting=F, dt=1e-3, stiffening=False)
     m = ng.load_for_case(case, modes=12)
     pd = m.params.as_dict(m.parameters(case.params))
     _, EI = section_props(pd)
-    beta = (1e5 / (4 * EI)) ** 0.25
-    kappa = 0.005 / np.tan(np.radians(30.0)) / (EI * beta)
-    found = {dt: _path_curvature(m.simulate(replace(case, dt=dt)), 0.3, 0.2) for dt in (2e-3, 1e-3)}
+    beta = (study.K / (4 * EI)) ** 0.25
+    kappa = F / np.tan(study.ALPHA) / (EI * beta)
+    found = {dt: study.path_curvature(m.simulate(replace(case, dt=dt))) for dt in (2e-3, 1e-3)}
     assert found[1e-3] == pytest.approx(kappa, rel=2e-2)
     assert abs(found[2e-3] - found[1e-3]) < 1e-3 * kappa

@@ -26340,4 +26340,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"5239c7b9d10b4d0eeddace8606ccb3ef2b7ed198fc84daa019814356c2b52380\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2c51c319bd8ba6997512349bad843de47f14117e6f0dcf9364f278709d7b659c\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"a0e61dcf0854f376620437e803eb6cc345ac3236d621625314cc16791cd15498\",\"model_id\":\"fem-e04-stiff\",\"sources_sha256\":\"2c51c319bd8ba6997512349bad843de47f14117e6f0dcf9364f278709d7b659c\"}"; }

@@ -33029,4 +33029,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"7e23e177b803fae73d622e5d2b54f974b518125780da0ef73793af62f9067aa8\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"1c722452c2905b3d627a3317f986e3199a3769f74d0d93db0adad80f5bcfcf58\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"26052be4c5ab6c43a58508f620763410cbc2fdc3495d178b65817e5fdb478267\",\"model_id\":\"fem-e08\",\"sources_sha256\":\"1c722452c2905b3d627a3317f986e3199a3769f74d0d93db0adad80f5bcfcf58\"}"; }

@@ -5701,4 +5701,4 @@ CASADI_SYMBOL_EXPORT int needlegen_exp_steps(needlegen_exp_t* x) {
 }
 
 /* needlegen: which model and metadata this library was built for (checked on load) */
-CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"d5ee79edfeee5479c5a6fff4fb6123a6e51a16dbff204c2fb6dbb5c07a618d9b\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"e7e21d1b604d652ad4184cb235682eb3701b0725270aaf5aa994ee6bd5a5fc1b\"}"; }
+CASADI_SYMBOL_EXPORT const char* needlegen_identity(void) { return "{\"format\":1,\"metadata_sha256\":\"c4a489d9a78e79f8661ca5958fa1cce0beecaee55eddfadb07b19e811751ec29\",\"model_id\":\"ritz-n04\",\"sources_sha256\":\"e7e21d1b604d652ad4184cb235682eb3701b0725270aaf5aa994ee6bd5a5fc1b\"}"; }

@@ -78,8 +78,8 @@ sin phi):
 
     F_tip = F (-t_B + cot(alpha) g)      (alpha = bevel_angle, phi = bevel_roll, runtime parameters).
 
-It turns with the handle (the frame f), not with the shaft's elastic twist (the lateral force
-acts on the axis and twists nothing).
+It turns with the handle (the frame f); the shaft's elastic twist is neglected (the linear
+shafts model no torsion of the tip's section).
 
 *The curvature it cuts* (derived here: the closed form the tests check). Deep in tissue of modulus
 k, far from the handle, the needle cuts a circle of curvature kappa and, near the tip, leaves
@@ -92,8 +92,12 @@ w'''(0) = 2 beta^3 B = kappa beta: the steady curvature is
 
     kappa = F cot(alpha) / (E I beta)
 
-(the tip points kappa / (2 beta) off the track's direction). The track's nodes, the points and
-the shaft's coordinates resolve it as they are refined; the tests check it and its convergence.
+(the tip points kappa / (2 beta) off the track's direction). Assumed: small slopes (the linear
+shafts apply F (cot(alpha) - t_y) laterally, not F cot(alpha): without the compression's geometric
+stiffness the tip's axial force turned with its slope takes slope x tan(alpha) of the lateral
+force away) and an axial force far below the foundation's buckling load 2 (k E I)^{1/2}. The
+track's nodes, the points and the shaft's coordinates resolve the circle as they are refined
+(README, "Needle insertion": within 2 % at 12 + 12 modes; a test checks it there).
 
 Sources of the defaults: the lateral modulus 20 kN/m^2 is the biopsy-tissue preset of the ViSP
 ustk needle library; the others are zero unless a case gives them.
@@ -268,7 +272,7 @@ class Tissue(Load):
             ],
             "track_nodes": self.track_nodes,
             "points_per_layer": self.points_per_layer,
-            "bevel": self.bevel,
+            **({"bevel": True} if self.bevel else {}),  # absent for a symmetric tip (ids as before bevels)
         }
 
     @classmethod
@@ -393,7 +397,7 @@ class Tissue(Load):
         u = ell / self._spacing(ctx)
         for j in range(self.track_nodes):
             off = u - j  # the hat 1 - |off| on (-1, 1): selects, not calls of fabs and fmax (cheaper to derive too)
-            hat = sp.Piecewise((1 + off, (off > -1) & (off <= 0)), (1 - off, (off > 0) & (off < 1)), (0, True))
+            hat = sp.Piecewise((1 + off, (off > -1) & (off <= 0)), (1 - off, (off > 0) & (off <= 1)), (0, True))
             for c, nm in enumerate("xyz"):
                 out[c] += hat * mem[f"track{j}_{nm}"]
         return out
@@ -562,7 +566,7 @@ def tissue_from_case(table: Any, source: str) -> tuple[Tissue, dict[str, float]]
         bevel = check_keys(t["bevel"], {"angle_deg", "roll_deg"}, bw)
         angle = finite_number(bevel.get("angle_deg", 0.0), f"{bw} angle_deg", 0.0)
         if angle > 90.0:
-            raise CaseError(f"{bw}: angle_deg = {angle:g} must lie in (0, 90] (0 or absent: a symmetric tip)")
+            raise CaseError(f"{bw}: angle_deg = {angle:g} must lie in [0, 90] (0 or absent: a symmetric tip)")
         roll = finite_number(bevel.get("roll_deg", 0.0), f"{bw} roll_deg")
         if angle > 0.0:
             bevelled = True

@@ -4,14 +4,15 @@ and the cut track, in two views of F (top: x-y, side: x-z), as GIF (Pillow) or M
 Every drawn point comes from the run: the shaft's centreline from the model's generated
 ``centreline`` function at each frame's q, placed by the base pose (r = R + A u); the layer
 boundaries are the planes (r - p_s(t)) . e_in = D_k of the case's ``[tissue]`` table, moved with
-its ``motion``; the track is where the tip was while the cut front advanced (the points the
-tissue track records), moved with the tissue. Lateral scales are stretched to show millimetre
-deflections of a 200 mm needle; the axes say so.
+its ``motion``; the track is drawn through the tip's positions at the output times at which the
+cut front advanced (where the tissue track's nodes take their points), moved with the tissue.
+Lateral scales are stretched to show millimetre deflections of a 200 mm needle; the axes say so.
 """
 
 from __future__ import annotations
 
 import shutil
+import subprocess
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -25,7 +26,7 @@ if TYPE_CHECKING:
     from ..simulation.cases import Case
     from .result import SimulationResult
 
-__all__ = ["animate_result", "ANIMATION_FORMATS"]
+__all__ = ["animate_result", "check_writer", "ANIMATION_FORMATS"]
 
 #: file formats of :func:`animate_result` (by the path's suffix)
 ANIMATION_FORMATS = ("gif", "mp4")
@@ -50,10 +51,7 @@ def animate_result(
 
     path = Path(path)
     fmt = path.suffix.lower().lstrip(".")
-    if fmt not in ANIMATION_FORMATS:
-        raise CaseError(f"animation {path.name}: choose a .gif or .mp4 file")
-    if fmt == "mp4" and shutil.which("ffmpeg") is None:
-        raise CaseError("an MP4 animation needs ffmpeg on the PATH (not found): install it or use --animate gif")
+    check_writer(fmt)
     idx = np.unique(np.linspace(0, res.t.size - 1, max(2, min(frames, res.t.size))).round().astype(int))
     scene = _scene(res, model, case, idx, params or {})
     fig, axes = plt.subplots(2, 1, figsize=(8, 6))
@@ -98,8 +96,18 @@ def animate_result(
     writer = PillowWriter(fps=fps) if fmt == "gif" else FFMpegWriter(fps=fps)
     try:
         return atomic_write(path, lambda tmp: anim.save(tmp, writer=writer, dpi=90))
+    except (subprocess.CalledProcessError, RuntimeError) as exc:  # ffmpeg or Pillow refused
+        raise CaseError(f"writing the animation {path.name} failed ({exc}); try --animate gif") from None
     finally:
         plt.close(fig)
+
+
+def check_writer(fmt: str) -> None:
+    """Refuse a format :func:`animate_result` cannot write here, naming the fix (:class:`CaseError`)."""
+    if fmt not in ANIMATION_FORMATS:
+        raise CaseError(f"animation format {fmt!r}: choose gif or mp4")
+    if fmt == "mp4" and shutil.which("ffmpeg") is None:
+        raise CaseError("an MP4 animation needs ffmpeg on the PATH (not found): install it or use --animate gif")
 
 
 def _scene(

@@ -417,9 +417,10 @@ class Model:
 
     def centreline(self, q, p=None) -> np.ndarray:
         """Points of the deformed shaft from the clamp A to the tip B, relative to A in f [m] (n, 3):
-        the quarter points of the elements, 4 n + 1 points for n modes per plane, or the joints of the
-        rigid elements (straight between them). For drawing: a point in F is R + A u. It leaves out
-        the second-order axial foreshortening of stiffened models."""
+        4 N + 1 on N beam elements (their quarter points and the tip), 4 n + 1 equally spaced for n
+        modes per plane, or A, the N joints and B of N rigid elements (straight between them). For
+        drawing: a point in F is R + A u. It leaves out the second-order axial foreshortening of
+        stiffened models."""
         return self._call("centreline", q, self._p(p))[0].T.copy()
 
     def static_deflection(
