@@ -35,6 +35,7 @@ from .errors import (
 
 if TYPE_CHECKING:
     from .api import load, load_for_case, load_spec
+    from .embed import export_c
     from .loads import Load, register_load
     from .loads.formula import DistributedLoad, PointLoad
     from .results.result import SimulationResult
@@ -59,6 +60,7 @@ _compat.install()
 #: the public names that are imported on first use, and the module of each
 _LAZY: dict[str, str] = {
     **dict.fromkeys(("load", "load_for_case", "load_spec"), ".api"),
+    "export_c": ".embed",
     **dict.fromkeys(("Load", "register_load"), ".loads"),
     **dict.fromkeys(("DistributedLoad", "PointLoad"), ".loads.formula"),
     "SimulationResult": ".results.result",
@@ -106,6 +108,7 @@ __all__ = [
     "Equilibrium",
     "EquilibriumError",
     "ExpressionError",
+    "export_c",
     "Load",
     "MisfitResult",
     "Model",

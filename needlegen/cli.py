@@ -354,6 +354,21 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def cmd_export_c(args) -> int:
+    from .embed import export_c
+
+    case, model, kw = _case_model(args)
+    opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
+    out = export_c(model, args.out, case, params=kw["params"], rho_inf=args.rho_inf, force=args.force, **opts)
+    data = {"model": model.model_id, "case": case.name, "out": str(out)}
+    text = (
+        f"exported {model.model_id} (case {case.name}) to {out}: `make -C {out}` builds libneedlegen_model.a, "
+        f"libneedlegen_model.so and {out}/example (which prints the case's CSV)"
+    )
+    _emit(args, data, text)
+    return 0
+
+
 def cmd_sensitivity(args) -> int:
     import time
 
@@ -633,6 +648,30 @@ def build_parser() -> argparse.ArgumentParser:
         a.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
         common(a)
         a.set_defaults(func=func, dt=None, output_dt=None, t_end=None)
+
+    x = sub.add_parser("export", help="a model for use outside Python: a C folder (library, header, example)")
+    xsub = x.add_subparsers(dest="export_command", required=True)
+    xc = xsub.add_parser(
+        "c", help="a self-contained C folder: the model's C, a runtime, a header, Makefile, CMakeLists.txt, an example"
+    )
+    xc.add_argument(
+        "case",
+        nargs="?",
+        default="paper-fixed",
+        help="the case the example runs and the instances start with (its loads, parameters and step): "
+        "paper-fixed (default), paper-moving, or a .toml file",
+    )
+    shaft(xc)
+    stiffening(xc)
+    xc.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+    xc.add_argument("--dt", type=float, help="the step [s] (default: the case's)")
+    xc.add_argument("--output-dt", type=float, help="the example's output interval [s] (default: the case's)")
+    xc.add_argument("--t-end", type=float, help="the example's end time [s] (default: the case's)")
+    xc.add_argument("--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1] (default: the case's)")
+    xc.add_argument("--out", required=True, help="the folder to write (refused if it exists, unless --force)")
+    xc.add_argument("--force", action="store_true", help="replace an existing export at --out")
+    common(xc)
+    xc.set_defaults(func=cmd_export_c)
 
     c = sub.add_parser("case", help="built-in cases")
     csub = c.add_subparsers(dest="case_command", required=True)

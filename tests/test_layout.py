@@ -129,6 +129,7 @@ STAGES = (
     ("needlegen.results",),  # what a run returns: the data types the simulation stage fills
     ("needlegen.simulation",),
     ("needlegen.studies",),  # many runs of the simulation stage, on Dask
+    ("needlegen.embed",),  # a model and a case for use outside Python (a C folder)
     ("needlegen.api", "needlegen.bench", "needlegen.cli", "needlegen"),
 )
 #: Imports against the stage order, each lazy (inside a function) and made on purpose:

@@ -31,6 +31,7 @@ __all__ = [
     "ParameterTable",
     "segmented_shaft_parameters",
     "validate_physical",
+    "param_range",
 ]
 
 
@@ -222,3 +223,31 @@ def validate_physical(values: Mapping[str, float]) -> None:
     for k in ("mu", "kappa", "m_h", "Jh_x", "Jh_t"):
         if k in values:
             need(g(k) >= 0, f"{k} must be >= 0, got {g(k)}")
+
+
+#: the range of each parameter :func:`validate_physical` checks on its own: (low, high, low open,
+#: high open); a name ``<base>_<k>`` of a segment takes its base's
+_RANGES: dict[str, tuple[float, float, bool, bool]] = {
+    "L": (0.0, math.inf, True, True),
+    "Do": (0.0, math.inf, True, True),
+    "Di": (0.0, math.inf, False, True),
+    "E": (0.0, math.inf, True, True),
+    "rho": (0.0, math.inf, True, True),
+    "nu": (-1.0, 0.5, True, True),
+    "bevel_angle": (0.0, math.pi / 2, True, False),
+    "len": (0.0, math.inf, True, True),
+    **{k: (0.0, math.inf, False, True) for k in ("mu", "kappa", "m_h", "Jh_x", "Jh_t")},
+}
+
+
+def param_range(name: str) -> tuple[float, float, bool, bool]:
+    """The range :func:`validate_physical` allows parameter ``name`` on its own, as (low, high, low
+    open, high open); (-inf, inf, True, True) for a parameter it does not check (only finiteness).
+    Checks that need two parameters (Di < Do, the segment lengths within L) are not ranges. The
+    exported C runtime checks these ranges (:mod:`needlegen.embed`); a test holds them to
+    :func:`validate_physical`."""
+    base = name
+    head, _, tail = name.rpartition("_")
+    if tail.isdigit() and (head in SECTION_NAMES or head == "len"):
+        base = head
+    return _RANGES.get(base, (-math.inf, math.inf, True, True))
