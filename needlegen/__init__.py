@@ -35,7 +35,7 @@ from .errors import (
 
 if TYPE_CHECKING:
     from .api import load, load_for_case, load_spec
-    from .embed import export_c
+    from .embed import export_c, export_fmu
     from .loads import Load, register_load
     from .loads.formula import DistributedLoad, PointLoad
     from .results.result import SimulationResult
@@ -60,7 +60,7 @@ _compat.install()
 #: the public names that are imported on first use, and the module of each
 _LAZY: dict[str, str] = {
     **dict.fromkeys(("load", "load_for_case", "load_spec"), ".api"),
-    "export_c": ".embed",
+    **dict.fromkeys(("export_c", "export_fmu"), ".embed"),
     **dict.fromkeys(("Load", "register_load"), ".loads"),
     **dict.fromkeys(("DistributedLoad", "PointLoad"), ".loads.formula"),
     "SimulationResult": ".results.result",
@@ -109,6 +109,7 @@ __all__ = [
     "EquilibriumError",
     "ExpressionError",
     "export_c",
+    "export_fmu",
     "Load",
     "MisfitResult",
     "Model",

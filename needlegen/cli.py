@@ -369,6 +369,18 @@ def cmd_export_c(args) -> int:
     return 0
 
 
+def cmd_export_fmu(args) -> int:
+    from .embed import export_fmu
+
+    case, model, kw = _case_model(args)
+    opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
+    out = export_fmu(model, args.out, case, params=kw["params"], rho_inf=args.rho_inf, force=args.force, **opts)
+    data = {"model": model.model_id, "case": case.name, "out": str(out)}
+    text = f"exported {model.model_id} (case {case.name}) as the FMI 2.0 Co-Simulation FMU {out}"
+    _emit(args, data, text)
+    return 0
+
+
 def cmd_sensitivity(args) -> int:
     import time
 
@@ -649,29 +661,41 @@ def build_parser() -> argparse.ArgumentParser:
         common(a)
         a.set_defaults(func=func, dt=None, output_dt=None, t_end=None)
 
-    x = sub.add_parser("export", help="a model for use outside Python: a C folder (library, header, example)")
+    x = sub.add_parser("export", help="a model for use outside Python: a C folder (library, header, example) or an FMU")
     xsub = x.add_subparsers(dest="export_command", required=True)
-    xc = xsub.add_parser(
-        "c", help="a self-contained C folder: the model's C, a runtime, a header, Makefile, CMakeLists.txt, an example"
-    )
-    xc.add_argument(
-        "case",
-        nargs="?",
-        default="paper-fixed",
-        help="the case the example runs and the instances start with (its loads, parameters and step): "
-        "paper-fixed (default), paper-moving, or a .toml file",
-    )
-    shaft(xc)
-    stiffening(xc)
-    xc.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
-    xc.add_argument("--dt", type=float, help="the step [s] (default: the case's)")
-    xc.add_argument("--output-dt", type=float, help="the example's output interval [s] (default: the case's)")
-    xc.add_argument("--t-end", type=float, help="the example's end time [s] (default: the case's)")
-    xc.add_argument("--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1] (default: the case's)")
-    xc.add_argument("--out", required=True, help="the folder to write (refused if it exists, unless --force)")
-    xc.add_argument("--force", action="store_true", help="replace an existing export at --out")
-    common(xc)
-    xc.set_defaults(func=cmd_export_c)
+    for target, what, out_help in (
+        (
+            "c",
+            "a self-contained C folder: the model's C, a runtime, a header, Makefile, CMakeLists.txt, an example",
+            "the folder to write (refused if it exists, unless --force)",
+        ),
+        (
+            "fmu",
+            "an FMI 2.0 Co-Simulation FMU (inputs: the base kinematics and tip force; outputs as the CSV columns)",
+            "the .fmu file to write (refused if it exists, unless --force)",
+        ),
+    ):
+        xc = xsub.add_parser(target, help=what)
+        xc.add_argument(
+            "case",
+            nargs="?",
+            default="paper-fixed",
+            help="the case whose loads, parameters and step the export starts with (and whose base motion the "
+            "example, or the FMU with case_base, follows): paper-fixed (default), paper-moving, or a .toml file",
+        )
+        shaft(xc)
+        stiffening(xc)
+        xc.add_argument("--set", action="append", metavar="NAME=VALUE", help="parameter value (repeatable)")
+        xc.add_argument("--dt", type=float, help="the internal step [s] (default: the case's)")
+        xc.add_argument("--output-dt", type=float, help="the output interval [s] (default: the case's)")
+        xc.add_argument("--t-end", type=float, help="the end time [s] (default: the case's)")
+        xc.add_argument(
+            "--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1] (default: the case's)"
+        )
+        xc.add_argument("--out", required=True, help=out_help)
+        xc.add_argument("--force", action="store_true", help="replace an existing export at --out")
+        common(xc)
+        xc.set_defaults(func=cmd_export_c if target == "c" else cmd_export_fmu)
 
     c = sub.add_parser("case", help="built-in cases")
     csub = c.add_subparsers(dest="case_command", required=True)

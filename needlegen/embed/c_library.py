@@ -32,7 +32,7 @@ if TYPE_CHECKING:
     from ..runtime.model import Model
     from ..simulation.cases import Case
 
-__all__ = ["export_c", "RUNTIME_FILES"]
+__all__ = ["export_c", "folder_files", "runtime_file", "RUNTIME_FILES"]
 
 #: the hand-written files copied unchanged into every export (from needlegen/embed/c/)
 RUNTIME_FILES = ("needlegen_model.h", "needlegen_model.c", "example.c", "Makefile", "CMakeLists.txt")
@@ -63,6 +63,26 @@ def export_c(
     example's. An existing ``out`` is replaced only with ``force`` (and only if it is an export);
     the folder appears whole or not at all. Returns ``out``.
     """
+    out = Path(out)
+    _check_target(out, force)
+    files, _ = folder_files(model, case, params=params, dt=dt, output_dt=output_dt, t_end=t_end, rho_inf=rho_inf)
+    files["SHA256SUMS"] = "".join(f"{hashlib.sha256(files[k]).hexdigest()}  {k}\n" for k in sorted(files)).encode()
+    _write_folder(out, files)
+    return out
+
+
+def folder_files(
+    model: Model,
+    case: Case | None = None,
+    *,
+    params: dict[str, float] | None = None,
+    dt: float | None = None,
+    output_dt: float | None = None,
+    t_end: float | None = None,
+    rho_inf: float | None = None,
+) -> tuple[dict[str, bytes], dict[str, Any]]:
+    """The files of the C folder but SHA256SUMS (name -> bytes), and export.json's record (the
+    run's parameters, step and case), for :func:`export_c` and the FMU."""
     from ..runtime.divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS
     from ..simulation.cases import paper_fixed
     from ..simulation.run import check_case
@@ -72,8 +92,6 @@ def export_c(
     rho = case.rho_inf if rho_inf is None else float(rho_inf)
     if not 0.0 <= rho <= 1.0:
         raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
-    out = Path(out)
-    _check_target(out, force)
     files: dict[str, bytes] = {}
     for name, digest in model.meta["c_files"].items():
         data = (model.path / name).read_bytes()
@@ -84,16 +102,18 @@ def export_c(
             )
         files[name] = data
     for name in RUNTIME_FILES:
-        files[name] = resources.files(__package__).joinpath("c", name).read_bytes()
+        files[name] = runtime_file(name)
     files["model_info.h"] = _model_info(model, p, dt, rho, RESIDUAL_TOL, RUNAWAY_LENGTHS).encode()
     files["case_info.h"] = _CASE_HEADER.encode()
     files["case.c"] = _case_source(case, n, every).encode()
-    files["export.json"] = (
-        json.dumps(_record(model, case, p, dt, rho, n, every), indent=1, sort_keys=True) + "\n"
-    ).encode()
-    files["SHA256SUMS"] = "".join(f"{hashlib.sha256(files[k]).hexdigest()}  {k}\n" for k in sorted(files)).encode()
-    _write_folder(out, files)
-    return out
+    record = _record(model, case, p, dt, rho, n, every)
+    files["export.json"] = (json.dumps(record, indent=1, sort_keys=True) + "\n").encode()
+    return files, record
+
+
+def runtime_file(name: str) -> bytes:
+    """A hand-written file of needlegen/embed/c/."""
+    return resources.files(__package__).joinpath("c", name).read_bytes()
 
 
 def _check_target(out: Path, force: bool) -> None:
@@ -331,7 +351,14 @@ def _record(model: Model, case: Case, p, dt: float, rho: float, n: int, every: i
         "parameters": dict(zip(model.param_names, map(float, p))),
         "dt": dt,
         "rho_inf": rho,
-        "case": {"name": case.name, "steps": n, "every": every, "toml": case_to_toml(case)},
+        "case": {
+            "name": case.name,
+            "steps": n,
+            "every": every,
+            "t_end": n * dt,
+            "output_dt": every * dt,
+            "toml": case_to_toml(case),
+        },
         "integrator": "generalised-alpha",
     }
 

@@ -318,6 +318,7 @@ int ng_tick(ng_model* m, int substeps, int interpolate) {
 int ng_step(ng_model* m) { return ng_tick(m, 1, 1); }
 
 double ng_time(const ng_model* m) { return m->tick.t0 + (double)m->tick.steps * m->tick.h; }
+long long ng_steps(const ng_model* m) { return (long long)m->tick.steps; }
 const double* ng_outputs(const ng_model* m) { return m->y; }
 double ng_output(const ng_model* m, int i) { return i >= 0 && i < NG_NY ? m->y[i] : NAN; }
 const double* ng_state(const ng_model* m) { return m->x; }

@@ -97,7 +97,8 @@ NG_API int ng_step(ng_model* m);
  * calls with those inputs. On NG_EDIVERGED the steps before the failed one are kept. */
 NG_API int ng_tick(ng_model* m, int substeps, int interpolate);
 
-NG_API double ng_time(const ng_model* m);           /* the time of the state [s] */
+NG_API double ng_time(const ng_model* m);           /* the time of the state [s]: t0 + ng_steps(m) dt */
+NG_API long long ng_steps(const ng_model* m);       /* steps taken since the last ng_reset */
 NG_API const double* ng_outputs(const ng_model* m); /* y of the last step (or of the reset) */
 NG_API double ng_output(const ng_model* m, int i);  /* NaN outside the range */
 NG_API const double* ng_state(const ng_model* m);   /* x; its first ng_n_elastic() entries are q */
