@@ -7,14 +7,16 @@ built by its Makefile with the flags the Python runtime builds its library with 
 (``needlegen.store.build.host_flags``). A C host program linked with the static library times,
 per step, with the base kinematics changing at every step (written by the host):
 
-- ``floor``: the generated ``step`` function called directly in a loop (its buffers prepared once,
-  nothing else: no input checks, no tick bookkeeping, no divergence test);
-- ``ng_step``: one ``ng_set_base`` + ``ng_step`` per step (the checked interface);
-- ``ng_tick 10``: ``ng_set_base`` + ``ng_tick(m, 10, 1)`` per tick, per step.
+- ``floor``: the generated generalised-alpha ``step`` function called directly in a loop (its
+  buffers prepared once, nothing else: no input checks, no tick bookkeeping, no divergence test);
+- ``ng_step``: one ``ng_set_base`` + ``ng_step`` per step (the checked interface), with the
+  generalised-alpha step (GA) and, where the model has it, the exponential step (exp);
+- ``ng_tick 10``: ``ng_set_base`` + ``ng_tick(m, 10, 1)`` per tick, per step, likewise.
 
 In the same process (Python), per step: ``Stepper.step()`` and ``Stepper.tick(substeps=10)``
-of the same model (generalised-alpha, the same step). Each figure is the best of 5 repeats after a
-warm-up (``clock_gettime(CLOCK_MONOTONIC)`` in C, ``time.perf_counter`` in Python).
+of the same model and scheme. Each figure is the best of 5 repeats after a warm-up
+(``clock_gettime(CLOCK_MONOTONIC)`` in C, ``time.perf_counter`` in Python). The host links the
+library's objects (the static archive hides the generated ``step`` it calls for the floor).
 """
 
 from __future__ import annotations
@@ -64,7 +66,7 @@ static void base(double t, double* b) {
 int main(int argc, char** argv) {
   long n = atol(argv[1]), k;
   int rep, j;
-  double best[3] = {1e9, 1e9, 1e9}, t0, *B = malloc(sizeof(double) * NG_B * (n + 1));
+  double best[5] = {1e9, 1e9, 1e9, 1e9, 1e9}, t0, *B = malloc(sizeof(double) * NG_B * (n + 1));
   for (k = 0; k <= n; ++k) base(k * 1e-3, B + NG_B * k);
   for (rep = 0; rep < 6; ++rep) {
     /* floor: the generated step alone */
@@ -78,6 +80,10 @@ int main(int argc, char** argv) {
     double *x = calloc(ng_n_state(), sizeof(double)), *x1 = calloc(ng_n_state(), sizeof(double));
     double y[64], t1 = 0.0, integ[2] = {1e-3, 0.9}, u[3] = {0, 0, 0}, p[256];
     for (j = 0; j < ng_n_params(); ++j) p[j] = ng_param(m, j);
+    ng_set_integrator(m, NG_GENERALISED_ALPHA); /* the initial state of the generalised-alpha step */
+    ng_set_step(m, 1e-3, 0.9);
+    ng_set_base(m, B);
+    if (ng_reset(m, 0.0, NULL, NULL)) return printf("reset failed: %s\n", ng_error(m)), 1;
     memcpy(x, ng_state(m), ng_n_state() * sizeof(double));
     arg[0] = x, arg[1] = &t1, arg[2] = integ, arg[4] = p, arg[5] = u;
     res[0] = x1, res[1] = y;
@@ -89,35 +95,39 @@ int main(int argc, char** argv) {
       memcpy(x, x1, ng_n_state() * sizeof(double));
     }
     if (rep) best[0] = fmin(best[0], (now() - t0) / n);
-    /* ng_step */
-    ng_set_step(m, 1e-3, 0.9);
-    ng_set_base(m, B);
-    ng_reset(m, 0.0, NULL, NULL);
-    t0 = now();
-    for (k = 1; k <= n; ++k) {
-      ng_set_base(m, B + NG_B * k);
-      if (ng_step(m)) return printf("step failed: %s\n", ng_error(m)), 1;
+    /* ng_step and ng_tick of 10 substeps, each scheme */
+    for (j = 0; j < 2; ++j) {
+      if (ng_set_integrator(m, j) != NG_OK) continue; /* no exponential step */
+      ng_set_step(m, 1e-3, 0.9);
+      ng_set_base(m, B);
+      if (ng_reset(m, 0.0, NULL, NULL)) return printf("reset failed: %s\n", ng_error(m)), 1;
+      t0 = now();
+      for (k = 1; k <= n; ++k) {
+        ng_set_base(m, B + NG_B * k);
+        if (ng_step(m)) return printf("step failed: %s\n", ng_error(m)), 1;
+      }
+      if (rep) best[1 + 2 * j] = fmin(best[1 + 2 * j], (now() - t0) / n);
+      ng_set_step(m, 1e-4, 0.9);
+      ng_set_base(m, B);
+      if (ng_reset(m, 0.0, NULL, NULL)) return printf("reset failed: %s\n", ng_error(m)), 1;
+      t0 = now();
+      for (k = 1; k <= n / 10; ++k) {
+        ng_set_base(m, B + NG_B * k);
+        if (ng_tick(m, 10, 1)) return printf("tick failed: %s\n", ng_error(m)), 1;
+      }
+      if (rep) best[2 + 2 * j] = fmin(best[2 + 2 * j], (now() - t0) / (10 * (n / 10)));
     }
-    if (rep) best[1] = fmin(best[1], (now() - t0) / n);
-    /* ng_tick of 10 substeps */
-    ng_set_step(m, 1e-4, 0.9);
-    ng_reset(m, 0.0, NULL, NULL);
-    t0 = now();
-    for (k = 1; k <= n / 10; ++k) {
-      ng_set_base(m, B + NG_B * k);
-      if (ng_tick(m, 10, 1)) return printf("tick failed: %s\n", ng_error(m)), 1;
-    }
-    if (rep) best[2] = fmin(best[2], (now() - t0) / (10 * (n / 10)));
     free(arg), free(res), free(iw), free(w), free(x), free(x1);
     ng_free(m);
   }
-  printf("%.6g %.6g %.6g\n", best[0] * 1e6, best[1] * 1e6, best[2] * 1e6);
+  for (j = 0; j < 5; ++j) printf("%.6g ", best[j] < 1e9 ? best[j] * 1e6 : NAN);
+  printf("\n");
   return 0;
 }
 """
 
 
-def python_costs(model: ng.Model, steps: int) -> tuple[float, float]:
+def python_costs(model: ng.Model, steps: int, integrator: str) -> tuple[float, float]:
     """us per step of Stepper.step() and Stepper.tick(substeps=10), best of 5 after a warm-up."""
     t = np.arange(steps + 1) * 1e-3
     B = np.zeros((steps + 1, 24))
@@ -125,14 +135,14 @@ def python_costs(model: ng.Model, steps: int) -> tuple[float, float]:
     B[:, 2], B[:, 14], B[:, 20] = 0.01 * np.sin(20 * t), 0.2 * np.cos(20 * t), -4.0 * np.sin(20 * t)
     best = [np.inf, np.inf]
     for rep in range(6):
-        st = model.stepper(dt=1e-3, b0=B[0])
+        st = model.stepper(dt=1e-3, b0=B[0], integrator=integrator)
         b = st.b
         t0 = time.perf_counter()
         for k in range(1, steps + 1):
             b[:] = B[k]
             st.step()
         one = (time.perf_counter() - t0) / steps
-        st = model.stepper(dt=1e-4, b0=B[0])
+        st = model.stepper(dt=1e-4, b0=B[0], integrator=integrator)
         b = st.b
         t0 = time.perf_counter()
         for k in range(1, steps // 10 + 1):
@@ -153,8 +163,8 @@ def main() -> None:
     cc = subprocess.run(["cc", "--version"], capture_output=True, text=True).stdout.splitlines()[0]
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.python_version()}, {cc}; CFLAGS {flags}")
     print()
-    print("| model | floor (step alone) | ng_step | ng_tick 10 | Stepper.step() | Stepper.tick(10) |")
-    print("|---|---|---|---|---|---|")
+    print("| model | scheme | floor (GA step alone) | ng_step | ng_tick 10 | Stepper.step() | Stepper.tick(10) |")
+    print("|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.models:
             model = ng.load(**MODELS[name])
@@ -162,17 +172,19 @@ def main() -> None:
             subprocess.run(["make", "-s", "-j2", "-C", str(out), f"CFLAGS={flags}"], check=True)
             (out / "bench.c").write_text(HOST)
             exe = out / "bench"
-            cmd = ["cc", "-O2", *host_flags(), f"-I{out}", str(out / "bench.c"), str(out / "libneedlegen_model.a")]
+            objs = [str(out / o) for o in ("model.o", "model_aux.o", "needlegen_model.o", "needlegen_linalg.o")]
+            cmd = ["cc", "-O2", *host_flags(), f"-I{out}", str(out / "bench.c"), *objs]
             subprocess.run([*cmd, "-o", str(exe), "-lm"], check=True)
-            floor, one, tick = map(
-                float,
-                subprocess.run([str(exe), str(args.steps)], capture_output=True, text=True, check=True).stdout.split(),
-            )
-            py_one, py_tick = python_costs(model, args.steps)
-            print(
-                f"| {model.model_id} | {floor:.3g} us | {one:.3g} us | {tick:.3g} us | {py_one:.3g} us | "
-                f"{py_tick:.3g} us |"
-            )
+            run = subprocess.run([str(exe), str(args.steps)], capture_output=True, text=True, check=True)
+            floor, ga_one, ga_tick, exp_one, exp_tick = map(float, run.stdout.split())
+            for scheme, one, tick in (("generalised-alpha", ga_one, ga_tick), ("exponential", exp_one, exp_tick)):
+                if np.isnan(one):
+                    continue
+                py_one, py_tick = python_costs(model, args.steps, scheme)
+                print(
+                    f"| {model.model_id} | {scheme} | {floor:.3g} us | {one:.3g} us | {tick:.3g} us | "
+                    f"{py_one:.3g} us | {py_tick:.3g} us |"
+                )
 
 
 if __name__ == "__main__":

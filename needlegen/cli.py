@@ -359,7 +359,16 @@ def cmd_export_c(args) -> int:
 
     case, model, kw = _case_model(args)
     opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
-    out = export_c(model, args.out, case, params=kw["params"], rho_inf=args.rho_inf, force=args.force, **opts)
+    out = export_c(
+        model,
+        args.out,
+        case,
+        params=kw["params"],
+        rho_inf=args.rho_inf,
+        integrator=args.integrator,
+        force=args.force,
+        **opts,
+    )
     data = {"model": model.model_id, "case": case.name, "out": str(out)}
     text = (
         f"exported {model.model_id} (case {case.name}) to {out}: `make -C {out}` builds libneedlegen_model.a, "
@@ -374,7 +383,16 @@ def cmd_export_fmu(args) -> int:
 
     case, model, kw = _case_model(args)
     opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
-    out = export_fmu(model, args.out, case, params=kw["params"], rho_inf=args.rho_inf, force=args.force, **opts)
+    out = export_fmu(
+        model,
+        args.out,
+        case,
+        params=kw["params"],
+        rho_inf=args.rho_inf,
+        integrator=args.integrator,
+        force=args.force,
+        **opts,
+    )
     data = {"model": model.model_id, "case": case.name, "out": str(out)}
     text = f"exported {model.model_id} (case {case.name}) as the FMI 2.0 Co-Simulation FMU {out}"
     _emit(args, data, text)
@@ -691,6 +709,12 @@ def build_parser() -> argparse.ArgumentParser:
         xc.add_argument("--t-end", type=float, help="the end time [s] (default: the case's)")
         xc.add_argument(
             "--rho-inf", type=float, help="generalised-alpha spectral radius in [0, 1] (default: the case's)"
+        )
+        xc.add_argument(
+            "--integrator",
+            choices=("auto", "generalised-alpha", "exponential"),
+            help="the step the instances start with (default: the case's, auto: exponential where the model has it; "
+            "ng_set_integrator switches at run time)",
         )
         xc.add_argument("--out", required=True, help=out_help)
         xc.add_argument("--force", action="store_true", help="replace an existing export at --out")

@@ -1,7 +1,12 @@
 """`needlegen export c`: the model as a C folder, built by the system compiler, against the Python runtime.
 
-The exported example reproduces `needlegen simulate --integrator generalised-alpha` on the paper
-cases and an insertion case (1e-12 of each column's largest value); two instances stepped
+The exported example reproduces `needlegen simulate` on the paper cases, beam and rigid elements and an
+insertion case: the generalised-alpha step to 1e-12 of each column's largest value; the exponential
+step (the default of linear models) to 1e-10 with modes and 2e-9 with beam elements. The two
+exponential steps differ in their matrix exponentials (SciPy's and needlegen_linalg.c's), each
+accurate to about 1e-15 (modes) and 1e-11 (elements, whose axial modes make the matrix stiff and
+badly scaled) against an extended-precision series, and the lightly damped modes carry that
+difference over ~1/(zeta omega dt) steps; two instances stepped
 alternately give what each gives alone; bad arguments get an error code and a message; a folder
 edited after the export does not build; the same model and case give the same bytes; a run under
 valgrind (or AddressSanitizer) is clean where the machine has it.
@@ -10,6 +15,7 @@ valgrind (or AddressSanitizer) is clean where the machine has it.
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import re
 import shutil
@@ -25,6 +31,8 @@ from needlegen.embed import export_c
 
 REPO = Path(__file__).resolve().parents[1]
 RTOL = 1e-12
+#: the exponential step's agreement by shaft (see the module docstring)
+RTOL_EXP = {"ritz": 1e-10, "fem": 2e-9}
 
 
 def make(folder: Path, *targets: str, check: bool = True, env: dict | None = None) -> subprocess.CompletedProcess:
@@ -43,13 +51,13 @@ def example_table(folder: Path, *args: str) -> tuple[list[str], np.ndarray]:
     return lines[0].split(","), np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
 
 
-def assert_same_run(heads: list[str], table: np.ndarray, res) -> None:
+def assert_same_run(heads: list[str], table: np.ndarray, res, rtol: float = RTOL) -> None:
     assert heads == list(res.columns())
     ref = res.table()
     assert table.shape == ref.shape
     scale = np.maximum(np.abs(ref).max(axis=0), 1e-300)
     err = (np.abs(table - ref) / scale).max(axis=0)
-    assert err.max() < RTOL, dict(zip(heads, err))
+    assert err.max() < rtol, dict(zip(heads, err))
 
 
 @pytest.fixture(scope="module")
@@ -61,22 +69,31 @@ def exported(model4, tmp_path_factory):
     return out
 
 
-@pytest.mark.parametrize("case", ["paper-fixed", "paper-moving"])
-def test_example_reproduces_simulate(model4, case, tmp_path):
+@pytest.mark.parametrize(
+    "case, integrator", [("paper-fixed", None), ("paper-moving", None), ("paper-moving", "generalised-alpha")]
+)
+def test_example_reproduces_simulate(model4, case, integrator, tmp_path):
+    """The export's integrator is simulate's: by default the case's ("auto": exponential here)."""
     c = ng.load_case(case)
-    out = export_c(model4, tmp_path / "x", c)
+    out = export_c(model4, tmp_path / "x", c, integrator=integrator)
     make(out)
     heads, table = example_table(out)
-    assert_same_run(heads, table, model4.simulate(c, integrator="generalised-alpha"))
+    res = model4.simulate(c, integrator=integrator)
+    assert json.loads((out / "export.json").read_text())["integrator"] == res.info["method"]
+    assert_same_run(heads, table, res, RTOL if res.info["method"] == "generalised-alpha" else RTOL_EXP["ritz"])
 
 
-def test_beam_elements_export(fem_models, tmp_path):
-    model = fem_models(4)
+@pytest.mark.parametrize("basis", ["fem", "rfe"])
+def test_beam_and_rigid_elements_export(basis, fem_models, rfe, tmp_path):
+    """The other shafts: 3D beam elements, and the geometrically exact rigid elements (Newton in the step)."""
+    model = fem_models(4) if basis == "fem" else rfe(4)
     c = ng.cases.paper_moving()
-    out = export_c(model, tmp_path / "fem", c, t_end=1.2)
+    out = export_c(model, tmp_path / basis, c, t_end=1.2)
     make(out)
     heads, table = example_table(out)
-    assert_same_run(heads, table, model.simulate(c, integrator="generalised-alpha", t_end=1.2))
+    res = model.simulate(c, t_end=1.2)
+    assert res.info["method"] == ("exponential" if basis == "fem" else "generalised-alpha")
+    assert_same_run(heads, table, res, RTOL if basis == "rfe" else RTOL_EXP["fem"])
 
 
 def test_example_reads_base_motion_from_a_file(model4, exported, tmp_path):
@@ -89,9 +106,12 @@ def test_example_reads_base_motion_from_a_file(model4, exported, tmp_path):
     heads, table = example_table(exported, str(path))
     assert heads == ["t", "Fx", "Fy", "Fz", "Mx", "My", "Mz", "tip_x", "tip_y", "tip_z"]
     p = model4.parameters(c.params)
-    st = model4.stepper(p, dt=1e-4, b0=B[0])
+    st = model4.stepper(
+        p, dt=1e-4, b0=B[0], integrator=json.loads((exported / "export.json").read_text())["integrator"]
+    )
     ref = [st.tick(b, substeps=10).copy() for b in B[1:]]
-    np.testing.assert_allclose(table[1:, 1:10], np.array(ref)[:, :9], rtol=0, atol=RTOL * np.abs(ref).max())
+    tol = RTOL if st.integrator == "generalised-alpha" else RTOL_EXP["ritz"]
+    np.testing.assert_allclose(table[1:, 1:10], np.array(ref)[:, :9], rtol=0, atol=tol * np.abs(ref).max())
     np.testing.assert_allclose(table[:, 0], ticks, rtol=0, atol=1e-12)
 
 
@@ -203,6 +223,16 @@ int main(void) {
   CHECK(run(c, 500, y2) == 0);
   for (k = 0; k < ng_n_outputs(); ++k) CHECK(ya[k] == y1[k] && yb[k] == y2[k]);
   CHECK(fabs(ya[2] - yb[2]) > 1e-6 || fabs(ya[7] - yb[7]) > 1e-9);
+  /* the other scheme: from the next reset, and close to the export's at this step */
+  a = ng_new();
+  CHECK(a && run(a, 10, y1) == 0);
+  k = ng_integrator(a);
+  CHECK(ng_set_integrator(a, k == NG_EXPONENTIAL ? NG_GENERALISED_ALPHA : NG_EXPONENTIAL) == NG_OK);
+  CHECK(ng_step(a) == NG_ESTATE && ng_integrator(a) == k);
+  CHECK(run(a, 500, y1) == 0 && ng_integrator(a) != k);
+  CHECK(fabs(y1[2] - ya[2]) < 1e-4 * fabs(ya[2]) && fabs(y1[8] - ya[8]) < 1e-4 * fabs(ya[8]) && y1[2] != ya[2]);
+  CHECK(ng_set_integrator(a, 7) == NG_EINVAL && strstr(ng_error(a), "integrator must be"));
+  ng_free(a);
   printf("E %.17g %.17g\n", ng_param(c, iE), ng_output(c, ng_output_index("Fz")));
 
   /* refusals: a code and a message, the instance unchanged */
@@ -279,7 +309,7 @@ def test_valgrind_is_clean(exported, tmp_path):
 
 def test_address_sanitizer_is_clean(exported, tmp_path):
     flags = ("-O0", "-fsanitize=address,undefined", "-fno-omit-frame-pointer", "-fno-sanitize-recover=all")
-    sources = " ".join(str(exported / f) for f in ("model.c", "model_aux.c", "needlegen_model.c"))
+    sources = " ".join(str(exported / f) for f in ("model.c", "model_aux.c", "needlegen_model.c", "needlegen_linalg.c"))
     try:
         exe = _host(exported, tmp_path, flags, lib=sources)
     except subprocess.CalledProcessError as exc:
@@ -352,3 +382,59 @@ def test_readme_host_program_builds_and_runs(exported, tmp_path):
     area = np.pi / 4 * (1.27e-3**2 - 0.84e-3**2)
     rigid = 8000.0 * area * 0.2 * (4 * np.pi) ** 2 * 0.005
     assert np.all(np.isfinite(rows)) and 0.9 * rigid < np.abs(rows[:, 1]).max() < 1.5 * rigid
+
+
+def _series_expm(E: np.ndarray) -> np.ndarray:
+    """exp(E) by a Taylor series in extended precision (numpy.longdouble), scaled to norm 0.1 and squared."""
+    s = max(0, int(np.ceil(np.log2(np.abs(E).sum(axis=0).max() / 0.1))))
+    X = E.astype(np.longdouble) / np.longdouble(2) ** s
+    term = np.eye(len(E), dtype=np.longdouble)
+    total = term.copy()
+    for k in range(1, 30):
+        term = term @ X / k
+        total = total + term
+    for _ in range(s):
+        total = total @ total
+    return total.astype(float)
+
+
+@pytest.mark.parametrize("basis", ["ritz", "fem"])
+def test_matrix_exponential_against_a_series(basis, model4, fem_models, tmp_path):
+    """needlegen_linalg.c's exponential of the Van Loan matrix of each shaft (the exponential step's
+    setup), against an extended-precision series: as accurate as SciPy's expm, which Python uses."""
+    import ctypes
+
+    from scipy.linalg import expm
+
+    from needlegen.embed.c_library import runtime_file
+    from needlegen.runtime.exponential import exponential_setup
+
+    model = model4 if basis == "ritz" else fem_models(4)
+    src = tmp_path / "needlegen_linalg.c"
+    src.write_bytes(runtime_file("needlegen_linalg.c"))
+    (tmp_path / "needlegen_linalg.h").write_bytes(runtime_file("needlegen_linalg.h"))
+    lib = tmp_path / "libla.so"
+    subprocess.run(["cc", "-O2", "-shared", "-fPIC", str(src), "-o", str(lib), "-lm"], check=True, capture_output=True)
+    la = ctypes.CDLL(str(lib))
+    c = ng.cases.paper_moving()
+    b0 = c.trajectory().kinematics(np.array([0.0]))[0]
+    A = exponential_setup(model, model.parameters(c.params), 1e-4, 0.0, b0, True, np.zeros(3)).A
+    n, nf, h = len(A), len(A) // 2, 1e-4
+    N = n + 2 * nf
+    E = np.zeros((N, N))
+    E[:n, :n], E[nf:n, n : n + nf], E[n : n + nf, n + nf :] = A * h, np.eye(nf) * h, np.eye(nf)
+    got = np.ascontiguousarray(E.copy())
+    work, piv = np.zeros(6 * N * N), np.zeros(N, dtype=np.intc)
+    dp = ctypes.POINTER(ctypes.c_double)
+    assert (
+        la.ng_la_expm(
+            N, got.ctypes.data_as(dp), work.ctypes.data_as(dp), piv.ctypes.data_as(ctypes.POINTER(ctypes.c_int))
+        )
+        == 0
+    )
+    ref = _series_expm(E)
+    for rows, cols in ((slice(0, n), slice(0, n)), (slice(0, n), slice(n, N))):  # Phi; G0 and G1
+        scale = np.abs(ref[rows, cols]).max()
+        err_c = np.abs(got[rows, cols] - ref[rows, cols]).max() / scale
+        err_scipy = np.abs(expm(E)[rows, cols] - ref[rows, cols]).max() / scale
+        assert err_c < 4 * err_scipy + 1e-15, (err_c, err_scipy)

@@ -1,9 +1,11 @@
 """`needlegen export fmu`: an FMI 2.0 Co-Simulation FMU, checked by FMPy against the Python runtime.
 
 FMPy's validation finds no problem; `fmpy.simulate_fmu` with the exported case's base
-(``case_base``) gives `needlegen simulate --integrator generalised-alpha` to 1e-9 (measured:
-about 1e-15) on both paper cases and beam elements; driven by its inputs, the FMU holds them over
-each communication step as FMI 2.0 says, which the Python Stepper's held tick reproduces to 1e-12;
+(``case_base``) gives `needlegen simulate` to 1e-9 (2e-9 with beam elements) on both paper cases,
+beam and rigid elements (measured: about 1e-15 with the generalised-alpha step, 5e-12 and 6e-10
+with the exponential step, whose matrix exponentials differ; tests/test_export_c.py); driven by its
+inputs, the FMU holds them over each communication step as FMI 2.0 says, which the Python Stepper's
+held tick reproduces to 1e-10;
 parameters set as start values act as in Python; a bad value or step is refused with a message.
 """
 
@@ -69,16 +71,17 @@ def test_fmu_gives_simulate(model4, case, moving_fmu, tmp_path):
     c = ng.load_case(case)
     fmu = moving_fmu if case == "paper-moving" else export_fmu(model4, tmp_path / "f.fmu", c)
     r = simulate_fmu(str(fmu), start_values={"case_base": True}, stop_time=c.t_end, output_interval=c.output_dt)
-    assert_outputs(r, model4.simulate(c, integrator="generalised-alpha"), model4)
+    assert_outputs(r, model4.simulate(c), model4)
 
 
-def test_beam_elements_fmu(fem_models, tmp_path):
-    model = fem_models(4)
+@pytest.mark.parametrize("basis", ["fem", "rfe"])
+def test_beam_and_rigid_elements_fmu(basis, fem_models, rfe, tmp_path):
+    model = fem_models(4) if basis == "fem" else rfe(4)
     c = ng.cases.paper_moving()
-    fmu = export_fmu(model, tmp_path / "fem.fmu", c, t_end=1.2)
+    fmu = export_fmu(model, tmp_path / f"{basis}.fmu", c, t_end=1.2)
     assert validate_fmu(str(fmu)) == []
     r = simulate_fmu(str(fmu), start_values={"case_base": True}, stop_time=1.2, output_interval=1e-3)
-    assert_outputs(r, model.simulate(c, integrator="generalised-alpha", t_end=1.2), model)
+    assert_outputs(r, model.simulate(c, t_end=1.2), model, RTOL if basis == "rfe" else 2e-9)
 
 
 def test_fmu_driven_by_its_inputs_holds_them_over_a_step(model4, moving_fmu):
@@ -93,22 +96,23 @@ def test_fmu_driven_by_its_inputs_holds_them_over_a_step(model4, moving_fmu):
         sig[name] = B[:, i]
     sig["u_y"] = 0.05 * np.sin(7.0 * ticks)
     r = simulate_fmu(str(moving_fmu), stop_time=1.2, output_interval=1e-3, input=sig)
-    st = model4.stepper(model4.parameters(c.params), dt=1e-4, b0=B[0])
+    st = model4.stepper(model4.parameters(c.params), dt=1e-4, b0=B[0], integrator="auto")
+    assert st.integrator == "exponential"  # the FMU's, as simulate's
     U = np.column_stack([0 * ticks, sig["u_y"], 0 * ticks])
     Y = np.array([st.tick(B[k], U[k], substeps=10, interpolate=False).copy() for k in range(ticks.size - 1)])
     for j, name in enumerate(columns(model4)):
         scale = np.abs(Y[:, j]).max()
-        assert np.abs(r[name][1:] - Y[:, j]).max() <= 1e-12 * scale, name
+        assert np.abs(r[name][1:] - Y[:, j]).max() <= 1e-10 * scale, name
 
 
 def test_start_values_are_the_parameters(model4, moving_fmu):
     values = {"E": 75e9, "F_B": 0.3}
     r = simulate_fmu(str(moving_fmu), start_values={**values, "case_base": True}, stop_time=1.5, output_interval=1e-3)
-    res = model4.simulate(ng.cases.paper_moving(), params=values, integrator="generalised-alpha", t_end=1.5)
+    res = model4.simulate(ng.cases.paper_moving(), params=values, t_end=1.5)
     assert_outputs(r, res, model4)
     # the default inputs are a base at rest at the origin: the fixed-base case without case_base
     r = simulate_fmu(str(moving_fmu), start_values=values, stop_time=1.5, output_interval=1e-3)
-    res = model4.simulate(ng.cases.paper_fixed(), params=values, integrator="generalised-alpha", t_end=1.5)
+    res = model4.simulate(ng.cases.paper_fixed(), params=values, t_end=1.5)
     assert_outputs(r, res, model4)
 
 
@@ -168,3 +172,20 @@ def test_insertion_fmu(tmp_path):
     r = simulate_fmu(str(fmu), start_values={"case_base": True}, stop_time=4.0, output_interval=c.output_dt)
     assert "depth" in r.dtype.names and "friction" in r.dtype.names
     assert_outputs(r, model.simulate(c, t_end=4.0), model)
+
+
+def test_binary_exports_only_the_fmi_functions(moving_fmu, tmp_path):
+    """The ng_ interface and the generated functions stay inside the binary (two FMUs of different
+    models in one master cannot take each other's symbols)."""
+    import shutil
+    import subprocess
+
+    if shutil.which("nm") is None:
+        pytest.skip("no nm on this machine")
+    with zipfile.ZipFile(moving_fmu) as zf:
+        zf.extract("binaries/linux64/needlegen_ritz_n04.so", tmp_path)
+    lib = tmp_path / "binaries" / "linux64" / "needlegen_ritz_n04.so"
+    r = subprocess.run(["nm", "-D", "--defined-only", str(lib)], capture_output=True, text=True, check=True)
+    names = {ln.split()[-1] for ln in r.stdout.splitlines() if ln.strip()}
+    assert {"fmi2Instantiate", "fmi2DoStep", "fmi2GetReal"} <= names
+    assert all(n.startswith("fmi2") for n in names), sorted(n for n in names if not n.startswith("fmi2"))

@@ -35,7 +35,15 @@ if TYPE_CHECKING:
 __all__ = ["export_c", "folder_files", "runtime_file", "RUNTIME_FILES"]
 
 #: the hand-written files copied unchanged into every export (from needlegen/embed/c/)
-RUNTIME_FILES = ("needlegen_model.h", "needlegen_model.c", "example.c", "Makefile", "CMakeLists.txt")
+RUNTIME_FILES = (
+    "needlegen_model.h",
+    "needlegen_model.c",
+    "needlegen_linalg.h",
+    "needlegen_linalg.c",
+    "example.c",
+    "Makefile",
+    "CMakeLists.txt",
+)
 #: the generated functions the C runtime calls (``outputs`` for models with load states, else
 #: ``reaction`` and ``tip``)
 _NEEDED = ("init", "step")
@@ -54,18 +62,22 @@ def export_c(
     output_dt: float | None = None,
     t_end: float | None = None,
     rho_inf: float | None = None,
+    integrator: str | None = None,
     force: bool = False,
 ) -> Path:
     """Write ``model`` as a C folder at ``out`` (README, "Embedding in a C/C++ haptic loop").
 
     ``case`` (default: paper-fixed) is what the example runs and what the instances start with:
-    its parameters (and ``params``), step ``dt``, ``rho_inf``; ``output_dt`` and ``t_end`` are the
-    example's. An existing ``out`` is replaced only with ``force`` (and only if it is an export);
-    the folder appears whole or not at all. Returns ``out``.
+    its parameters (and ``params``), step ``dt``, ``rho_inf`` and ``integrator`` (default the case's,
+    resolved as simulate resolves it: ``"auto"`` is the exponential step where the model has it);
+    ``output_dt`` and ``t_end`` are the example's. An existing ``out`` is replaced only with ``force``
+    (and only if it is an export); the folder appears whole or not at all. Returns ``out``.
     """
     out = Path(out)
     _check_target(out, force)
-    files, _ = folder_files(model, case, params=params, dt=dt, output_dt=output_dt, t_end=t_end, rho_inf=rho_inf)
+    files, _ = folder_files(
+        model, case, params=params, dt=dt, output_dt=output_dt, t_end=t_end, rho_inf=rho_inf, integrator=integrator
+    )
     files["SHA256SUMS"] = "".join(f"{hashlib.sha256(files[k]).hexdigest()}  {k}\n" for k in sorted(files)).encode()
     _write_folder(out, files)
     return out
@@ -80,18 +92,21 @@ def folder_files(
     output_dt: float | None = None,
     t_end: float | None = None,
     rho_inf: float | None = None,
+    integrator: str | None = None,
 ) -> tuple[dict[str, bytes], dict[str, Any]]:
     """The files of the C folder but SHA256SUMS (name -> bytes), and export.json's record (the
     run's parameters, step and case), for :func:`export_c` and the FMU."""
     from ..runtime.divergence import RESIDUAL_TOL, RUNAWAY_LENGTHS
     from ..simulation.cases import paper_fixed
     from ..simulation.run import check_case
+    from ..simulation.simulate import resolve_integrator
 
     case = case or paper_fixed()
     case, p, dt, every, n, _ = check_case(model, case, params, dt, output_dt, t_end)
     rho = case.rho_inf if rho_inf is None else float(rho_inf)
     if not 0.0 <= rho <= 1.0:
         raise CaseError(f"rho_inf must lie in [0, 1], got {rho}")
+    scheme = resolve_integrator(model, integrator or case.integrator)
     files: dict[str, bytes] = {}
     for name, digest in model.meta["c_files"].items():
         data = (model.path / name).read_bytes()
@@ -103,10 +118,10 @@ def folder_files(
         files[name] = data
     for name in RUNTIME_FILES:
         files[name] = runtime_file(name)
-    files["model_info.h"] = _model_info(model, p, dt, rho, RESIDUAL_TOL, RUNAWAY_LENGTHS).encode()
+    files["model_info.h"] = _model_info(model, p, dt, rho, scheme, RESIDUAL_TOL, RUNAWAY_LENGTHS).encode()
     files["case_info.h"] = _CASE_HEADER.encode()
     files["case.c"] = _case_source(case, n, every).encode()
-    record = _record(model, case, p, dt, rho, n, every)
+    record = _record(model, case, p, dt, rho, n, every, scheme)
     files["export.json"] = (json.dumps(record, indent=1, sort_keys=True) + "\n").encode()
     return files, record
 
@@ -129,7 +144,9 @@ def _check_target(out: Path, force: bool) -> None:
 
 def _write_folder(out: Path, files: dict[str, bytes]) -> None:
     """Write ``files`` into a temporary folder beside ``out``, then rename it into place (an old
-    export is moved aside first and removed after): ``out`` is the old folder or the new, whole."""
+    export is moved aside first and removed after): ``out`` is the old folder or the new, whole.
+    Between the two renames ``out`` is briefly absent, the old export in ``.old-<name>.*`` beside it
+    (a process killed just then leaves it there, whole; an error puts it back)."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".tmp-{out.name}.", dir=out.parent))
     old: Path | None = None
@@ -183,10 +200,32 @@ def _sizes(model: Model) -> dict[str, int]:
 
 
 def _check_functions(model: Model) -> None:
-    """Every function the C runtime calls is there, with dense outputs (its buffers are dense)."""
+    """Every function the C runtime calls is there, dense (its buffers are dense), with the sizes the
+    runtime's buffers have (a swapped or stale model.c would otherwise be read or written past them)."""
+    from ..runtime.exponential import supports_exponential
+
     fns = model.meta["functions"]
-    needed = (*_NEEDED, *(("outputs",) if model.stateful else ("reaction", "tip")))
-    for name in needed:
+    s = _sizes(model)
+    nf, nx, ny, n_p = s["nf"], s["nx"], s["ny"], s["np"]
+    state = [1, nf, nf, nf, 24, n_p, 3]  # t, q, qd, qdd, b, p, u
+    # name -> (the inputs' shapes (None: not checked), the outputs' shapes); an int n is (n, 1)
+    want: dict[str, tuple[list, list]] = {
+        "init": ([1, nf, nf, 24, n_p, 3], [nx]),
+        "step": ([nx, 1, 2, 24, n_p, 3], [nx, ny]),
+    }
+    if model.stateful:
+        want["outputs"] = ([*state, None, None], [ny - 1])
+    else:
+        want |= {"reaction": (state, [3, 3]), "tip": ([nf, 24, n_p], [3])}
+    if supports_exponential(model) and "exp_out" in fns:
+        want |= {
+            "ode_jac": ([1, nf, nf, 24, n_p, 3], [(nf, nf), (nf, nf)]),
+            "exp_forcing": ([1, 24, n_p, 3], [nf, (nf, 24), (nf, 3)]),
+            "elastic_matrices": ([nf, n_p], [(nf, nf)] * 3),
+            "exp_out": (state, [None]),
+            "exp_force": ([1, nf, nf, 24, n_p, 3], [nf]),
+        }
+    for name, (ins, outs) in want.items():
         sig = fns.get(name)
         if sig is None:
             raise CorruptModelError(
@@ -196,9 +235,18 @@ def _check_functions(model: Model) -> None:
         for o in sig["outputs"]:
             if int(o.get("nnz", math.prod(o["shape"]))) != math.prod(o["shape"]):
                 raise CorruptModelError(f"the output {o['name']} of {model.model_id}'s {name} is sparse; regenerate it")
+        got = ([tuple(i["shape"]) for i in sig["inputs"]], [tuple(o["shape"]) for o in sig["outputs"]])
+        for kind, have, expect in (("inputs", got[0], ins), ("outputs", got[1], outs)):
+            shapes = [e if e is None or isinstance(e, tuple) else (e, 1) for e in expect]
+            if len(have) != len(shapes) or any(e is not None and h != e for h, e in zip(have, shapes)):
+                raise CorruptModelError(
+                    f"the {kind} of {model.model_id}'s {name} are {have}, not the {shapes} of its layout: the model's "
+                    f"files do not belong together; regenerate it with `needlegen generate {model.spec.cli_args} "
+                    "--force`"
+                )
 
 
-def _model_info(model: Model, p, dt: float, rho: float, tol: float, runaway: float) -> str:
+def _model_info(model: Model, p, dt: float, rho: float, scheme: str, tol: float, runaway: float) -> str:
     """model_info.h: the sizes, tables and defaults needlegen_model.c is compiled with."""
     from ..spec.parameters import param_range
 
@@ -223,6 +271,13 @@ def _model_info(model: Model, p, dt: float, rho: float, tol: float, runaway: flo
     pairs = [(idx["Di"], idx["Do"])] if "Di" in idx and "Do" in idx else []
     pairs += [(idx[f"Di_{k}"], idx[f"Do_{k}"]) for k in range(1, 1000) if f"Di_{k}" in idx and f"Do_{k}" in idx]
     segments = [i for nm, i in idx.items() if nm.startswith("len_")]
+    from ..runtime.exponential import supports_exponential
+
+    fns = model.meta["functions"]
+    ny_exp = int(fns["exp_out"]["outputs"][0]["shape"][0]) if supports_exponential(model) else 0
+    has_exp = bool(ny_exp) and ny_exp + 1 == s["ny"] and "t_B" in idx
+    if scheme == "exponential" and not has_exp:  # pragma: no cover - resolve_integrator refuses it first
+        raise CorruptModelError(f"model {model.model_id} has no exponential step the C runtime can run")
     gen = f"needlegen {_version()}, generator {model.meta['generator_hash'][:16]}"
     lines = [
         f"/* model_info.h: the tables of model {model.model_id}, written by `needlegen export c` (SHA256SUMS covers",
@@ -245,6 +300,12 @@ def _model_info(model: Model, p, dt: float, rho: float, tol: float, runaway: flo
         f"#define NG_RHO_INF {_c_double(rho)} /* the export's generalised-alpha spectral radius */",
         f"#define NG_RESIDUAL_TOL {_c_double(tol)} /* a step fails above this relative residual */",
         f"#define NG_RUNAWAY_LENGTHS {_c_double(runaway)} /* ... or with the tip beyond this many L */",
+        f"#define NG_HAS_EXP {int(has_exp)} /* the model has the exponential step */",
+        f"#define NG_EXP_NY {max(ny_exp, 1)} /* outputs of exp_out */",
+        f"#define NG_EXP_EVERY {int(bool(model.layout.get('exp_remainder_every_step', False)))}"
+        " /* the remainder at every step (loads beyond the standard ones, forcing in time) */",
+        f"#define NG_TB_INDEX {idx.get('t_B', 0)} /* the tip step's time t_B in p */",
+        f"#define NG_DEFAULT_INTEGRATOR {int(scheme == 'exponential')} /* the export's: {scheme} */",
         "",
         "typedef struct {",
         "  const char *name, *unit, *doc;",
@@ -333,7 +394,7 @@ void ng_case_base(double t, double b[24]) {{
     return body + wrapper
 
 
-def _record(model: Model, case: Case, p, dt: float, rho: float, n: int, every: int) -> dict[str, Any]:
+def _record(model: Model, case: Case, p, dt: float, rho: float, n: int, every: int, scheme: str) -> dict[str, Any]:
     """export.json: what the folder was made from."""
     import casadi as ca
 
@@ -359,7 +420,7 @@ def _record(model: Model, case: Case, p, dt: float, rho: float, n: int, every: i
             "output_dt": every * dt,
             "toml": case_to_toml(case),
         },
-        "integrator": "generalised-alpha",
+        "integrator": scheme,
     }
 
 

@@ -54,12 +54,15 @@ _TIP_INPUT_NAMES = ("u_x", "u_y", "u_z")
 #: SI base units of the unit symbols needlegen's parameters and outputs use (exponents of kg, m, s, rad)
 _SYMBOLS = {"kg": (1, 0, 0, 0), "m": (0, 1, 0, 0), "s": (0, 0, 1, 0), "rad": (0, 0, 0, 1)}
 _SYMBOLS |= {"N": (1, 1, -2, 0), "Pa": (1, -1, -2, 0), "1": (0, 0, 0, 0)}
-#: the binary's folder of the FMI 2.0 standard for this platform
-_PLATFORMS = {("Linux", "x86_64"): "linux64", ("Linux", "aarch64"): "linux64", ("Darwin", "x86_64"): "darwin64"}
-_PLATFORMS[("Darwin", "arm64")] = "darwin64"
+#: the binary's folder and file suffix of the FMI 2.0 standard for this platform (the standard names
+#: no folder for 64-bit ARM Linux)
+_PLATFORMS = {("Linux", "x86_64"): ("linux64", ".so"), ("Darwin", "x86_64"): ("darwin64", ".dylib")}
+_PLATFORMS[("Darwin", "arm64")] = ("darwin64", ".dylib")
 _FIXED_TIME = (1980, 1, 1, 0, 0, 0)
 #: files of the C folder that the FMU's binary is not built from
 _NOT_SOURCES = ("Makefile", "CMakeLists.txt", "example.c", "export.json")
+#: the C files the binary is built from (modelDescription.xml's SourceFiles; model_aux.c is built at -O0)
+_BUILT = ("model.c", "model_aux.c", "needlegen_model.c", "needlegen_linalg.c", "case.c", "fmu.c")
 
 
 def si_unit(unit: str) -> tuple[int, int, int, int] | None:
@@ -91,6 +94,7 @@ def export_fmu(
     output_dt: float | None = None,
     t_end: float | None = None,
     rho_inf: float | None = None,
+    integrator: str | None = None,
     force: bool = False,
 ) -> Path:
     """Write ``model`` as an FMI 2.0 Co-Simulation FMU at ``out`` (a ``.fmu`` file; README, "FMU").
@@ -108,14 +112,24 @@ def export_fmu(
         raise StoreError(f"an FMU's file name ends in .fmu, got {out.name!r}: give --out NAME.fmu")
     if out.exists() and (not force or not out.is_file()):
         raise StoreError(f"{out} exists; give another file, or --force (force=True) to replace it")
-    plat = _PLATFORMS.get((platform.system(), platform.machine()))
-    if plat is None:
-        raise CompilerError(f"an FMU binary for {platform.system()} {platform.machine()} is not supported here")
-    files, record = folder_files(model, case, params=params, dt=dt, output_dt=output_dt, t_end=t_end, rho_inf=rho_inf)
+    where = _PLATFORMS.get((platform.system(), platform.machine()))
+    if where is None:
+        raise CompilerError(
+            f"FMI 2.0 names no binary folder for {platform.system()} {platform.machine()}: export the FMU on x86-64 "
+            "Linux or macOS, or use `needlegen export c` and build it there"
+        )
+    plat, suffix = where
+    files, record = folder_files(
+        model, case, params=params, dt=dt, output_dt=output_dt, t_end=t_end, rho_inf=rho_inf, integrator=integrator
+    )
     identifier = "needlegen_" + re.sub(r"\W", "_", model.model_id)
-    guid = "{" + str(uuid.UUID(hashlib.sha256(files["model.c"] + files["model_info.h"]).hexdigest()[:32])) + "}"
     for name in ("fmu.c", "fmi2.h"):
         files[name] = runtime_file(name)
+    # the GUID: a digest of the description (its own GUID left out) and every source of the binary
+    digest = hashlib.sha256(_model_description(model, record, identifier, "{}").encode())
+    for name in sorted(files):
+        digest.update(name.encode() + b"\0" + files[name] + b"\0")
+    guid = "{" + str(uuid.UUID(digest.hexdigest()[:32])) + "}"
     files["fmu_info.h"] = _fmu_info(model.model_id, guid, record["rho_inf"]).encode()
     xml = _model_description(model, record, identifier, guid).encode()
     cc = find_compiler()
@@ -123,7 +137,7 @@ def export_fmu(
         for name, data in files.items():
             (Path(tmp) / name).write_bytes(data)
         binary = _compile(cc, Path(tmp), identifier)
-        entries = {"modelDescription.xml": xml, f"binaries/{plat}/{identifier}.so": binary}
+        entries = {"modelDescription.xml": xml, f"binaries/{plat}/{identifier}{suffix}": binary}
         # the sources of the binary (not the C folder's example and build files), with their digests
         sources = {name: data for name, data in files.items() if name not in _NOT_SOURCES}
         sources["SHA256SUMS"] = "".join(
@@ -137,7 +151,7 @@ def export_fmu(
             for name in sorted(entries):
                 info = zipfile.ZipInfo(name, date_time=_FIXED_TIME)
                 info.compress_type = zipfile.ZIP_DEFLATED
-                info.external_attr = (0o755 if name.endswith(".so") else 0o644) << 16
+                info.external_attr = (0o755 if name.startswith("binaries/") else 0o644) << 16
                 zf.writestr(info, entries[name])
 
     atomic_write(out, write)
@@ -149,13 +163,12 @@ def _compile(cc: list[str], folder: Path, identifier: str) -> bytes:
     machine of the platform), only the fmi2 functions exported."""
     from ..store.build import BASE_FLAGS, X86_64_FLAGS
 
-    flags = [*BASE_FLAGS, *(X86_64_FLAGS if platform.machine() == "x86_64" else ()), "-fvisibility=hidden"]
+    # only the fmi2 functions leave the binary: the ng_ interface too is hidden (NG_API empty)
+    flags = [*BASE_FLAGS, *(X86_64_FLAGS if platform.machine() == "x86_64" else ()), "-fvisibility=hidden", "-DNG_API="]
     objs = []
-    for name, opt in (("model.c", "-O2"), ("model_aux.c", "-O0"), ("needlegen_model.c", "-O2"), ("case.c", "-O2")):
+    for name in _BUILT:
         objs.append(name[:-2] + ".o")
-        _run([*cc, opt, *flags, "-c", name, "-o", objs[-1]], folder)
-    objs.append("fmu.o")
-    _run([*cc, "-O2", *flags, "-c", "fmu.c", "-o", "fmu.o"], folder)
+        _run([*cc, "-O0" if name == "model_aux.c" else "-O2", *flags, "-c", name, "-o", objs[-1]], folder)
     lib = f"{identifier}.so"
     _run([*cc, "-shared", *flags, *objs, "-o", lib, "-lm"], folder)
     return (folder / lib).read_bytes()
@@ -241,6 +254,7 @@ def _model_description(model: Model, record: dict, identifier: str, guid: str) -
     ]
     unknowns = "".join(f'\n      <Unknown index="{first_output + k}"/>' for k in range(len(outputs)))
     c = record["case"]
+    sources = "\n".join(f'      <File name="{name}"/>' for name in _BUILT)
     about = f"needlegen model {model.model_id} (case {c['name']}): the reaction at the handle of a flexible needle"
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName={quoteattr(model.model_id)} guid="{guid}"
@@ -248,7 +262,11 @@ def _model_description(model: Model, record: dict, identifier: str, guid: str) -
   generationTool={quoteattr(f"needlegen {_version()}")} variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="{identifier}" canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true" maxOutputDerivativeOrder="0" canGetAndSetFMUstate="false"
-    canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+    canSerializeFMUstate="false" providesDirectionalDerivative="false">
+    <SourceFiles>
+{sources}
+    </SourceFiles>
+  </CoSimulation>
   <UnitDefinitions>
 {chr(10).join(unit_xml)}
   </UnitDefinitions>

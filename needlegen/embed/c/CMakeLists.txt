@@ -25,13 +25,18 @@ foreach(NG_LINE IN LISTS NG_SUMS)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS SHA256SUMS ${NG_FILES})
 
-set(NG_SOURCES model.c model_aux.c needlegen_model.c)
+set(NG_SOURCES model.c model_aux.c needlegen_model.c needlegen_linalg.c)
 set_source_files_properties(model_aux.c PROPERTIES COMPILE_OPTIONS "-O0")
 find_library(NG_LIBM m)
 
 add_library(needlegen_model STATIC ${NG_SOURCES})
 add_library(needlegen_model_shared SHARED ${NG_SOURCES})
-set_target_properties(needlegen_model_shared PROPERTIES OUTPUT_NAME needlegen_model)
+if(NOT WIN32) # on Windows the DLL's import library would overwrite the static one of the same name
+  set_target_properties(needlegen_model_shared PROPERTIES OUTPUT_NAME needlegen_model)
+endif()
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux") # the library's own calls bind to its own definitions
+  target_link_options(needlegen_model_shared PRIVATE "-Wl,-Bsymbolic")
+endif()
 foreach(NG_TARGET needlegen_model needlegen_model_shared)
   set_target_properties(${NG_TARGET} PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${NG_TARGET} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -13,8 +13,10 @@
  * A communication step of h = k dt advances k internal steps. The inputs set before fmi2DoStep are
  * the values at the communication point (FMI 2.0, 4.2.1): they are held over the step, unless the
  * master gave their first derivatives (fmi2SetRealInputDerivatives, canInterpolateInputs): then
- * the step's inputs go linearly to value + h derivative at its end (the orientation along the
- * geodesic, as needlegen's tick interpolates). Derivatives apply to the one step that follows.
+ * internal step j ends with the inputs value + (j dt) derivative (the rotation's entries
+ * re-orthonormalised). Derivatives apply to the one step that follows. Outputs read during
+ * initialisation are those of the parameters and inputs set so far (the instance is reset for
+ * them when they changed).
  */
 #include <math.h>
 #include <stdarg.h>
@@ -43,14 +45,14 @@ typedef struct {
   double in[NG_B + NG_U];  /* the inputs at the communication point */
   double din[NG_B + NG_U]; /* their first derivatives (valid when has_din) */
   int has_din;
+  int dirty; /* parameters or inputs changed in initialisation mode since the outputs were computed */
   double end[NG_B + NG_U];
 } fmu_t;
 
-static int n_params(void) { return ng_n_params(); }
-static int vr_inputs(void) { return VR_PARAMS + n_params(); }
-static int vr_outputs(void) { return vr_inputs() + NG_B + NG_U; }
-static int n_out(void) { return ng_n_outputs() - 1; } /* without res (output 9) */
-static int out_index(int k) { return k < 9 ? k : k + 1; }
+static unsigned vr_inputs(void) { return VR_PARAMS + (unsigned)ng_n_params(); }
+static unsigned vr_outputs(void) { return vr_inputs() + NG_B + NG_U; }
+static unsigned n_out(void) { return (unsigned)ng_n_outputs() - 1; } /* without res (output 9) */
+static int out_index(unsigned k) { return k < 9 ? (int)k : (int)k + 1; }
 
 static fmi2Status report(fmu_t* c, fmi2Status status, const char* fmt, ...) {
   char msg[1024];
@@ -132,6 +134,7 @@ FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
   fmu_t* f = (fmu_t*)c;
   if (f->state != INSTANTIATED) return report(f, fmi2Error, "fmi2EnterInitializationMode is for an instantiated FMU");
   f->state = INITIALISING;
+  f->dirty = 1;
   return fmi2OK;
 }
 
@@ -180,17 +183,27 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c) {
   return fmi2OK;
 }
 
+/* In initialisation mode, the outputs of the parameters and inputs set so far. */
+static fmi2Status refresh(fmu_t* f) {
+  if (f->state != INITIALISING || !f->dirty) return fmi2OK;
+  if (ng_set_step(f->m, f->dt, f->rho_inf) || set_inputs(f, f->t_start) || ng_reset(f->m, f->t_start, NULL, NULL))
+    return report(f, fmi2Error, "the initial outputs cannot be computed: %s", ng_error(f->m));
+  f->dirty = 0;
+  return fmi2OK;
+}
+
 FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
   fmu_t* f = (fmu_t*)c;
   size_t i;
+  if (refresh(f) != fmi2OK) return fmi2Error;
   for (i = 0; i < n; ++i) {
-    int r = (int)vr[i];
+    const unsigned r = vr[i];
     if (r == 0)
       value[i] = f->dt;
     else if (r == 1)
       value[i] = f->rho_inf;
     else if (r < vr_inputs())
-      value[i] = ng_param(f->m, r - VR_PARAMS);
+      value[i] = ng_param(f->m, (int)(r - VR_PARAMS));
     else if (r < vr_outputs())
       value[i] = f->in[r - vr_inputs()];
     else if (r < vr_outputs() + n_out())
@@ -205,7 +218,8 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
   fmu_t* f = (fmu_t*)c;
   size_t i;
   for (i = 0; i < n; ++i) {
-    int r = (int)vr[i];
+    const unsigned r = vr[i];
+    if (f->state == INITIALISING) f->dirty = 1;
     if (r < vr_inputs() && f->state != INSTANTIATED && f->state != INITIALISING)
       return report(f, fmi2Error, "value reference %u is a fixed parameter: set it before initialisation", vr[i]);
     if (r == 0) {
@@ -215,7 +229,7 @@ FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[
       if (!(value[i] >= 0.0 && value[i] <= 1.0)) return report(f, fmi2Error, "rho_inf must lie in [0, 1], got %g", value[i]);
       f->rho_inf = value[i];
     } else if (r < vr_inputs()) {
-      if (ng_set_param(f->m, r - VR_PARAMS, value[i])) return report(f, fmi2Error, "%s", ng_error(f->m));
+      if (ng_set_param(f->m, (int)(r - VR_PARAMS), value[i])) return report(f, fmi2Error, "%s", ng_error(f->m));
     } else if (r < vr_outputs()) {
       if (!isfinite(value[i])) return report(f, fmi2Error, "input %u is not finite (%g)", vr[i], value[i]);
       f->in[r - vr_inputs()] = value[i];
@@ -244,6 +258,7 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
     if (f->state != INSTANTIATED && f->state != INITIALISING)
       return report(f, fmi2Error, "case_base is a fixed parameter: set it before initialisation");
     f->case_base = value[i] != 0;
+    f->dirty = 1;
   }
   return fmi2OK;
 }
@@ -270,9 +285,12 @@ FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2Va
   fmu_t* f = (fmu_t*)c;
   size_t i;
   for (i = 0; i < n; ++i) {
-    int r = (int)vr[i] - vr_inputs();
-    if (r < 0 || r >= NG_B + NG_U) return report(f, fmi2Error, "value reference %u is not an input", vr[i]);
-    if (order[i] != 1) return report(f, fmi2Error, "only first derivatives of the inputs are used, got order %d", order[i]);
+    const unsigned r = vr[i] - vr_inputs();
+    if (vr[i] < vr_inputs() || r >= NG_B + NG_U) return report(f, fmi2Error, "value reference %u is not an input", vr[i]);
+    if (order[i] != 1) { /* a higher derivative is not used (the ramp is linear) */
+      report(f, fmi2Warning, "derivatives of order %d of the inputs are ignored (first derivatives are used)", order[i]);
+      continue;
+    }
     if (!isfinite(value[i])) return report(f, fmi2Error, "the derivative of input %u is not finite", vr[i]);
     if (!f->has_din) memset(f->din, 0, sizeof f->din);
     f->din[r] = value[i];
@@ -287,6 +305,25 @@ FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2V
   return n ? report((fmu_t*)c, fmi2Error, "output derivatives are not provided") : fmi2OK;
 }
 
+/* The rotation A (row-major, at b + 3) made orthonormal again (Gram-Schmidt on its columns, the
+ * third their cross product): a ramp of its entries leaves it only to second order in the step. */
+static void orthonormalise(double* b) {
+  double* A = b + 3;
+  double c0[3], c1[3], d = 0.0, e = 0.0;
+  int i;
+  for (i = 0; i < 3; ++i) c0[i] = A[3 * i], d += c0[i] * c0[i];
+  d = sqrt(d);
+  for (i = 0; i < 3; ++i) c0[i] /= d, e += c0[i] * A[3 * i + 1];
+  d = 0.0;
+  for (i = 0; i < 3; ++i) c1[i] = A[3 * i + 1] - e * c0[i], d += c1[i] * c1[i];
+  d = sqrt(d);
+  for (i = 0; i < 3; ++i) c1[i] /= d;
+  for (i = 0; i < 3; ++i) A[3 * i] = c0[i], A[3 * i + 1] = c1[i];
+  A[2] = c0[1] * c1[2] - c0[2] * c1[1];
+  A[5] = c0[2] * c1[0] - c0[0] * c1[2];
+  A[8] = c0[0] * c1[1] - c0[1] * c1[0];
+}
+
 FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean noSetPrior) {
   fmu_t* f = (fmu_t*)c;
   double k, now;
@@ -295,11 +332,14 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2B
   (void)noSetPrior;
   if (f->state != STEPPING) return report(f, fmi2Error, "fmi2DoStep before initialisation, after a failure or after termination");
   now = ng_time(f->m);
-  if (fabs(t - now) > 1e-9 * fmax(1.0, fabs(now)))
-    return report(f, fmi2Error, "the communication point t = %.9g s does not continue the last step (t = %.9g s)", t, now);
+  /* the same tolerance as the step count's below: a millionth of a step (and the time's rounding) */
+  if (!(fabs(t - now) <= 1e-6 * f->dt + 1e-12 * fabs(now)))
+    return report(f, fmi2Error, "the communication point t = %.12g s does not continue the last step (t = %.12g s)", t, now);
   k = h / f->dt;
+  if (!(isfinite(k) && k > 0.5 && k < 1073741824.5))
+    return report(f, fmi2Error, "the communication step %g s is not 1 .. 2^30 internal steps dt = %g s", h, f->dt);
   substeps = (long long)floor(k + 0.5);
-  if (substeps < 1 || substeps > (1 << 30) || fabs(k - (double)substeps) > 1e-6)
+  if (fabs(k - (double)substeps) > 1e-6)
     return report(f, fmi2Error, "the communication step %g s is not a whole number of internal steps dt = %g s", h, f->dt);
   if (f->case_base) { /* the case's base at every internal step, as needlegen simulate evaluates it */
     double b[NG_B];
@@ -309,11 +349,15 @@ FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2B
       rc = ng_set_base(f->m, b);
       if (rc == NG_OK) rc = ng_step(f->m);
     }
-  } else if (f->has_din) { /* linear to value + h derivative at the step's end */
-    for (i = 0; i < NG_B + NG_U; ++i) f->end[i] = f->in[i] + h * f->din[i];
-    rc = ng_set_base(f->m, f->end);
-    if (rc == NG_OK) rc = ng_set_tip_force(f->m, f->end + NG_B);
-    if (rc == NG_OK) rc = ng_tick(f->m, (int)substeps, 1);
+  } else if (f->has_din) { /* from the communication point's values along their derivatives */
+    for (j = 1; j <= substeps && rc == NG_OK; ++j) {
+      const double s = (double)j * f->dt;
+      for (i = 0; i < NG_B + NG_U; ++i) f->end[i] = f->in[i] + s * f->din[i];
+      orthonormalise(f->end);
+      rc = ng_set_base(f->m, f->end);
+      if (rc == NG_OK) rc = ng_set_tip_force(f->m, f->end + NG_B);
+      if (rc == NG_OK) rc = ng_step(f->m);
+    }
   } else { /* held at the communication point's values */
     rc = set_inputs(f, t) ? NG_EINVAL : ng_tick(f->m, (int)substeps, 0);
   }

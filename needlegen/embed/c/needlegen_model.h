@@ -1,9 +1,10 @@
 /* needlegen_model.h: the C interface of one model exported by `needlegen export c`.
  *
  * The model: a needle whose handle (the clamp A) follows base kinematics the host sets, and whose
- * shaft is stepped by the compiled generalised-alpha step (the one `needlegen simulate
- * --integrator generalised-alpha` and the Python Stepper use). Frames, signs and units are the
- * README's ("Frames and signs"): F the fixed frame, f the handle's frame; SI units throughout.
+ * shaft is stepped by the compiled steps `needlegen simulate` and the Python Stepper use: the
+ * exponential step where the model has it (the default then, as simulate's "auto"), else the
+ * generalised-alpha step (ng_set_integrator). Frames, signs and units are the README's ("Frames
+ * and signs"): F the fixed frame, f the handle's frame; SI units throughout.
  *
  *   b (24): the base kinematics at the end of the next step, NG_B entries in this order:
  *           R (3, m, the clamp's position in F), A (9, the rotation f -> F, row-major),
@@ -17,8 +18,9 @@
  *
  * Use: ng_new, set parameters, ng_set_base (and ng_set_tip_force) at the start time, ng_reset,
  * then per step or haptic tick ng_set_base + ng_step or ng_tick and read ng_outputs. Every call
- * that can fail returns NG_OK (0) or an error code, with the reason in ng_error(m); nothing here
- * calls exit() or prints. ng_step and ng_tick allocate nothing and take no lock. Instances share
+ * that can fail returns NG_OK (0) or an error code, with the reason in ng_error(m); a failed step
+ * or reset leaves the state, time and outputs of the last good step (a failed reset: steps are
+ * refused until one succeeds); nothing here calls exit() or prints. ng_step and ng_tick allocate nothing and take no lock. Instances share
  * nothing (no global state): any number may be used in one process, each by one thread at a time.
  */
 #ifndef NEEDLEGEN_MODEL_H
@@ -28,12 +30,16 @@
 extern "C" {
 #endif
 
+/* The interface's visibility: exported from the libraries; a wrapper that exports its own interface
+ * (the FMU) builds with -DNG_API= so that only its functions leave the binary. */
+#ifndef NG_API
 #if defined(_WIN32) && defined(NG_BUILD_SHARED)
 #define NG_API __declspec(dllexport)
 #elif defined(__GNUC__)
 #define NG_API __attribute__((visibility("default")))
 #else
 #define NG_API
+#endif
 #endif
 
 #define NG_B 24 /* entries of the base kinematics b */
@@ -45,6 +51,10 @@ extern "C" {
 #define NG_EDIVERGED 3 /* a step failed (its residual or tip ran away); the state is the last good one */
 #define NG_ESTATE 4    /* called in the wrong state (a step before ng_reset) */
 
+/* the fixed-step schemes (ng_set_integrator) */
+#define NG_GENERALISED_ALPHA 0 /* every model: the implicit generalised-alpha step with Newton updates */
+#define NG_EXPONENTIAL 1       /* linear models whose loads have no states: exact for a base that does not rotate */
+
 typedef struct ng_model ng_model; /* an instance: its state, parameters, inputs and buffers */
 
 /* ---- the model (the same for every instance) ---- */
@@ -52,7 +62,7 @@ NG_API const char* ng_model_id(void);          /* e.g. "ritz-n04" */
 NG_API const char* ng_identity(void);          /* JSON: model id, metadata and C sources digests */
 NG_API const char* ng_generator_version(void); /* needlegen's version and generator hash */
 NG_API int ng_n_elastic(void);                 /* elastic coordinates q */
-NG_API int ng_n_state(void);                   /* entries of the integrator state x */
+NG_API int ng_n_state(void);                   /* entries of the generalised-alpha state x */
 
 NG_API int ng_n_params(void);
 NG_API const char* ng_param_name(int i); /* NULL outside 0 .. ng_n_params() - 1 */
@@ -80,6 +90,12 @@ NG_API double ng_param(const ng_model* m, int i); /* NaN outside the range */
  * at the next ng_reset. */
 NG_API int ng_set_step(ng_model* m, double dt, double rho_inf);
 NG_API double ng_dt(const ng_model* m);
+/* The scheme (NG_GENERALISED_ALPHA or NG_EXPONENTIAL; the default is the export's, as `needlegen
+ * simulate` picks it: exponential where the model has it), from the next ng_reset. The exponential
+ * step (README "Integration") is set up at the reset: its matrices for the parameters, dt and the
+ * base's orientation and rates then; a base that turns later is taken to second order. */
+NG_API int ng_set_integrator(ng_model* m, int integrator);
+NG_API int ng_integrator(const ng_model* m); /* the scheme of the last reset */
 
 NG_API int ng_set_base(ng_model* m, const double b[NG_B]); /* at the end of the next step or tick */
 NG_API int ng_set_tip_force(ng_model* m, const double u[3]); /* [N] in F, likewise */
@@ -101,7 +117,8 @@ NG_API double ng_time(const ng_model* m);           /* the time of the state [s]
 NG_API long long ng_steps(const ng_model* m);       /* steps taken since the last ng_reset */
 NG_API const double* ng_outputs(const ng_model* m); /* y of the last step (or of the reset) */
 NG_API double ng_output(const ng_model* m, int i);  /* NaN outside the range */
-NG_API const double* ng_state(const ng_model* m);   /* x; its first ng_n_elastic() entries are q */
+NG_API const double* ng_state(const ng_model* m);   /* the state; its first ng_n_elastic() entries are q */
+NG_API int ng_n_state_of(const ng_model* m);        /* its size: ng_n_state() (generalised-alpha) or 2 nf [q, qd] */
 
 #ifdef __cplusplus
 }
