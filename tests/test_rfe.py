@@ -294,10 +294,11 @@ def _beam(m, n: int):
     return CorotationalBeam(n, p["L"], p["E"] * s.A, p["E"] * s.I, p["rho"] * s.A, p["rho"] * s.I), p
 
 
-def _paper_case_on_the_beam(m, name: str, t_end: float, dt: float, n: int = 32):
-    """(t, tip z, Fz) of the paper case ``name`` on the co-rotational beam of ``n`` elements, from t = 0."""
+def _paper_case_on_the_beam(m, name: str, t_end: float, dt: float, n: int = 32, t_B: float | None = None):
+    """(t, tip z, Fz) of the paper case ``name`` on the co-rotational beam of ``n`` elements, from t = 0
+    (the load step at ``t_B``, default the model's)."""
     beam, p = _beam(m, n)
-    tB, P = p["t_B"], p["F_B"]
+    tB, P = (p["t_B"] if t_B is None else t_B), p["F_B"]
     w = 2 * np.pi * 2.0  # paper-moving: z_f = 0.2 sin(2 pi 2 t) m
 
     def tip(t):  # the paper's step H(t - t_B) (1/2 at t_B)
@@ -324,23 +325,28 @@ def test_paper_cases_against_a_corotational_beam(rfe, name):
     tip z(t) and the reaction Fz(t) up to 40 ms after the load step (one loaded period; from t = 0 for
     the moving base) against a planar co-rotational Euler-Bernoulli beam of 48 elements
     (tests/corotational.py, an independent geometrically exact formulation), both by
-    generalised-alpha at dt = 5e-5 s. Second order in N (ratios 3.4 to 3.8); the tip within 1 % at
-    N = 16 (0.36 %); Fz, whose ripple is the higher modes', within 2.5 % at N = 16 (2.0 %), and the
-    Richardson extrapolant of N = 8 and 16 within 1 % of the beam (0.55 %): both formulations
-    converge to the same motion."""
+    generalised-alpha at dt = 5e-5 s. The load step comes at t_B = 0.01 s on the fixed base (the
+    paper's 1 s only adds rest before it) and at 0.2 s on the moving one (near the crest of the base's
+    acceleration, as at 1 s; the run is five times shorter). Second order in N (ratios above 3); the
+    tip within 1 % at N = 16; Fz, whose ripple is the higher modes', within 2.5 % at N = 16, and the
+    Richardson extrapolant of N = 8 and 16 within 1 % of the beam: both formulations converge to the
+    same motion."""
     import dataclasses
 
     from needlegen.simulation.cases import load_case
 
-    dt, t_end = 5e-5, 1.04
-    case = dataclasses.replace(load_case(name), t_end=t_end, dt=dt, output_dt=dt)
-    tc, zc, Fc = _paper_case_on_the_beam(rfe(8), name, t_end, dt, n=48)
-    t0 = 1.0 if name == "paper-fixed" else 0.0
+    dt = 5e-5
+    t_B = 0.01 if name == "paper-fixed" else 0.2
+    t_end = t_B + 0.04
+    base = load_case(name)
+    case = dataclasses.replace(base, t_end=t_end, dt=dt, output_dt=dt, params={**base.params, "t_B": t_B})
+    tc, zc, Fc = _paper_case_on_the_beam(rfe(8), name, t_end, dt, n=48, t_B=t_B)
+    t0 = t_B if name == "paper-fixed" else 0.0
     errs, runs = [], []
     for n in (4, 8, 16):
         res = rfe(n).simulate(case)
         sel = (res.t >= t0 - 1e-12) & (res.t > 0)
-        sel[np.argmin(np.abs(res.t - 1.0))] = False  # the step's half value at t_B itself
+        sel[np.argmin(np.abs(res.t - t_B))] = False  # the step's half value at t_B itself
         t = res.t[sel]
         Fr, zr = np.interp(t, tc, Fc), np.interp(t, tc, zc)
         runs.append((res.tip[sel, 2], res.F[sel, 2]))
