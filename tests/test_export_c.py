@@ -70,7 +70,7 @@ def exported(model4, tmp_path_factory):
 
 
 @pytest.mark.parametrize(
-    "case, integrator", [("paper-fixed", None), ("paper-moving", None), ("paper-moving", "generalised-alpha")]
+    "case, integrator", [(c, i) for c in ("paper-fixed", "paper-moving") for i in (None, "generalised-alpha")]
 )
 def test_example_reproduces_simulate(model4, case, integrator, tmp_path):
     """The export's integrator is simulate's: by default the case's ("auto": exponential here)."""
@@ -242,6 +242,8 @@ int main(void) {
   CHECK(ng_set_param_by_name(c, "nope", 1.0) == NG_EINVAL && strstr(ng_error(c), "no parameter nope"));
   CHECK(ng_param(c, iE) == 0.5 * ng_param_default(iE));
   CHECK(ng_param_name(-1) == NULL && ng_output_name(ng_n_outputs()) == NULL && isnan(ng_output(c, -1)));
+  CHECK(isnan(ng_time(NULL)) && ng_state(NULL) == NULL && ng_outputs(NULL) == NULL && ng_integrator(NULL) == -1);
+  CHECK(ng_step(NULL) == NG_EINVAL && ng_reset(NULL, 0.0, NULL, NULL) == NG_EINVAL && isnan(ng_param(NULL, 0)));
   CHECK(ng_tick(c, 0, 1) == NG_EINVAL && strstr(ng_error(c), "substeps"));
   CHECK(ng_set_step(c, -1.0, 0.5) == NG_EINVAL && ng_set_step(c, 1e-4, 2.0) == NG_EINVAL);
   b[0] = NAN;

@@ -105,7 +105,8 @@ int ng_la_expm(int n, double* E, double* work, int* piv) {
         }
         for (j = 0; j < n; ++j) nx = fmax(nx, x[j]);
         a = cerr * nx / (n1 * ldexp(1.0, -s));
-        if (a > 0.0 && isfinite(a)) s += (int)fmax(ceil(log2(a / u) / 26.0), 0.0);
+        if (!isfinite(a)) return 1; /* |X|^27 overflows: refused rather than under-scaled */
+        if (a > 0.0) s += (int)fmax(ceil(log2(a / u) / 26.0), 0.0);
       }
     }
   }

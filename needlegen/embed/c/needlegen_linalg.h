@@ -1,5 +1,5 @@
 /* needlegen_linalg.h: the dense linear algebra of the exponential step's setup (needlegen_linalg.c):
- * LU solves and inverses, and the matrix exponential behind Van Loan's integrals. Matrices are
+ * LU solves and the matrix exponential behind Van Loan's integrals. Matrices are
  * row-major; every function works in the caller's buffers (no allocation) and returns 0, or 1 for
  * a singular matrix or a value that is not finite. Internal to the exported runtime. */
 #ifndef NEEDLEGEN_LINALG_H
@@ -14,7 +14,8 @@ int ng_la_solve(int n, int m, double* A, double* B, int* piv);
 
 /* E <- exp(E) (n x n), by scaling and squaring with the [13/13] Pade approximant (Higham, "The
  * scaling and squaring method for the matrix exponential revisited", SIAM J. Matrix Anal. Appl.
- * 26(4):1179-1193, 2005). work: 6 n^2 doubles; piv: n ints. */
+ * 26(4):1179-1193, 2005), the scaling chosen as in Al-Mohy and Higham 2009 (needlegen_linalg.c).
+ * work: 6 n^2 doubles; piv: n ints. */
 int ng_la_expm(int n, double* E, double* work, int* piv);
 
 /* Van Loan's integrals of z' = A z + B g over a step h with g linear across it (needlegen/runtime/

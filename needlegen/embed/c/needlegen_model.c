@@ -294,7 +294,7 @@ int ng_set_param_by_name(ng_model* m, const char* name, double value) {
   return ng_set_param(m, i, value);
 }
 
-double ng_param(const ng_model* m, int i) { return i >= 0 && i < NG_NP ? m->p[i] : NAN; }
+double ng_param(const ng_model* m, int i) { return m && i >= 0 && i < NG_NP ? m->p[i] : NAN; }
 
 int ng_set_step(ng_model* m, double dt, double rho_inf) {
   if (!m) return NG_EINVAL;
@@ -306,7 +306,7 @@ int ng_set_step(ng_model* m, double dt, double rho_inf) {
   return NG_OK;
 }
 
-double ng_dt(const ng_model* m) { return m->dt; }
+double ng_dt(const ng_model* m) { return m ? m->dt : NAN; }
 
 static int finite_all(const double* v, int n) {
   int i;
@@ -521,6 +521,10 @@ int ng_reset(ng_model* m, double t0, const double* q0, const double* qd0) {
   if ((q0 && !finite_all(q0, NG_NF)) || (qd0 && !finite_all(qd0, NG_NF)))
     return fail(m, NG_EINVAL, "q0 and qd0 must be %d finite numbers each (or NULL)", NG_NF);
   if ((rc = check_params(m)) != NG_OK) return rc;
+#if NG_HAS_EXP
+  /* first: its calls leave m->arg and m->res pointing at its own buffers, set below for the step */
+  if (m->integrator_next == NG_EXPONENTIAL && (rc = exp_setup(m, t0, q0, qd0)) != NG_OK) return rc;
+#endif
   m->t1 = t0;
   m->arg[0] = &m->t1, m->arg[1] = q0 ? q0 : zero, m->arg[2] = qd0 ? qd0 : zero;
   m->arg[3] = m->b, m->arg[4] = m->p, m->arg[5] = m->u;
@@ -563,9 +567,6 @@ int ng_reset(ng_model* m, double t0, const double* q0, const double* qd0) {
   m->tick.nx = NG_NX, m->tick.t0 = t0, m->tick.h = m->dt;
   m->tick.tol = NG_RESIDUAL_TOL, m->tick.runaway = NG_RUNAWAY_LENGTHS * m->p[NG_L_INDEX];
   m->integrator = m->integrator_next;
-#if NG_HAS_EXP
-  if (m->integrator == NG_EXPONENTIAL && (rc = exp_setup(m, t0, q0, qd0)) != NG_OK) return rc;
-#endif
   m->ready = 1;
   m->err[0] = '\0';
   return NG_OK;
@@ -575,7 +576,9 @@ int ng_tick(ng_model* m, int substeps, int interpolate) {
   if (!m) return NG_EINVAL;
   int j;
   if (!m->ready)
-    return fail(m, NG_ESTATE, "the parameters or the step changed since the last ng_reset: call ng_reset first");
+    return fail(m, NG_ESTATE,
+                "the parameters, the step or the scheme changed since the last ng_reset, or it failed: call ng_reset "
+                "first");
   if (substeps < 1 || substeps > (1 << 30)) return fail(m, NG_EINVAL, "substeps must lie in 1 .. 2^30, got %d", substeps);
 #if NG_HAS_EXP
   if (m->integrator == NG_EXPONENTIAL) {
@@ -614,22 +617,24 @@ int ng_tick(ng_model* m, int substeps, int interpolate) {
 int ng_step(ng_model* m) { return ng_tick(m, 1, 1); }
 
 long long ng_steps(const ng_model* m) {
+  if (!m) return -1;
 #if NG_HAS_EXP
   if (m->integrator == NG_EXPONENTIAL) return (long long)m->e->st[0];
 #endif
   return (long long)m->tick.steps;
 }
-double ng_time(const ng_model* m) { return m->tick.t0 + (double)ng_steps(m) * m->tick.h; }
-const double* ng_outputs(const ng_model* m) { return m->y; }
-double ng_output(const ng_model* m, int i) { return i >= 0 && i < NG_NY ? m->y[i] : NAN; }
+double ng_time(const ng_model* m) { return m ? m->tick.t0 + (double)ng_steps(m) * m->tick.h : NAN; }
+const double* ng_outputs(const ng_model* m) { return m ? m->y : NULL; }
+double ng_output(const ng_model* m, int i) { return m && i >= 0 && i < NG_NY ? m->y[i] : NAN; }
 const double* ng_state(const ng_model* m) {
+  if (!m) return NULL;
 #if NG_HAS_EXP
   if (m->integrator == NG_EXPONENTIAL) return m->e->st + 1; /* [q, qd] */
 #endif
   return m->x;
 }
 
-int ng_n_state_of(const ng_model* m) { return m->integrator == NG_EXPONENTIAL ? 2 * NG_NF : NG_NX; }
+int ng_n_state_of(const ng_model* m) { return !m ? 0 : m->integrator == NG_EXPONENTIAL ? 2 * NG_NF : NG_NX; }
 
 int ng_set_integrator(ng_model* m, int integrator) {
   if (!m) return NG_EINVAL;
@@ -644,4 +649,4 @@ int ng_set_integrator(ng_model* m, int integrator) {
   return NG_OK;
 }
 
-int ng_integrator(const ng_model* m) { return m->integrator; }
+int ng_integrator(const ng_model* m) { return m ? m->integrator : -1; }

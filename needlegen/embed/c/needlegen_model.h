@@ -19,8 +19,9 @@
  * Use: ng_new, set parameters, ng_set_base (and ng_set_tip_force) at the start time, ng_reset,
  * then per step or haptic tick ng_set_base + ng_step or ng_tick and read ng_outputs. Every call
  * that can fail returns NG_OK (0) or an error code, with the reason in ng_error(m); a failed step
- * or reset leaves the state, time and outputs of the last good step (a failed reset: steps are
- * refused until one succeeds); nothing here calls exit() or prints. ng_step and ng_tick allocate nothing and take no lock. Instances share
+ * or tick leaves the state and time of the last good step and the outputs of the last call that
+ * succeeded; after a failed reset steps are refused until one succeeds (the state and outputs are
+ * then not meaningful); nothing here calls exit() or prints. ng_step and ng_tick allocate nothing and take no lock. Instances share
  * nothing (no global state): any number may be used in one process, each by one thread at a time.
  */
 #ifndef NEEDLEGEN_MODEL_H
@@ -53,7 +54,7 @@ extern "C" {
 
 /* the fixed-step schemes (ng_set_integrator) */
 #define NG_GENERALISED_ALPHA 0 /* every model: the implicit generalised-alpha step with Newton updates */
-#define NG_EXPONENTIAL 1       /* linear models whose loads have no states: exact for a base that does not rotate */
+#define NG_EXPONENTIAL 1       /* linear models whose loads have no states (README "Integration") */
 
 typedef struct ng_model ng_model; /* an instance: its state, parameters, inputs and buffers */
 
@@ -78,7 +79,8 @@ NG_API int ng_output_index(const char* name); /* -1 when the model has no such o
 
 /* ---- instances ---- */
 /* A new instance with the export's parameters, dt and rho_inf, the base at rest at the origin
- * (f = F), no tip force, reset at t = 0. NULL when out of memory. */
+ * (f = F), no tip force, reset at t = 0. NULL when out of memory (or for generated functions
+ * with more arguments than this runtime passes: not the case for needlegen's models). */
 NG_API ng_model* ng_new(void);
 NG_API void ng_free(ng_model* m); /* NULL is allowed */
 NG_API const char* ng_error(const ng_model* m); /* the last failure's reason ("" when none) */
@@ -91,11 +93,14 @@ NG_API double ng_param(const ng_model* m, int i); /* NaN outside the range */
 NG_API int ng_set_step(ng_model* m, double dt, double rho_inf);
 NG_API double ng_dt(const ng_model* m);
 /* The scheme (NG_GENERALISED_ALPHA or NG_EXPONENTIAL; the default is the export's, as `needlegen
- * simulate` picks it: exponential where the model has it), from the next ng_reset. The exponential
- * step (README "Integration") is set up at the reset: its matrices for the parameters, dt and the
- * base's orientation and rates then; a base that turns later is taken to second order. */
+ * simulate` picks it: exponential where the model has it), from the next ng_reset (a change
+ * refuses steps until then). The exponential step (README "Integration") is set up at the reset:
+ * its matrices for the parameters, dt and the base's orientation and rates then (the reset
+ * allocates and frees its scratch); for a base that does not rotate, with inputs linear over each
+ * step, it is exact for models without stiffening, and a base that turns later is taken to
+ * second order. */
 NG_API int ng_set_integrator(ng_model* m, int integrator);
-NG_API int ng_integrator(const ng_model* m); /* the scheme of the last reset */
+NG_API int ng_integrator(const ng_model* m); /* the scheme of the last successful reset (-1: no instance) */
 
 NG_API int ng_set_base(ng_model* m, const double b[NG_B]); /* at the end of the next step or tick */
 NG_API int ng_set_tip_force(ng_model* m, const double u[3]); /* [N] in F, likewise */
