@@ -5,7 +5,9 @@ NEEDLEGEN_MODELS so that subprocesses use it too), seeded with copies of the com
 generated/; nothing is written into the checkout. Compiled libraries are reused across sessions
 from a cache outside the checkout ($NEEDLEGEN_TEST_CACHE, default ~/.cache/needlegen/test-libraries):
 a library's name is a key over its sources, compiler, flags and CasADi version, so a cached one
-is only ever used for exactly what it was built from.
+is only ever used for exactly what it was built from. Under pytest-xdist (`-n auto`) the workers
+share the controller's root (the store's locks make concurrent generation and builds safe, as for
+any two processes), so each model is generated and compiled once a session.
 """
 
 from __future__ import annotations
@@ -22,7 +24,14 @@ import needlegen as ng
 from needlegen.shafts.cantilever import cantilever_roots
 
 REPO = Path(__file__).resolve().parents[1]
-_ROOT = Path(tempfile.mkdtemp(prefix="needlegen-test-models-"))
+#: set by the controller for its xdist workers (they inherit its environment)
+_SHARED = "NEEDLEGEN_TEST_SESSION_ROOT"
+_WORKER = "PYTEST_XDIST_WORKER" in os.environ
+_ROOT = (
+    Path(os.environ[_SHARED])
+    if _WORKER and _SHARED in os.environ
+    else Path(tempfile.mkdtemp(prefix="needlegen-test-models-"))
+)
 _CACHE = Path(os.environ.get("NEEDLEGEN_TEST_CACHE", Path.home() / ".cache" / "needlegen" / "test-libraries"))
 
 
@@ -42,11 +51,15 @@ def _seed_models_root() -> None:
 
 def pytest_configure(config):
     os.environ["NEEDLEGEN_MODELS"] = str(_ROOT)
-    _seed_models_root()
+    if not _WORKER:  # the controller (or a plain session) seeds the root; workers use it
+        os.environ[_SHARED] = str(_ROOT)
+        _seed_models_root()
 
 
 def pytest_unconfigure(config):
     # keep the libraries built in this session for the next one, then remove the session's root
+    if _WORKER:
+        return
     try:
         for d in _ROOT.iterdir():
             build = d / "build"
