@@ -19,11 +19,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import settings
 
 import needlegen as ng
 from needlegen.shafts.cantilever import cantilever_roots
 
 REPO = Path(__file__).resolve().parents[1]
+# Hypothesis keeps no example database (it would be .hypothesis/ in the checkout)
+settings.register_profile("needlegen", database=None)
+settings.load_profile("needlegen")
 #: set by the controller for its xdist workers (they inherit its environment)
 _SHARED = "NEEDLEGEN_TEST_SESSION_ROOT"
 _WORKER = "PYTEST_XDIST_WORKER" in os.environ

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -13,7 +14,9 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def _run(*cmd: str) -> subprocess.CompletedProcess:
-    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    # the tools' caches outside the checkout (tests never write into it)
+    env = {**os.environ, "RUFF_CACHE_DIR": str(Path.home() / ".cache" / "needlegen-ruff")}
+    return subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, env=env)
 
 
 @pytest.mark.skipif(shutil.which("ruff") is None, reason="ruff is in the test extras")
