@@ -19,15 +19,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import settings
+from hypothesis.configuration import set_hypothesis_home_dir
 
 import needlegen as ng
 from needlegen.shafts.cantilever import cantilever_roots
 
 REPO = Path(__file__).resolve().parents[1]
-# Hypothesis keeps no example database (it would be .hypothesis/ in the checkout)
-settings.register_profile("needlegen", database=None)
-settings.load_profile("needlegen")
+# Hypothesis keeps its examples and constants outside the checkout (its default is ./.hypothesis)
+set_hypothesis_home_dir(str(Path.home() / ".cache" / "needlegen" / "hypothesis"))
 #: set by the controller for its xdist workers (they inherit its environment)
 _SHARED = "NEEDLEGEN_TEST_SESSION_ROOT"
 _WORKER = "PYTEST_XDIST_WORKER" in os.environ
