@@ -354,12 +354,14 @@ def cmd_simulate(args) -> int:
     return 0
 
 
-def cmd_export_c(args) -> int:
-    from .embed import export_c
+def cmd_export(args) -> int:
+    """`export c` and `export fmu`: the model of the options and the case, written by its exporter."""
+    from .embed import export_c, export_fmu
 
     case, model, kw = _case_model(args)
     opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
-    out = export_c(
+    exporter = export_c if args.export_command == "c" else export_fmu
+    out = exporter(
         model,
         args.out,
         case,
@@ -370,31 +372,13 @@ def cmd_export_c(args) -> int:
         **opts,
     )
     data = {"model": model.model_id, "case": case.name, "out": str(out)}
-    text = (
-        f"exported {model.model_id} (case {case.name}) to {out}: `make -C {out}` builds libneedlegen_model.a, "
-        f"libneedlegen_model.so and {out}/example (which prints the case's CSV)"
-    )
-    _emit(args, data, text)
-    return 0
-
-
-def cmd_export_fmu(args) -> int:
-    from .embed import export_fmu
-
-    case, model, kw = _case_model(args)
-    opts = {k: kw[k] for k in ("dt", "output_dt", "t_end") if k in kw}
-    out = export_fmu(
-        model,
-        args.out,
-        case,
-        params=kw["params"],
-        rho_inf=args.rho_inf,
-        integrator=args.integrator,
-        force=args.force,
-        **opts,
-    )
-    data = {"model": model.model_id, "case": case.name, "out": str(out)}
-    text = f"exported {model.model_id} (case {case.name}) as the FMI 2.0 Co-Simulation FMU {out}"
+    if args.export_command == "c":
+        text = (
+            f"exported {model.model_id} (case {case.name}) to {out}: `make -C {out}` builds libneedlegen_model.a, "
+            f"libneedlegen_model.so and {out}/example (which prints the case's CSV)"
+        )
+    else:
+        text = f"exported {model.model_id} (case {case.name}) as the FMI 2.0 Co-Simulation FMU {out}"
     _emit(args, data, text)
     return 0
 
@@ -719,7 +703,7 @@ def build_parser() -> argparse.ArgumentParser:
         xc.add_argument("--out", required=True, help=out_help)
         xc.add_argument("--force", action="store_true", help="replace an existing export at --out")
         common(xc)
-        xc.set_defaults(func=cmd_export_c if target == "c" else cmd_export_fmu)
+        xc.set_defaults(func=cmd_export)
 
     c = sub.add_parser("case", help="built-in cases")
     csub = c.add_subparsers(dest="case_command", required=True)
