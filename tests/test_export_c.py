@@ -440,3 +440,22 @@ def test_matrix_exponential_against_a_series(basis, model4, fem_models, tmp_path
         err_c = np.abs(got[rows, cols] - ref[rows, cols]).max() / scale
         err_scipy = np.abs(expm(E)[rows, cols] - ref[rows, cols]).max() / scale
         assert err_c < 4 * err_scipy + 1e-15, (err_c, err_scipy)
+
+
+def test_functions_of_other_sizes_are_refused(model4, tmp_path, monkeypatch):
+    """A model.c whose functions do not have the sizes of the model's layout (swapped or stale files)
+    is refused before anything is written: the C runtime's buffers would be read or written past."""
+    from needlegen.errors import CorruptModelError
+
+    step_y = model4.meta["functions"]["step"]["outputs"][1]
+    monkeypatch.setitem(step_y, "shape", [step_y["shape"][0] + 1, 1])
+    monkeypatch.setitem(step_y, "nnz", step_y["shape"][0])  # dense, as the runtime needs
+    with pytest.raises(CorruptModelError, match="do not belong together"):
+        export_c(model4, tmp_path / "bad")
+    assert not (tmp_path / "bad").exists()
+    monkeypatch.undo()
+    forcing = model4.meta["functions"]["exp_forcing"]["outputs"][1]
+    monkeypatch.setitem(forcing, "shape", [model4.nf, 23])
+    monkeypatch.setitem(forcing, "nnz", model4.nf * 23)
+    with pytest.raises(CorruptModelError, match="exp_forcing"):
+        export_c(model4, tmp_path / "bad")

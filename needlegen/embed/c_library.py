@@ -217,12 +217,12 @@ def _check_functions(model: Model) -> None:
         want["outputs"] = ([*state, None, None], [ny - 1])
     else:
         want |= {"reaction": (state, [3, 3]), "tip": ([nf, 24, n_p], [3])}
-    if supports_exponential(model) and "exp_out" in fns:
+    if supports_exponential(model):
         want |= {
             "ode_jac": ([1, nf, nf, 24, n_p, 3], [(nf, nf), (nf, nf)]),
             "exp_forcing": ([1, 24, n_p, 3], [nf, (nf, 24), (nf, 3)]),
             "elastic_matrices": ([nf, n_p], [(nf, nf)] * 3),
-            "exp_out": (state, [None]),
+            "exp_out": (state, [ny - 1]),  # y but the residual
             "exp_force": ([1, nf, nf, 24, n_p, 3], [nf]),
         }
     for name, (ins, outs) in want.items():
@@ -273,11 +273,10 @@ def _model_info(model: Model, p, dt: float, rho: float, scheme: str, tol: float,
     segments = [i for nm, i in idx.items() if nm.startswith("len_")]
     from ..runtime.exponential import supports_exponential
 
-    fns = model.meta["functions"]
-    ny_exp = int(fns["exp_out"]["outputs"][0]["shape"][0]) if supports_exponential(model) else 0
-    has_exp = bool(ny_exp) and ny_exp + 1 == s["ny"] and "t_B" in idx
-    if scheme == "exponential" and not has_exp:  # pragma: no cover - resolve_integrator refuses it first
-        raise CorruptModelError(f"model {model.model_id} has no exponential step the C runtime can run")
+    has_exp = supports_exponential(model)  # its functions' shapes checked above
+    if has_exp and "t_B" not in idx:  # the exponential setup places the tip step at t_B (as Python's)
+        raise CorruptModelError(f"model {model.model_id} has the exponential step but no parameter t_B; regenerate it")
+    ny_exp = s["ny"] - 1 if has_exp else 0
     gen = f"needlegen {_version()}, generator {model.meta['generator_hash'][:16]}"
     lines = [
         f"/* model_info.h: the tables of model {model.model_id}, written by `needlegen export c` (SHA256SUMS covers",
