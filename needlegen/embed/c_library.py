@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..errors import CaseError, CorruptModelError, StoreError
+from ..results.files import current_umask
 
 if TYPE_CHECKING:
     from ..runtime.model import Model
@@ -44,9 +45,6 @@ RUNTIME_FILES = (
     "Makefile",
     "CMakeLists.txt",
 )
-#: the generated functions the C runtime calls (``outputs`` for models with load states, else
-#: ``reaction`` and ``tip``)
-_NEEDED = ("init", "step")
 #: units of the outputs the step always has (README, "Frames and signs")
 _OUTPUT_UNITS = {"Fx": "N", "Fy": "N", "Fz": "N", "Mx": "N m", "My": "N m", "Mz": "N m"}
 _OUTPUT_UNITS |= {"tip_x": "m", "tip_y": "m", "tip_z": "m", "res": "-"}
@@ -153,7 +151,7 @@ def _write_folder(out: Path, files: dict[str, bytes]) -> None:
     try:
         for name, data in files.items():
             (tmp / name).write_bytes(data)
-        mode = 0o777 & ~_umask()
+        mode = 0o777 & ~current_umask()
         os.chmod(tmp, mode)
         if out.exists():
             old = Path(tempfile.mkdtemp(prefix=f".old-{out.name}.", dir=out.parent))
@@ -167,12 +165,6 @@ def _write_folder(out: Path, files: dict[str, bytes]) -> None:
     finally:
         if old is not None:
             shutil.rmtree(old, ignore_errors=True)
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def _c_double(v: float) -> str:

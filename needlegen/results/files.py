@@ -18,13 +18,14 @@ from collections.abc import Callable, Iterator
 from contextvars import ContextVar
 from pathlib import Path
 
-__all__ = ["atomic_write", "written_together"]
+__all__ = ["atomic_write", "current_umask", "written_together"]
 
 #: (temporary, final) pairs whose renames wait for the end of :func:`written_together`
 _STAGED: ContextVar[list[tuple[str, Path]] | None] = ContextVar("needlegen_staged_writes", default=None)
 
 
-def _umask() -> int:
+def current_umask() -> int:
+    """The process's umask (read by setting it and putting it back)."""
     mask = os.umask(0)
     os.umask(mask)
     return mask
@@ -59,7 +60,7 @@ def atomic_write(path: Path, write: Callable[[str], None]) -> Path:
     os.close(fd)
     try:
         write(tmp)
-        os.chmod(tmp, 0o666 & ~_umask())
+        os.chmod(tmp, 0o666 & ~current_umask())
         staged = _STAGED.get()
         if staged is None:
             os.replace(tmp, path)
